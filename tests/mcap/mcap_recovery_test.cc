@@ -1,0 +1,184 @@
+/// Reading damaged files: truncation at every offset recovers the complete chunks; garbage and corruption give
+/// an Error that names the file and the offset.
+
+#include <gtest/gtest.h>
+
+#include "common/mcap/reader.h"
+#include "common/mcap/records.h"
+#include "common/mcap/writer.h"
+#include "tests/mcap/test_util.h"
+
+namespace terrlab::mcap {
+namespace {
+
+using test::payload;
+using test::read_bytes;
+using test::ScratchDir;
+using test::write_bytes;
+
+struct Recording {
+  std::vector<unsigned char> bytes;
+  /// File size after each flush() and the number of messages written by then (chunk boundaries).
+  std::vector<std::pair<std::size_t, uint64_t>> boundaries;
+  std::vector<uint32_t> sequences;  // sequence numbers in write order (times are increasing)
+};
+
+Recording make_recording(const std::filesystem::path& file) {
+  Recording rec;
+  WriterOptions opt;
+  opt.chunk_size_bytes = 1 << 20;  // chunks are cut by flush() only, so the boundaries are known
+  Writer w(file, opt);
+  const uint16_t s = w.add_schema("terrlab::Pose", "omgidl", "module terrlab { struct Pose { double x; }; };");
+  const uint16_t a = w.add_channel(s, "/a", "cdr");
+  const uint16_t b = w.add_channel(s, "/b", "cdr");
+  rec.boundaries.emplace_back(std::filesystem::file_size(file), 0);  // magic + header are flushed at once
+  uint32_t seq = 0;
+  for (int chunk = 0; chunk < 6; ++chunk) {
+    for (int k = 0; k < 5; ++k) {
+      const uint16_t ch = (k % 2) ? b : a;
+      const auto p = payload(ch, seq);
+      w.write(ch, seq, 1000 * static_cast<uint64_t>(seq), 0, p.data(), p.size());
+      rec.sequences.push_back(seq++);
+    }
+    w.flush();
+    rec.boundaries.emplace_back(std::filesystem::file_size(file), w.message_count());
+  }
+  w.close();
+  rec.bytes = read_bytes(file);
+  return rec;
+}
+
+/// Messages that must survive a cut at `cut`: those of every chunk flushed entirely before it.
+uint64_t complete_before(const Recording& rec, std::size_t cut) {
+  uint64_t n = 0;
+  for (const auto& [size, count] : rec.boundaries) {
+    if (size <= cut) n = count;
+  }
+  return n;
+}
+
+/// Messages written by the first chunk boundary after `cut`: more can never be recovered.
+uint64_t complete_after(const Recording& rec, std::size_t cut) {
+  for (const auto& [size, count] : rec.boundaries) {
+    if (size > cut) return count;
+  }
+  return rec.boundaries.back().second;
+}
+
+TEST(McapRecovery, TruncationAtEveryOffsetRecoversCompleteChunks) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  const auto cut_file = dir / "cut.mcap";
+  const std::size_t data_end = rec.boundaries.back().first;  // after the last chunk's message indexes
+  for (std::size_t cut = 1; cut < rec.bytes.size(); ++cut) {
+    SCOPED_TRACE("cut at " + std::to_string(cut) + " of " + std::to_string(rec.bytes.size()));
+    write_bytes(cut_file, rec.bytes, cut);
+    std::vector<uint32_t> got;
+    try {
+      Reader r(cut_file);
+      EXPECT_TRUE(r.recovered());
+      r.for_each_message([&](const Message& m) { got.push_back(m.sequence); });
+      uint64_t counted = 0;
+      for (const auto& [id, n] : r.message_counts()) counted += n;
+      EXPECT_EQ(counted, got.size());
+      // Schema and Channel records travel in the first chunk (5 messages): both or none survive.
+      EXPECT_EQ(r.channels().size(), got.size() >= 5 ? 2u : 0u);
+      EXPECT_EQ(r.schemas().size(), got.size() >= 5 ? 1u : 0u);
+    } catch (const Error& e) {
+      ADD_FAILURE() << "truncated file must be recovered, got: " << e.what();
+      continue;
+    }
+    // Every message of the complete chunks, in order; at most the chunk cut in its message indexes on top.
+    const uint64_t want = complete_before(rec, cut);
+    ASSERT_GE(got.size(), want);
+    if (cut >= data_end) {
+      EXPECT_EQ(got.size(), rec.sequences.size());
+    } else {
+      EXPECT_LE(got.size(), complete_after(rec, cut));
+    }
+    for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], rec.sequences[i]);
+  }
+}
+
+TEST(McapRecovery, CutsAtChunkBoundariesGiveExactlyTheFlushedMessages) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  const auto cut_file = dir / "cut.mcap";
+  for (const auto& [size, count] : rec.boundaries) {
+    for (std::size_t extra : {std::size_t{0}, std::size_t{1}, std::size_t{9}, std::size_t{30}}) {
+      if (size + extra >= rec.bytes.size()) continue;
+      write_bytes(cut_file, rec.bytes, size + extra);
+      Reader r(cut_file);
+      EXPECT_TRUE(r.recovered());
+      uint64_t n = 0;
+      r.for_each_message([&](const Message&) { ++n; });
+      EXPECT_EQ(n, count) << "cut at " << size + extra;
+    }
+  }
+}
+
+TEST(McapRecovery, FullFileIsNotRecovered) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  Reader r(dir / "full.mcap");
+  EXPECT_FALSE(r.recovered());
+  EXPECT_EQ(r.message_counts(), (std::map<uint16_t, uint64_t>{{1, 18}, {2, 12}}));
+}
+
+void expect_error(const std::filesystem::path& file, const std::string& needle) {
+  try {
+    Reader r(file);
+    r.for_each_message([](const Message&) {});
+    ADD_FAILURE() << "expected an Error mentioning '" << needle << "'";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("offset"), std::string::npos) << what;
+    EXPECT_NE(what.find(needle), std::string::npos) << what;
+  }
+}
+
+TEST(McapRecovery, GarbageGivesClearError) {
+  ScratchDir dir;
+  std::vector<unsigned char> junk(4096);
+  for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<unsigned char>((i * 2654435761u) >> 13);
+  write_bytes(dir / "junk.mcap", junk, junk.size());
+  expect_error(dir / "junk.mcap", "bad magic");
+
+  const std::string text = "This is a text file, not a recording.\n";
+  write_bytes(dir / "text.mcap", std::vector<unsigned char>(text.begin(), text.end()), text.size());
+  expect_error(dir / "text.mcap", "bad magic");
+
+  write_bytes(dir / "empty.mcap", {}, 0);
+  expect_error(dir / "empty.mcap", "empty file");
+
+  // Right magic, then garbage: not a Header record.
+  std::vector<unsigned char> fake(kMagic, kMagic + kMagicSize);
+  fake.insert(fake.end(), junk.begin(), junk.begin() + 200);
+  fake[kMagicSize] = 0x42;
+  write_bytes(dir / "fake.mcap", fake, fake.size());
+  expect_error(dir / "fake.mcap", "Header");
+
+  EXPECT_THROW(Reader(dir / "does-not-exist.mcap"), Error);
+}
+
+TEST(McapRecovery, CorruptChunkAndSummaryAreDetected) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  // A payload byte inside the second chunk: the chunk CRC catches it.
+  auto bad = rec.bytes;
+  const std::size_t in_chunk2 = rec.boundaries[1].first + 100;
+  bad[in_chunk2] ^= 0x5A;
+  write_bytes(dir / "badchunk.mcap", bad, bad.size());
+  expect_error(dir / "badchunk.mcap", "CRC");
+
+  // A byte inside the summary (a topic name of a Channel copy): the summary CRC catches it.
+  bad = rec.bytes;
+  const std::size_t summary_byte = rec.boundaries.back().first + 13 + 40;  // past DataEnd, inside the summary
+  bad[summary_byte] ^= 0x01;
+  write_bytes(dir / "badsummary.mcap", bad, bad.size());
+  expect_error(dir / "badsummary.mcap", "summary CRC");
+}
+
+}  // namespace
+}  // namespace terrlab::mcap
