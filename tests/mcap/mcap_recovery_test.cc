@@ -2,6 +2,8 @@
 /// an Error that names the file and the offset.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "common/mcap/reader.h"
 #include "common/mcap/records.h"
@@ -178,6 +180,68 @@ TEST(McapRecovery, CorruptChunkAndSummaryAreDetected) {
   bad[summary_byte] ^= 0x01;
   write_bytes(dir / "badsummary.mcap", bad, bad.size());
   expect_error(dir / "badsummary.mcap", "summary CRC");
+}
+
+TEST(McapRecovery, WriterProcessDyingLosesAtMostTheOpenChunk) {
+  ScratchDir dir;
+  const auto file = dir / "crash.mcap";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // child: three flushed chunks, then an open chunk, then dies without close()
+    try {
+      WriterOptions opt;
+      opt.chunk_size_bytes = 1 << 20;
+      auto* w = new Writer(file, opt);  // never destroyed: no close(), no stdio flush at exit
+      const uint16_t c = w->add_channel(0, "/t", "cdr");
+      for (uint32_t i = 0; i < 40; ++i) {
+        const auto p = payload(c, i);
+        w->write(c, i, i, i, p.data(), p.size());
+        if (i % 10 == 9 && i < 30) w->flush();
+      }
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  Reader r(file);
+  EXPECT_TRUE(r.recovered());
+  EXPECT_EQ(r.message_counts().at(1), 30u);
+  uint32_t next = 0;
+  r.for_each_message([&](const Message& m) { EXPECT_EQ(m.sequence, next++); });
+  EXPECT_EQ(next, 30u);
+}
+
+TEST(McapRecovery, RandomCorruptionNeverCrashes) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  const auto bad_file = dir / "bad.mcap";
+  uint64_t state = 12345;
+  auto next = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::size_t>(state >> 33);
+  };
+  int errors = 0, read_ok = 0;
+  for (int round = 0; round < 400; ++round) {
+    auto bad = rec.bytes;
+    const int flips = 1 + static_cast<int>(next() % 4);
+    for (int k = 0; k < flips; ++k) bad[next() % bad.size()] ^= static_cast<unsigned char>(1 + next() % 255);
+    const std::size_t len = (round % 3 == 0) ? next() % bad.size() + 1 : bad.size();
+    write_bytes(bad_file, bad, len);
+    try {
+      Reader r(bad_file);
+      uint64_t n = 0;
+      r.for_each_message([&](const Message&) { ++n; });
+      r.message_counts();
+      ++read_ok;
+    } catch (const Error&) {
+      ++errors;  // the only acceptable failure
+    }
+  }
+  EXPECT_EQ(errors + read_ok, 400);
+  EXPECT_GT(errors, 0);
 }
 
 }  // namespace
