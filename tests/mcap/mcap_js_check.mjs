@@ -1,10 +1,11 @@
 // Reads an MCAP file written by terrlab::mcap::Writer with the official @mcap/core readers and prints the
-// message count per channel. Usage: node mcap_js_check.mjs FILE.mcap [EXPECTED e.g. "/a=300,/b=200"]
+// message count per channel. Usage: node mcap_js_check.mjs FILE.mcap [EXPECTED e.g. "/a=300,/b=200" [OUT.mcap]]
+// With OUT.mcap it also writes a file with @mcap/core's McapWriter (for the reverse check by our Reader).
 // Exit 0 when readable (and counts match EXPECTED if given), 1 otherwise.
-import { open, readFile } from "node:fs/promises";
-import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { open, readFile, writeFile } from "node:fs/promises";
+import { McapIndexedReader, McapStreamReader, McapWriter, TempBuffer } from "@mcap/core";
 
-const [file, expected] = process.argv.slice(2);
+const [file, expected, out] = process.argv.slice(2);
 if (!file) {
   console.error("usage: node mcap_js_check.mjs FILE.mcap [topic=count,...]");
   process.exit(2);
@@ -73,5 +74,25 @@ if (expected) {
     const [topic, n] = pair.split("=");
     if ((indexed.get(topic) ?? 0) !== Number(n)) fail(`${topic}: expected ${n}, read ${indexed.get(topic) ?? 0}`);
   }
+}
+if (out) {
+  // /x=70, /y=30 with small uncompressed chunks and interleaved, partly out-of-order times.
+  const buffer = new TempBuffer();
+  const writer = new McapWriter({ writable: buffer, chunkSize: 512 });
+  await writer.start({ profile: "", library: "@mcap/core check" });
+  const schemaId = await writer.registerSchema({
+    name: "terrlab::Pose",
+    encoding: "omgidl",
+    data: new TextEncoder().encode("module terrlab { struct Pose { double x; }; };"),
+  });
+  const x = await writer.registerChannel({ topic: "/x", messageEncoding: "cdr", schemaId, metadata: new Map([["k", "v"]]) });
+  const y = await writer.registerChannel({ topic: "/y", messageEncoding: "cdr", schemaId, metadata: new Map() });
+  for (let i = 0; i < 100; i++) {
+    const t = BigInt(i % 10 === 9 ? i * 1000 - 5000 : i * 1000);
+    await writer.addMessage({ channelId: i % 10 < 3 ? y : x, sequence: i, logTime: t, publishTime: t, data: new Uint8Array(i % 17) });
+  }
+  await writer.end();
+  await writeFile(out, buffer.get());
+  console.log(`wrote ${out} with @mcap/core McapWriter: /x=70, /y=30`);
 }
 process.exit(failed ? 1 : 0);

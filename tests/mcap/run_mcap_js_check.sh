@@ -1,7 +1,7 @@
 #!/bin/sh
 # ctest driver: run_mcap_js_check.sh WRITER WORKDIR SOURCE_DIR EXPECTED
 # Writes a sample with our Writer, installs the pinned @mcap/core into WORKDIR on demand (build tree only),
-# then reads the sample with it. Exits 77 (ctest SKIP_RETURN_CODE) when the package cannot be installed.
+# then reads the sample with it; finally our Reader reads a file written by @mcap/core's McapWriter. Exits 77 (ctest SKIP_RETURN_CODE) when the package cannot be installed.
 set -u
 writer=$1 work=$2 src=$3 expected=$4
 mkdir -p "$work" || exit 1
@@ -15,4 +15,6 @@ if [ ! -f "$work/node_modules/@mcap/core/package.json" ] ||
   fi
 fi
 "$writer" "$work/sample.mcap" || exit 1
-node "$work/mcap_js_check.mjs" "$work/sample.mcap" "$expected"
+node "$work/mcap_js_check.mjs" "$work/sample.mcap" "$expected" "$work/from_mcap_core.mcap" || exit 1
+# Reverse direction: our Reader reads what the official writer wrote.
+"$writer" --count "$work/from_mcap_core.mcap" "/x=70,/y=30"
