@@ -119,6 +119,26 @@ TEST(McapRecovery, CutsAtChunkBoundariesGiveExactlyTheFlushedMessages) {
   }
 }
 
+TEST(McapRecovery, CompleteFileWithoutSummaryIsReadLinearly) {
+  ScratchDir dir;
+  const auto rec = make_recording(dir / "full.mcap");
+  // Keep the data section and DataEnd, then a Footer with no summary (summary_start = 0) and the magic.
+  std::vector<unsigned char> b(rec.bytes.begin(), rec.bytes.begin() + static_cast<long>(rec.boundaries.back().first + 13));
+  b.push_back(0x02);
+  const unsigned char len20[8] = {20, 0, 0, 0, 0, 0, 0, 0};
+  b.insert(b.end(), len20, len20 + 8);
+  b.insert(b.end(), 20, 0);
+  b.insert(b.end(), kMagic, kMagic + kMagicSize);
+  write_bytes(dir / "nosummary.mcap", b, b.size());
+  Reader r(dir / "nosummary.mcap");
+  EXPECT_FALSE(r.recovered());
+  EXPECT_EQ(r.channels().size(), 2u);
+  EXPECT_EQ(r.message_counts(), (std::map<uint16_t, uint64_t>{{1, 18}, {2, 12}}));
+  std::vector<uint32_t> got;
+  r.for_each_message([&](const Message& m) { got.push_back(m.sequence); });
+  EXPECT_EQ(got, rec.sequences);
+}
+
 TEST(McapRecovery, FullFileIsNotRecovered) {
   ScratchDir dir;
   const auto rec = make_recording(dir / "full.mcap");
