@@ -1,0 +1,167 @@
+#include "common/terrain/raster_to_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "common/terrain/raster_georef.h"
+#include "common/terrain/terrain_error.h"
+
+namespace terrlab::terrain {
+
+namespace {
+
+/// Cell-centre coordinates along the four edges of the raster, `samples` points each.
+std::vector<std::vector<CellCoord>> edge_cells(const Raster& raster, int samples) {
+  std::vector<std::vector<CellCoord>> edges(4);
+  const double w = raster.width - 1;
+  const double h = raster.height - 1;
+  for (int k = 0; k <= samples; ++k) {
+    const double f = static_cast<double>(k) / samples;
+    edges[0].push_back({f * w, 0.0});
+    edges[1].push_back({f * w, h});
+    edges[2].push_back({0.0, f * h});
+    edges[3].push_back({w, f * h});
+  }
+  return edges;
+}
+
+double round_to_mm(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+}  // namespace
+
+GeoPoint raster_centre(const Raster& raster) {
+  const RasterGeoref georef(raster);
+  return georef.cell_to_geodetic({0.5 * (raster.width - 1), 0.5 * (raster.height - 1)});
+}
+
+NorthEastBounds raster_footprint(const Raster& raster, const LocalFrame& frame) {
+  const RasterGeoref georef(raster);
+  struct EdgeNe {
+    std::vector<NorthEast> points;
+    double mean_north = 0.0;
+    double mean_east = 0.0;
+  };
+  std::vector<EdgeNe> edges;
+  for (const auto& cells : edge_cells(raster, 64)) {
+    EdgeNe e;
+    for (const auto& c : cells) {
+      e.points.push_back(frame.to_local(georef.cell_to_geodetic(c)));
+      e.mean_north += e.points.back().north_m / static_cast<double>(cells.size());
+      e.mean_east += e.points.back().east_m / static_cast<double>(cells.size());
+    }
+    edges.push_back(std::move(e));
+  }
+  auto pick = [&](auto key) {
+    return std::min_element(edges.begin(), edges.end(), [&](const EdgeNe& a, const EdgeNe& b) { return key(a) < key(b); });
+  };
+  const auto south = pick([](const EdgeNe& e) { return e.mean_north; });
+  const auto north = pick([](const EdgeNe& e) { return -e.mean_north; });
+  const auto west = pick([](const EdgeNe& e) { return e.mean_east; });
+  const auto east = pick([](const EdgeNe& e) { return -e.mean_east; });
+  NorthEastBounds b{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (const auto& p : south->points) b.north_min_m = std::max(b.north_min_m, p.north_m);
+  for (const auto& p : north->points) b.north_max_m = std::min(b.north_max_m, p.north_m);
+  for (const auto& p : west->points) b.east_min_m = std::max(b.east_min_m, p.east_m);
+  for (const auto& p : east->points) b.east_max_m = std::min(b.east_max_m, p.east_m);
+  return b;
+}
+
+Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) {
+  const RasterGeoref georef(raster);
+  const GeoPoint origin = options.origin.value_or(
+      georef.cell_to_geodetic({0.5 * (raster.width - 1), 0.5 * (raster.height - 1)}));
+  const LocalFrame frame(origin);
+
+  double dnorth_m = 0.0;
+  double deast_m = 0.0;
+  if (options.spacing_m) {
+    if (!(*options.spacing_m > 0.0) || !std::isfinite(*options.spacing_m)) {
+      throw TerrainError("grid spacing must be positive, got " + std::to_string(*options.spacing_m) + " m");
+    }
+    dnorth_m = deast_m = *options.spacing_m;
+  } else {
+    // Native cell size on the ground, split into its north and east parts.
+    const CellCoord mid{0.5 * (raster.width - 1), 0.5 * (raster.height - 1)};
+    const NorthEast p0 = frame.to_local(georef.cell_to_geodetic(mid));
+    const NorthEast pc = frame.to_local(georef.cell_to_geodetic({mid.col + 1.0, mid.row}));
+    const NorthEast pr = frame.to_local(georef.cell_to_geodetic({mid.col, mid.row + 1.0}));
+    const double col_n = std::abs(pc.north_m - p0.north_m);
+    const double col_e = std::abs(pc.east_m - p0.east_m);
+    const double row_n = std::abs(pr.north_m - p0.north_m);
+    const double row_e = std::abs(pr.east_m - p0.east_m);
+    dnorth_m = round_to_mm(col_n > row_n ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e));
+    deast_m = round_to_mm(col_e >= row_e ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e));
+  }
+
+  const NorthEastBounds b = raster_footprint(raster, frame);
+  // The node lattice is anchored at the footprint, so a window selects nodes of the full grid
+  // (a windowed grid answers exactly like the full one). Shrink by a hair so the outermost nodes
+  // stay inside the footprint after round-off.
+  const double shrink_m = 1e-6;
+  const double north0_m = b.north_min_m + shrink_m;
+  const double east0_m = b.east_min_m + shrink_m;
+  int row_first = 0;
+  int col_first = 0;
+  int row_last = static_cast<int>(std::floor((b.north_max_m - b.north_min_m - 2 * shrink_m) / dnorth_m));
+  int col_last = static_cast<int>(std::floor((b.east_max_m - b.east_min_m - 2 * shrink_m) / deast_m));
+  if (options.window) {
+    const NorthEastBounds& w = *options.window;
+    row_first = std::max(row_first, static_cast<int>(std::ceil((w.north_min_m - north0_m) / dnorth_m)));
+    col_first = std::max(col_first, static_cast<int>(std::ceil((w.east_min_m - east0_m) / deast_m)));
+    row_last = std::min(row_last, static_cast<int>(std::floor((w.north_max_m - north0_m) / dnorth_m)));
+    col_last = std::min(col_last, static_cast<int>(std::floor((w.east_max_m - east0_m) / deast_m)));
+  }
+  const int rows = row_last - row_first + 1;
+  const int cols = col_last - col_first + 1;
+  if (!(b.north_max_m > b.north_min_m) || !(b.east_max_m > b.east_min_m) || rows < 2 || cols < 2) {
+    std::ostringstream msg;
+    msg << raster.source << ": the requested area holds fewer than 2x2 grid nodes at " << dnorth_m << " x "
+        << deast_m << " m";
+    throw TerrainError(msg.str());
+  }
+  GridGeometry geometry;
+  geometry.north0_m = north0_m + row_first * dnorth_m;
+  geometry.east0_m = east0_m + col_first * deast_m;
+  geometry.dnorth_m = dnorth_m;
+  geometry.deast_m = deast_m;
+  geometry.rows = rows;
+  geometry.cols = cols;
+  Grid grid(frame, geometry);
+  grid.set_source(raster.source);
+
+  std::vector<GeoPoint> nodes(geometry.node_count());
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      nodes[grid.index(r, c)] = frame.to_geodetic(grid.node_position(r, c));
+    }
+  }
+  std::vector<CellCoord> cells(nodes.size());
+  georef.geodetic_to_cell(nodes, cells);
+  const bool has_std = !raster.std_m.empty();
+  std::vector<float> node_std;
+  if (has_std) {
+    node_std.resize(nodes.size());
+  }
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double d = sample_raster_bilinear(raster, cells[i]);
+    grid.depth_data()[i] = static_cast<float>(d);
+    if (has_std) {
+      const double s = sample_raster_bilinear(raster, cells[i], true);
+      node_std[i] = std::isnan(d) ? Grid::kNoData : static_cast<float>(std::isnan(s) ? options.node_std_m : s);
+    }
+  }
+  if (grid.nodata_count() == grid.depth_data().size()) {
+    throw TerrainError(raster.source + ": no valid depth in the requested area");
+  }
+  if (has_std) {
+    grid.set_node_std_m(std::move(node_std));
+  } else {
+    grid.set_uniform_node_std_m(static_cast<float>(options.node_std_m));
+  }
+  return grid;
+}
+
+}  // namespace terrlab::terrain

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/terrain/grid.h"
+#include "common/terrain/raster.h"
+
+namespace terrlab::terrain {
+
+/// A rectangle in a LocalFrame.
+struct NorthEastBounds {
+  double north_min_m = 0.0;
+  double north_max_m = 0.0;
+  double east_min_m = 0.0;
+  double east_max_m = 0.0;
+};
+
+/// How to lay a local N/E grid over a raster.
+struct GridFromRasterOptions {
+  /// Origin of the grid's LocalFrame; default: the geodetic centre of the raster.
+  std::optional<GeoPoint> origin;
+  /// Node spacing, same north and east; default: the raster's ground cell size at its centre,
+  /// separately along north and east (rounded to the millimetre).
+  std::optional<double> spacing_m;
+  /// Keep only the nodes of the full grid inside this rectangle (same node positions and answers as
+  /// the full grid, far less work for a local query).
+  std::optional<NorthEastBounds> window;
+  /// Node std when the raster has no per-cell uncertainty band.
+  double node_std_m = 0.0;
+};
+
+/// Resample a raster (any CRS) onto a regular grid in a local N/E frame.
+///
+/// The grid covers the largest north/east-aligned rectangle inside the raster's cell-centre
+/// footprint (so "outside the grid" means outside the data), possibly cut by options.window.
+/// Each node takes the raster's bilinear value at the node's exact position (WGS84 through
+/// GDAL/PROJ); a node touching a nodata cell stays nodata. A per-cell uncertainty band, if any, is
+/// resampled the same way into a per-node std.
+/// Throws TerrainError if the rectangle is empty or holds fewer than 2x2 nodes.
+Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options = {});
+
+/// The largest N/E-aligned rectangle inside the raster's cell-centre footprint, in `frame`.
+NorthEastBounds raster_footprint(const Raster& raster, const LocalFrame& frame);
+
+/// The geodetic position of the raster's centre (the middle of its cell-centre extent).
+GeoPoint raster_centre(const Raster& raster);
+
+}  // namespace terrlab::terrain

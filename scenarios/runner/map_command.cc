@@ -1,0 +1,204 @@
+#include "scenarios/runner/map_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/terrain/gdal_raster.h"
+#include "common/terrain/make_map.h"
+#include "common/terrain/raster_georef.h"
+#include "common/terrain/raster_info.h"
+#include "common/terrain/raster_to_grid.h"
+#include "common/terrain/terrain_error.h"
+
+namespace terrlab::runner {
+
+namespace {
+
+namespace terrain = terrlab::terrain;
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
+          out += buf;
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v, int digits = 10) {
+  if (!std::isfinite(v)) {
+    return "null";
+  }
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+/// Options of the map subcommands (kept alive by the CLI::App through shared_ptr captures).
+struct MapArgs {
+  std::vector<std::string> files;
+  double lat_deg = std::nan("");
+  double lon_deg = std::nan("");
+  std::string interp = "bilinear";
+  double node_std_m = 0.0;
+  double node_correlation = 0.0;
+};
+
+void check_files_exist(const std::vector<std::string>& files) {
+  for (const auto& f : files) {
+    std::FILE* fp = std::fopen(f.c_str(), "rb");
+    if (fp == nullptr) {
+      throw terrain::TerrainError(f + ": cannot open: no such file or not readable");
+    }
+    std::fclose(fp);
+  }
+}
+
+void run_info(const MapArgs& args) {
+  check_files_exist(args.files);
+  terrain::MosaicReport report;
+  const terrain::Raster raster = terrain::read_rasters(args.files, {}, {}, &report);
+  const terrain::RasterInfo info = terrain::describe_raster(raster);
+  std::ostringstream o;
+  o << "{\n  \"files\": [";
+  for (std::size_t i = 0; i < args.files.size(); ++i) {
+    o << (i == 0 ? "" : ", ") << json_string(args.files[i]);
+  }
+  o << "],\n";
+  o << "  \"driver\": " << json_string(raster.driver) << ",\n";
+  o << "  \"size\": {\"cols\": " << info.width << ", \"rows\": " << info.height << "},\n";
+  o << "  \"spacing_m\": {\"x\": " << json_number(info.spacing_x_m, 6) << ", \"y\": " << json_number(info.spacing_y_m, 6)
+    << "},\n";
+  o << "  \"crs\": {\"name\": " << json_string(raster.crs_name) << ", \"id\": " << json_string(raster.crs_authority)
+    << "},\n";
+  o << "  \"bounds_deg\": {\"lat_min\": " << json_number(info.lat_min_deg) << ", \"lat_max\": "
+    << json_number(info.lat_max_deg) << ", \"lon_min\": " << json_number(info.lon_min_deg) << ", \"lon_max\": "
+    << json_number(info.lon_max_deg) << "},\n";
+  o << "  \"depth_m\": {\"min\": " << json_number(info.depth_min_m, 7) << ", \"max\": " << json_number(info.depth_max_m, 7)
+    << "},\n";
+  o << "  \"nodata_count\": " << info.nodata_count << ",\n";
+  o << "  \"valid_count\": " << info.valid_count << ",\n";
+  o << "  \"row0\": " << json_string(info.north_up ? "north" : "south") << ",\n";
+  o << "  \"z_convention\": " << json_string(terrain::to_string(raster.z_convention)) << ",\n";
+  o << "  \"z_convention_reason\": " << json_string(raster.z_convention_reason) << ",\n";
+  o << "  \"has_uncertainty\": " << (raster.std_m.empty() ? "false" : "true") << ",\n";
+  o << "  \"mosaic\": {\"tiles\": " << args.files.size() << ", \"overlap_cells\": " << report.overlap_cells
+    << ", \"compared_cells\": " << report.compared_cells
+    << ", \"max_abs_difference_m\": " << json_number(report.max_abs_difference_m, 6) << "}\n";
+  o << "}\n";
+  std::cout << o.str();
+}
+
+void run_query(const MapArgs& args) {
+  if (!(args.lat_deg >= -90.0 && args.lat_deg <= 90.0)) {
+    throw std::invalid_argument("--lat must be in [-90, 90] degrees, got " + json_number(args.lat_deg));
+  }
+  if (!(args.lon_deg >= -180.0 && args.lon_deg <= 360.0)) {
+    throw std::invalid_argument("--lon must be in [-180, 360] degrees, got " + json_number(args.lon_deg));
+  }
+  const terrain::Interpolation interpolation = terrain::parse_interpolation(args.interp);
+  check_files_exist(args.files);
+  const terrain::Raster raster = terrain::read_rasters(args.files);
+  const terrain::GeoPoint p{terrain::deg_to_rad(args.lat_deg), terrain::deg_to_rad(args.lon_deg)};
+  std::ostringstream where;
+  where.precision(10);
+  where << "(lat " << args.lat_deg << ", lon " << args.lon_deg << ")";
+
+  // Build the grid the simulator would build from these files (local N/E at the native ground
+  // spacing, origin at the raster centre), but only its nodes near the query point.
+  const terrain::GeoPoint origin = terrain::raster_centre(raster);
+  const terrain::LocalFrame frame(origin);
+  const terrain::NorthEast p_ne = frame.to_local(p);
+  const terrain::NorthEastBounds footprint = terrain::raster_footprint(raster, frame);
+  if (!(p_ne.north_m >= footprint.north_min_m && p_ne.north_m <= footprint.north_max_m &&
+        p_ne.east_m >= footprint.east_min_m && p_ne.east_m <= footprint.east_max_m)) {
+    throw terrain::TerrainError(where.str() + " is outside the DTM coverage of " + raster.source);
+  }
+  const terrain::RasterInfo info = terrain::describe_raster(raster);
+  const double reach_m = 4.0 * std::max(info.spacing_x_m, info.spacing_y_m);
+  terrain::GridFromRasterOptions grid_options;
+  grid_options.origin = origin;
+  grid_options.node_std_m = args.node_std_m;
+  grid_options.window = terrain::NorthEastBounds{p_ne.north_m - reach_m, p_ne.north_m + reach_m,
+                                                 p_ne.east_m - reach_m, p_ne.east_m + reach_m};
+  auto grid = std::make_shared<const terrain::Grid>(terrain::raster_to_grid(raster, grid_options));
+  terrain::MapErrorModel model;
+  model.node_correlation = args.node_correlation;
+  const auto map = terrain::make_map(grid, interpolation, model);
+  const terrain::MapSample s = map->query(p_ne);
+  if (s.status == terrain::MapStatus::kOutside) {
+    throw terrain::TerrainError(where.str() + " is outside the DTM coverage of " + raster.source);
+  }
+  if (s.status == terrain::MapStatus::kNoData) {
+    throw terrain::TerrainError(where.str() + " is in a nodata hole of " + raster.source);
+  }
+  std::ostringstream o;
+  o << "{\"lat_deg\": " << json_number(args.lat_deg, 12) << ", \"lon_deg\": " << json_number(args.lon_deg, 12)
+    << ", \"interp\": " << json_string(terrain::to_string(interpolation)) << ", \"depth_m\": " << json_number(s.depth_m)
+    << ", \"std_m\": " << json_number(s.std_m) << ", \"ddepth_dnorth\": " << json_number(s.ddepth_dnorth)
+    << ", \"ddepth_deast\": " << json_number(s.ddepth_deast) << "}\n";
+  std::cout << o.str();
+}
+
+/// Runs a subcommand body; any failure becomes one line on stderr and exit code 1.
+template <class Body>
+void guarded(const char* what, int& exit_code, Body body) {
+  try {
+    body();
+    exit_code = 0;
+  } catch (const std::exception& e) {
+    std::string msg = e.what();
+    for (char& ch : msg) {
+      if (ch == '\n' || ch == '\r') ch = ' ';
+    }
+    std::cerr << "terrlab map " << what << ": error: " << msg << "\n";
+    exit_code = 1;
+  }
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* map = app.add_subcommand("map", "Inspect and query DTM rasters (any GDAL raster, any CRS)");
+  map->require_subcommand(1);
+
+  CLI::App* info = map->add_subcommand("info", "Print size, spacing, CRS, bounds, depth range and nodata count as JSON");
+  info->add_option("files", args->files, "Raster file(s); several are mosaicked")->required();
+  info->callback([args, &exit_code] { guarded("info", exit_code, [&] { run_info(*args); }); });
+
+  CLI::App* query = map->add_subcommand("query", "Print depth, std and gradient at a position as JSON");
+  query->add_option("files", args->files, "Raster file(s); several are mosaicked")->required();
+  query->add_option("--lat", args->lat_deg, "Latitude, degrees (WGS84)")->required();
+  query->add_option("--lon", args->lon_deg, "Longitude, degrees (WGS84)")->required();
+  query->add_option("--interp", args->interp, "Interpolation")
+      ->check(CLI::IsMember({"nearest", "bilinear", "bicubic"}))
+      ->capture_default_str();
+  query->add_option("--node-std-m", args->node_std_m, "Node std when the file has no uncertainty band, metres")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  query->add_option("--node-correlation", args->node_correlation, "Correlation of neighbouring node errors, [0, 1]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  query->callback([args, &exit_code] { guarded("query", exit_code, [&] { run_query(*args); }); });
+}
+
+}  // namespace terrlab::runner
