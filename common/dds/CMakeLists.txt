@@ -1,1 +1,14 @@
-# common/dds
+# terrlab_dds: the Fast DDS runtime. Only nodes and the runner link it; pure cores never do.
+terrlab_library(terrlab_dds
+  SOURCES
+    participant.cc
+    topics.cc
+    validate.cc
+    endpoints.cc
+    lockstep_participant.cc
+    coordinator.cc
+    node_options.cc
+  DEPS terrlab_msgs fastrtps fastcdr spdlog::spdlog CLI11::CLI11)
+target_compile_definitions(terrlab_dds PRIVATE TERRLAB_QOS_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/terrlab_qos.xml")
+# The profiles travel with the executables (participant.cc looks beside the executable first).
+configure_file(terrlab_qos.xml ${CMAKE_BINARY_DIR}/bin/terrlab_qos.xml COPYONLY)

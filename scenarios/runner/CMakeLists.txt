@@ -1,1 +1,13 @@
-# scenarios/runner
+# The terrlab command: launcher, coordinator, recorder, replay, and the tools.
+terrlab_library(terrlab_runner
+  SOURCES
+    scenario.cc
+    process_group.cc
+    domain_lock.cc
+    progress.cc
+    recorder.cc
+    run_command.cc
+    replay_command.cc
+  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog)
+
+terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command CLI11::CLI11)

@@ -1,0 +1,236 @@
+#include "common/dds/coordinator.h"
+
+#include "common/dds/validate.h"
+
+#include <spdlog/spdlog.h>
+
+#include <mutex>
+#include <sstream>
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+namespace terrlab::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+std::string handle_key(const fdds::InstanceHandle_t& h) {
+  std::ostringstream os;
+  for (int i = 0; i < 16; ++i) os << static_cast<int>(h.value[i]) << '.';
+  return os.str();
+}
+}  // namespace
+
+/// Liveliness of the status writers is how a participant's death shows (lease 1 s, terrlab_qos.xml).
+class Coordinator::StatusListener : public fdds::DataReaderListener {
+ public:
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change > 0) {
+      std::lock_guard<std::mutex> lock(mutex);
+      lost.insert(handle_key(status.last_publication_handle));
+    }
+  }
+  std::set<std::string> take_lost() {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto out = lost;
+    lost.clear();
+    return out;
+  }
+
+ private:
+  std::mutex mutex;
+  std::set<std::string> lost;
+};
+
+Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, CoordinatorHooks hooks,
+                         std::vector<const UntypedReader*> local_readers,
+                         std::vector<const UntypedWriter*> local_writers)
+    : participant_(participant),
+      options_(std::move(options)),
+      hooks_(std::move(hooks)),
+      local_readers_(std::move(local_readers)),
+      local_writers_(std::move(local_writers)),
+      listener_(std::make_unique<StatusListener>()) {
+  clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
+  acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
+  status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_, listener_.get());
+}
+
+Coordinator::~Coordinator() {
+  status_reader_.reset();  // detach the listener before it goes
+}
+
+void Coordinator::drain_statuses() {
+  fdds::SampleInfo info;
+  msg::ParticipantStatus s;
+  auto& reader = status_reader_->dds();
+  while (reader.take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    if (auto problem = validate(s)) {
+      spdlog::warn("coordinator: rejected ParticipantStatus: {}", *problem);
+      continue;
+    }
+    const std::string key = handle_key(info.publication_handle);
+    auto known = writer_of_.find(key);
+    if (known == writer_of_.end()) {
+      for (const auto& [k, name] : writer_of_) {
+        if (name == s.participant()) {
+          throw RunAborted("two participants are named '" + s.participant() + "'; names must be unique in a run");
+        }
+      }
+      writer_of_[key] = s.participant();
+    }
+    statuses_[s.participant()] = s;
+    if (hooks_.status) hooks_.status(s);
+    if (s.state() == msg::ParticipantState::FAILED) {
+      throw RunAborted("participant '" + s.participant() + "' failed at step " + std::to_string(s.last_step()) +
+                       ": " + s.message());
+    }
+  }
+}
+
+void Coordinator::check_health() {
+  drain_statuses();
+  for (const auto& key : listener_->take_lost()) {
+    auto it = writer_of_.find(key);
+    const std::string name = it == writer_of_.end() ? std::string("(unknown)") : it->second;
+    auto st = statuses_.find(name);
+    if (st != statuses_.end() && st->second.state() == msg::ParticipantState::FINISHED) continue;
+    throw RunAborted("participant '" + name + "' lost liveliness at step " + std::to_string(step_) +
+                     " (crashed, stopped or unreachable)");
+  }
+  if (hooks_.poll) hooks_.poll();
+}
+
+bool Coordinator::discovery_complete(std::string* missing) const {
+  // Count the endpoints of every topic across participants and this process.
+  std::map<std::string, int> readers, writers;
+  for (const auto& [name, s] : statuses_) {
+    for (const auto& m : s.reads()) ++readers[m.topic()];
+    for (const auto& m : s.writes()) ++writers[m.topic()];
+  }
+  for (const auto* r : local_readers_) ++readers[r->topic().name];
+  for (const auto* w : local_writers_) ++writers[w->topic().name];
+  ++readers[acks_->topic().name];
+  ++readers[status_reader_->topic().name];
+  ++writers[clock_->topic().name];
+
+  auto short_of = [&](const std::string& who, const std::string& topic, const char* what, int have, int want) {
+    if (have >= want) return false;
+    if (missing) {
+      *missing = who + " has matched " + std::to_string(have) + " of " + std::to_string(want) + " " + what + " of " + topic;
+    }
+    return true;
+  };
+  for (const auto& name : options_.expected) {
+    auto it = statuses_.find(name);
+    if (it == statuses_.end()) {
+      if (missing) *missing = "participant '" + name + "' has not announced itself";
+      return false;
+    }
+    for (const auto& m : it->second.writes()) {
+      if (short_of("'" + name + "'", m.topic(), "readers", static_cast<int>(m.matched()), readers[m.topic()])) return false;
+    }
+    for (const auto& m : it->second.reads()) {
+      if (short_of("'" + name + "'", m.topic(), "writers", static_cast<int>(m.matched()), writers[m.topic()])) return false;
+    }
+  }
+  for (const auto* r : local_readers_) {
+    if (short_of("the recorder", r->topic().name, "writers", r->matched_writers(), writers[r->topic().name])) return false;
+  }
+  for (const auto* w : local_writers_) {
+    if (short_of("the replayer", w->topic().name, "readers", w->matched_readers(), readers[w->topic().name])) return false;
+  }
+  if (short_of("the coordinator", clock_->topic().name, "readers", clock_->matched_readers(), readers[clock_->topic().name])) return false;
+  if (short_of("the coordinator", acks_->topic().name, "writers", acks_->matched_writers(), writers[acks_->topic().name])) return false;
+  return true;
+}
+
+void Coordinator::wait_ready() {
+  const auto deadline = Clock::now() + options_.ready_timeout;
+  std::string missing;
+  for (;;) {
+    check_health();
+    if (discovery_complete(&missing)) return;
+    if (Clock::now() > deadline) {
+      throw RunAborted("participants not ready after " + std::to_string(options_.ready_timeout.count() / 1000.0) +
+                       " s: " + missing);
+    }
+    status_reader_->wait_for_data(20ms);
+  }
+}
+
+void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
+  msg::ClockStep s;
+  s.header().stamp_ns(static_cast<int64_t>(k) * options_.step_length.count());
+  s.step(k);
+  s.t_ns(s.header().stamp_ns());
+  s.step_ns(options_.step_length.count());
+  s.command(command);
+  clock_->write(s);
+  last_step_ = s;
+  if (hooks_.step_sent) hooks_.step_sent(s);
+}
+
+void Coordinator::run() {
+  const std::set<std::string> expected(options_.expected.begin(), options_.expected.end());
+  for (uint64_t k = 0; k <= options_.steps; ++k) {
+    step_ = k;
+    publish_step(k, msg::ClockCommand::STEP);
+    const auto deadline = Clock::now() + options_.step_timeout;
+    std::map<std::string, msg::ClockAck> acked;
+    while (acked.size() < expected.size()) {
+      for (auto& ack : acks_->take()) {
+        if (ack.step() == k && expected.count(ack.participant())) acked[ack.participant()] = std::move(ack);
+      }
+      if (acked.size() == expected.size()) break;
+      if (!acks_->wait_for_data(20ms)) {
+        check_health();
+        if (Clock::now() > deadline) {
+          std::string late;
+          for (const auto& name : expected) {
+            if (!acked.count(name)) late += (late.empty() ? "'" : ", '") + name + "'";
+          }
+          throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
+                           std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
+                           std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)");
+        }
+      }
+    }
+    if (k % 64 == 0) check_health();
+    if (hooks_.step_done) {
+      std::vector<msg::ClockAck> sorted;
+      for (auto& [name, ack] : acked) sorted.push_back(std::move(ack));
+      hooks_.step_done(last_step_, sorted);
+    }
+  }
+}
+
+void Coordinator::stop() {
+  try {
+    publish_step(step_ + 1, msg::ClockCommand::STOP);
+    clock_->wait_for_acks(500ms);
+    const auto deadline = Clock::now() + options_.finish_timeout;
+    auto all_finished = [&] {
+      for (const auto& name : options_.expected) {
+        auto it = statuses_.find(name);
+        if (it == statuses_.end() || it->second.state() != msg::ParticipantState::FINISHED) return false;
+      }
+      return true;
+    };
+    while (!all_finished() && Clock::now() < deadline) {
+      status_reader_->wait_for_data(20ms);
+      try {
+        drain_statuses();
+      } catch (const RunAborted& e) {
+        spdlog::warn("while stopping: {}", e.what());
+      }
+    }
+  } catch (const std::exception& e) {
+    spdlog::warn("coordinator: stopping: {}", e.what());
+  }
+}
+
+}  // namespace terrlab::dds

@@ -1,0 +1,90 @@
+#pragma once
+/// The coordinator side of the lockstep protocol (DESIGN.md section 4): waits until every expected
+/// participant is READY and discovery is complete, then publishes ClockStep{k, t_k} for k = 0..steps and
+/// starts step k+1 only when every participant acknowledged step k. A participant that fails, dies, loses
+/// liveliness or does not acknowledge within the step timeout aborts the run with its name (RunAborted).
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/dds/endpoints.h"
+
+namespace terrlab::dds {
+
+/// The run cannot go on; what() names the participant and the reason.
+class RunAborted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CoordinatorOptions {
+  std::chrono::nanoseconds step_length{100'000'000};
+  uint64_t steps = 0;                          ///< last step index (steps + 1 clock ticks including step 0)
+  std::vector<std::string> expected;           ///< participant names that must join
+  std::chrono::milliseconds ready_timeout{30000};
+  std::chrono::milliseconds step_timeout{2000};
+  std::chrono::milliseconds finish_timeout{3000};
+};
+
+struct CoordinatorHooks {
+  /// Called about every 20 ms while waiting; may throw RunAborted (e.g. a child process died, Ctrl-C).
+  std::function<void()> poll;
+  /// After ClockStep k was written (the recorder stores it).
+  std::function<void(const msg::ClockStep&)> step_sent;
+  /// After every participant acknowledged step k (acks sorted by participant name).
+  std::function<void(const msg::ClockStep&, const std::vector<msg::ClockAck>&)> step_done;
+  /// Status samples as they arrive (the recorder stores RUNNING/FINISHED/FAILED ones).
+  std::function<void(const msg::ParticipantStatus&)> status;
+};
+
+class Coordinator {
+ public:
+  /// local_readers / local_writers: endpoints of this process (recorder, replay) that take part in the
+  /// discovery check alongside the participants'.
+  Coordinator(Participant& participant, CoordinatorOptions options, CoordinatorHooks hooks,
+              std::vector<const UntypedReader*> local_readers = {},
+              std::vector<const UntypedWriter*> local_writers = {});
+  ~Coordinator();
+  Coordinator(const Coordinator&) = delete;
+  Coordinator& operator=(const Coordinator&) = delete;
+
+  /// Blocks until every expected participant is READY with all endpoints matched.
+  void wait_ready();
+  /// Steps 0..steps. Throws RunAborted.
+  void run();
+  /// Publishes STOP and waits (up to finish_timeout) for FINISHED statuses. Never throws.
+  void stop();
+
+  uint64_t current_step() const { return step_; }
+  /// Latest status of each participant.
+  const std::map<std::string, msg::ParticipantStatus>& statuses() const { return statuses_; }
+
+ private:
+  class StatusListener;
+  void drain_statuses();
+  void check_health();
+  bool discovery_complete(std::string* missing) const;
+  void publish_step(uint64_t k, msg::ClockCommand command);
+
+  Participant& participant_;
+  CoordinatorOptions options_;
+  CoordinatorHooks hooks_;
+  std::vector<const UntypedReader*> local_readers_;
+  std::vector<const UntypedWriter*> local_writers_;
+  std::unique_ptr<StatusListener> listener_;
+  std::unique_ptr<Writer<msg::ClockStep>> clock_;
+  std::unique_ptr<Reader<msg::ClockAck>> acks_;
+  std::unique_ptr<Reader<msg::ParticipantStatus>> status_reader_;
+  std::map<std::string, msg::ParticipantStatus> statuses_;
+  std::map<std::string, std::string> writer_of_;   ///< status publication handle -> participant name
+  uint64_t step_ = 0;
+  msg::ClockStep last_step_;
+};
+
+}  // namespace terrlab::dds

@@ -1,0 +1,119 @@
+#pragma once
+/// The participant side of the lockstep protocol (DESIGN.md section 4).
+///
+/// Call order: construct; subscribe<T>() / publish<T>() for every topic; run(on_step). run() announces READY
+/// (with matched endpoint counts, so the coordinator starts only when discovery is complete), then for
+/// each ClockStep{k, t_k}: every input is gathered (samples stamped <= t_{k-1}, i.e. produced at steps < k,
+/// sorted by (stamp, source, seq) whatever their arrival order), on_step computes and publishes the outputs
+/// for (t_{k-1}, t_k], every output writer waits until all matched readers acknowledged, then ClockAck{k} is
+/// written. Step 0 (t = 0) publishes the initial state and sees no input. run() returns after STOP.
+/// An exception from on_step is reported as a FAILED status naming the participant and is rethrown.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/dds/endpoints.h"
+
+namespace terrlab::dds {
+
+struct StepContext {
+  uint64_t step = 0;                ///< k
+  std::chrono::nanoseconds t{0};    ///< t_k: outputs are stamped in (t_prev, t]
+  std::chrono::nanoseconds t_prev{0};  ///< t_{k-1} (equal to t at step 0)
+  std::chrono::nanoseconds step_length{0};
+};
+
+/// An input whose samples are released step by step in a deterministic order.
+class LockstepInputBase {
+ public:
+  virtual ~LockstepInputBase() = default;
+  /// Moves newly arrived samples into the pending buffer and releases those stamped <= until.
+  virtual void gather(std::chrono::nanoseconds until) = 0;
+  virtual const UntypedReader& reader() const = 0;
+};
+
+template <class T>
+class LockstepInput : public LockstepInputBase {
+ public:
+  explicit LockstepInput(Participant& p) : reader_(p) {}
+  /// Samples released for the current step, ordered by (stamp, source, seq).
+  const std::vector<T>& samples() const { return ready_; }
+  const UntypedReader& reader() const override { return reader_; }
+
+  void gather(std::chrono::nanoseconds until) override {
+    for (auto& s : reader_.take()) pending_.push_back(std::move(s));
+    ready_.clear();
+    std::vector<T> later;
+    for (auto& s : pending_) {
+      (s.header().stamp_ns() <= until.count() ? ready_ : later).push_back(std::move(s));
+    }
+    pending_ = std::move(later);
+    std::stable_sort(ready_.begin(), ready_.end(), [](const T& a, const T& b) {
+      const auto& ha = a.header();
+      const auto& hb = b.header();
+      if (ha.stamp_ns() != hb.stamp_ns()) return ha.stamp_ns() < hb.stamp_ns();
+      if (ha.source() != hb.source()) return ha.source() < hb.source();
+      return ha.seq() < hb.seq();
+    });
+  }
+
+ private:
+  Reader<T> reader_;
+  std::vector<T> pending_;
+  std::vector<T> ready_;
+};
+
+struct LockstepOptions {
+  std::string role;                                        ///< vehicle_sim, sensor_sim, ... or test
+  std::chrono::milliseconds ack_timeout{10000};            ///< readers must acknowledge outputs within this
+  std::chrono::milliseconds clock_timeout{600000};         ///< give up when no clock arrives for this long
+  const std::atomic<bool>* stop_requested = nullptr;       ///< e.g. set by SIGTERM; run() then returns
+};
+
+class LockstepParticipant {
+ public:
+  LockstepParticipant(Participant& participant, LockstepOptions options);
+  ~LockstepParticipant();
+  LockstepParticipant(const LockstepParticipant&) = delete;
+  LockstepParticipant& operator=(const LockstepParticipant&) = delete;
+
+  template <class T>
+  LockstepInput<T>& subscribe() {
+    auto input = std::make_unique<LockstepInput<T>>(participant_);
+    auto& ref = *input;
+    inputs_.push_back(std::move(input));
+    return ref;
+  }
+
+  template <class T>
+  Writer<T>& publish() {
+    auto writer = std::make_unique<Writer<T>>(participant_);
+    auto& ref = *writer;
+    outputs_.push_back(std::move(writer));
+    return ref;
+  }
+
+  /// Runs until STOP (returns true) or a stop request / lost clock (returns false).
+  bool run(const std::function<void(const StepContext&)>& on_step);
+
+  /// Samples refused by every input so far.
+  uint64_t rejected_samples() const;
+
+ private:
+  void publish_status(int state, const std::string& message, std::chrono::nanoseconds stamp);
+
+  Participant& participant_;
+  LockstepOptions options_;
+  std::vector<std::unique_ptr<LockstepInputBase>> inputs_;
+  std::vector<std::unique_ptr<UntypedWriter>> outputs_;
+  std::unique_ptr<Reader<msg::ClockStep>> clock_;
+  std::unique_ptr<Writer<msg::ClockAck>> ack_;
+  std::unique_ptr<Writer<msg::ParticipantStatus>> status_;
+  uint64_t last_step_ = 0;
+  uint32_t status_seq_ = 0;
+};
+
+}  // namespace terrlab::dds

@@ -1,0 +1,35 @@
+#include "common/dds/node_options.h"
+
+#include <csignal>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+namespace terrlab::dds {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+const std::atomic<bool>& stop_requested() { return g_stop; }
+
+void add_node_options(CLI::App& app, NodeOptions& options) {
+  app.add_option("--name", options.participant.name, "participant name (unique in the run)")->required();
+  app.add_option("--domain", options.participant.domain_id, "DDS domain of the run")->check(CLI::Range(0, 232));
+  app.add_option("--transport", options.transport, "shm (shared memory + UDP) or udp (UDPv4 only)")
+      ->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--config", options.config_file, "this participant's configuration (YAML)")->check(CLI::ExistingFile);
+  app.add_option("--qos", options.participant.qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
+  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error");
+}
+
+void start_node(NodeOptions& options) {
+  options.participant.transport = parse_transport(options.transport);
+  spdlog::set_level(spdlog::level::from_str(options.log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+}  // namespace terrlab::dds

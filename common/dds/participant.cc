@@ -1,0 +1,96 @@
+#include "common/dds/participant.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace terrlab::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+Transport parse_transport(const std::string& name) {
+  if (name == "shm") return Transport::Shm;
+  if (name == "udp") return Transport::Udp;
+  throw std::invalid_argument("unknown transport '" + name + "' (expected shm or udp)");
+}
+
+std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp"; }
+
+std::filesystem::path default_qos_file() {
+  if (const char* env = std::getenv("TERRLAB_QOS_FILE"); env && *env) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = exe.parent_path() / "terrlab_qos.xml";
+    if (std::filesystem::exists(beside)) return beside;
+  }
+  return std::filesystem::path(TERRLAB_QOS_SOURCE_FILE);
+}
+
+namespace {
+
+/// The profiles file is loaded once per process; loading it again would redefine the profiles.
+void load_profiles(const std::filesystem::path& file) {
+  static std::mutex mutex;
+  static std::filesystem::path loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded == file) return;
+  if (!loaded.empty()) {
+    throw DdsError("QoS profiles already loaded from " + loaded.string() + "; cannot switch to " + file.string());
+  }
+  if (!std::filesystem::exists(file)) throw DdsError("QoS profile file not found: " + file.string());
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file.string()) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load QoS profiles from " + file.string());
+  }
+  loaded = file;
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantOptions& options) : name_(options.name), domain_id_(options.domain_id) {
+  if (name_.empty()) throw DdsError("participant name is empty");
+  if (options.domain_id < 0 || options.domain_id > 232) {
+    throw DdsError("DDS domain " + std::to_string(options.domain_id) + " outside 0..232");
+  }
+  load_profiles(options.qos_file);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  const std::string profile = "terrlab_" + to_string(options.transport);
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("participant profile '" + profile + "' missing in " + options.qos_file.string());
+  }
+  qos.name(name_);
+  participant_ = factory->create_participant(options.domain_id, qos);
+  if (!participant_) throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) {
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create publisher/subscriber of participant '" + name_ + "'");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic& Participant::topic(const TopicInfo& info) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = topics_.find(info.name); it != topics_.end()) return *it->second;
+  fdds::TypeSupport type(info.make_type());
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register type " + info.type_name + " in participant '" + name_ + "'");
+  }
+  fdds::Topic* topic = participant_->create_topic(info.name, info.type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw DdsError("cannot create topic " + info.name + " in participant '" + name_ + "'");
+  topics_[info.name] = topic;
+  return *topic;
+}
+
+}  // namespace terrlab::dds

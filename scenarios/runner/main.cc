@@ -1,0 +1,63 @@
+/// The terrlab command: run, replay, map. (`./terrlab` at the repository root installs, builds, then calls this.)
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "scenarios/runner/map_command.h"
+#include "scenarios/runner/replay_command.h"
+#include "scenarios/runner/run_command.h"
+
+using namespace terrlab::runner;
+
+int main(int argc, char** argv) {
+  CLI::App app{"TerrLab: a distributed co-simulator and evaluation lab for terrain-referenced navigation"};
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  int exit_code = 0;
+
+  RunOptions run;
+  std::string run_transport = "shm";
+  auto* run_cmd = app.add_subcommand("run", "run a scenario (closed loop, recorded)");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--seed", run.seed, "override the scenario seed");
+  run_cmd->add_option("--out", run.out_dir, "output folder (default: the scenario's output.dir)");
+  run_cmd->add_option("--set", run.sets, "override a key: --set a.b.0.c=VALUE (VALUE is YAML)")->take_all();
+  run_cmd->add_option("--domain", run.domain, "DDS domain (default: a free one per run)")->check(CLI::Range(0, 232));
+  run_cmd->add_option("--transport", run_transport, "shm (shared memory + UDP) or udp")->check(CLI::IsMember({"shm", "udp"}));
+  run_cmd->callback([&] {
+    run.transport = terrlab::dds::parse_transport(run_transport);
+    exit_code = run_scenario(run);
+  });
+
+  ReplayOptions replay;
+  std::string replay_transport = "shm";
+  auto* replay_cmd = app.add_subcommand("replay", "republish a recording in lockstep");
+  replay_cmd->add_option("file", replay.file, "record.mcap")->required()->check(CLI::ExistingFile);
+  replay_cmd->add_option("--topics", replay.topics, "data topics to republish (default: all)")->delimiter(',');
+  replay_cmd->add_option("--expect", replay.expect, "participants that must join the lockstep")->delimiter(',');
+  replay_cmd->add_option("--out", replay.out_dir, "record the replayed run into this folder");
+  replay_cmd->add_option("--domain", replay.domain, "DDS domain")->check(CLI::Range(0, 232));
+  replay_cmd->add_option("--transport", replay_transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  replay_cmd->add_option("--ready-timeout-s", replay.ready_timeout_s, "wait this long for --expect participants");
+  replay_cmd->add_option("--step-timeout-s", replay.step_timeout_s, "per-step acknowledgement timeout");
+  replay_cmd->callback([&] {
+    replay.transport = terrlab::dds::parse_transport(replay_transport);
+    exit_code = replay_recording(replay);
+  });
+
+  add_map_command(app, exit_code);
+
+  app.parse_complete_callback([&] {
+    spdlog::set_level(spdlog::level::from_str(log_level));
+    spdlog::set_pattern("[%H:%M:%S.%e] [terrlab] [%l] %v");
+  });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
+  }
+  return exit_code;
+}

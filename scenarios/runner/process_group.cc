@@ -1,0 +1,121 @@
+#include "scenarios/runner/process_group.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace terrlab::runner {
+
+std::string ChildExit::describe() const {
+  if (signaled) return "killed by signal " + std::to_string(code) + " (" + strsignal(code) + ")";
+  return "exited with status " + std::to_string(code);
+}
+
+ProcessGroup::~ProcessGroup() { shutdown(std::chrono::milliseconds(0)); }
+
+pid_t ProcessGroup::spawn(const ChildSpec& spec) {
+  if (access(spec.executable.c_str(), X_OK) != 0) {
+    throw std::runtime_error("participant '" + spec.name + "': cannot execute " + spec.executable.string() + ": " +
+                             std::strerror(errno));
+  }
+  // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
+  std::vector<std::string> argv_store;
+  argv_store.push_back(spec.executable.string());
+  for (const auto& a : spec.args) argv_store.push_back(a);
+  std::vector<char*> argv;
+  for (auto& a : argv_store) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int log_fd = -1;
+  if (!spec.log_file.empty()) {
+    log_fd = ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0) {
+      throw std::runtime_error("participant '" + spec.name + "': cannot open log " + spec.log_file.string() + ": " +
+                               std::strerror(errno));
+    }
+  }
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    if (log_fd >= 0) ::close(log_fd);
+    throw std::runtime_error("participant '" + spec.name + "': fork failed: " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    setpgid(0, 0);  // Ctrl-C reaches the launcher only; it shuts children down in order
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);  // the launcher died before prctl took effect
+    if (log_fd >= 0) {
+      dup2(log_fd, STDOUT_FILENO);
+      dup2(log_fd, STDERR_FILENO);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  if (log_fd >= 0) ::close(log_fd);
+  children_.push_back(Child{spec, pid, false});
+  return pid;
+}
+
+std::vector<ChildExit> ProcessGroup::reap() {
+  std::vector<ChildExit> out;
+  for (auto& c : children_) {
+    if (c.done) continue;
+    int status = 0;
+    const pid_t r = waitpid(c.pid, &status, WNOHANG);
+    if (r != c.pid) continue;
+    c.done = true;
+    ChildExit e{c.spec.name, c.pid, WIFSIGNALED(status), WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status)};
+    out.push_back(e);
+  }
+  return out;
+}
+
+void ProcessGroup::signal_all(int sig) {
+  for (const auto& c : children_) {
+    if (!c.done) kill(-c.pid, sig);
+  }
+}
+
+std::size_t ProcessGroup::running() const {
+  std::size_t n = 0;
+  for (const auto& c : children_) n += c.done ? 0 : 1;
+  return n;
+}
+
+std::optional<pid_t> ProcessGroup::pid_of(const std::string& name) const {
+  for (const auto& c : children_) {
+    if (c.spec.name == name) return c.pid;
+  }
+  return std::nullopt;
+}
+
+std::vector<ChildExit> ProcessGroup::shutdown(std::chrono::milliseconds grace) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<ChildExit> out;
+  auto wait_until = [&](Clock::time_point deadline) {
+    for (;;) {
+      for (auto& e : reap()) out.push_back(e);
+      if (running() == 0 || Clock::now() >= deadline) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  };
+  wait_until(Clock::now() + grace);
+  if (running() > 0) {
+    signal_all(SIGTERM);
+    wait_until(Clock::now() + std::chrono::milliseconds(2000));
+  }
+  if (running() > 0) {
+    signal_all(SIGKILL);
+    wait_until(Clock::now() + std::chrono::milliseconds(2000));
+  }
+  return out;
+}
+
+}  // namespace terrlab::runner

@@ -1,0 +1,58 @@
+#pragma once
+/// The participant processes a run starts: each in its own process group, killed when the launcher dies
+/// (PR_SET_PDEATHSIG), output to a log file, reaped and reported by name. No orphans: the destructor
+/// terminates whatever is still running (SIGTERM, then SIGKILL after a grace period).
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace terrlab::runner {
+
+struct ChildSpec {
+  std::string name;                 ///< participant name, for messages
+  std::filesystem::path executable;
+  std::vector<std::string> args;
+  std::filesystem::path log_file;   ///< stdout and stderr; empty: inherit
+};
+
+/// How a child ended.
+struct ChildExit {
+  std::string name;
+  pid_t pid = 0;
+  bool signaled = false;
+  int code = 0;  ///< exit status, or the signal number when signaled
+  std::string describe() const;  ///< "exited with status 3" / "killed by signal 9 (Killed)"
+};
+
+class ProcessGroup {
+ public:
+  ProcessGroup() = default;
+  ~ProcessGroup();
+  ProcessGroup(const ProcessGroup&) = delete;
+  ProcessGroup& operator=(const ProcessGroup&) = delete;
+
+  /// Starts a child; throws std::runtime_error naming the executable when it cannot be started.
+  pid_t spawn(const ChildSpec& spec);
+  /// Reaps children that ended since the last call (non-blocking).
+  std::vector<ChildExit> reap();
+  /// Waits up to grace for every child to end, then SIGTERMs, then SIGKILLs the rest. Returns all exits.
+  std::vector<ChildExit> shutdown(std::chrono::milliseconds grace);
+  /// Sends a signal to every running child's process group.
+  void signal_all(int sig);
+  std::size_t running() const;
+  std::optional<pid_t> pid_of(const std::string& name) const;
+
+ private:
+  struct Child {
+    ChildSpec spec;
+    pid_t pid = 0;
+    bool done = false;
+  };
+  std::vector<Child> children_;
+};
+
+}  // namespace terrlab::runner

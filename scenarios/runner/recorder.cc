@@ -1,0 +1,86 @@
+#include "scenarios/runner/recorder.h"
+
+#include <algorithm>
+#include <set>
+
+#include <spdlog/spdlog.h>
+
+namespace terrlab::runner {
+
+namespace {
+/// Topics the coordinator itself reads or writes; the recorder gets their samples through record().
+const std::set<std::string> kCoordinatorTopics = {"ClockStep", "ClockAck", "ParticipantStatus", "ScenarioConfig"};
+}  // namespace
+
+Recorder::Recorder(dds::Participant& participant, const std::filesystem::path& file) {
+  writer_ = std::make_unique<mcap::Writer>(file, mcap::WriterOptions{"", "terrlab", 1 << 20});
+  // Channels in the contract's fixed order, so channel ids are the same in every recording.
+  for (const auto& topic : dds::all_topics()) {
+    const uint16_t schema = writer_->add_schema(topic.type_name, "omgidl", dds::schema_text(topic));
+    const uint16_t channel = writer_->add_channel(schema, topic.name, "cdr",
+                                                  {{"qos", topic.qos == dds::QosClass::Stream ? "stream" : "durable"}});
+    channel_of_[topic.name] = channel;
+    topic_of_channel_[channel] = topic.name;
+    if (!kCoordinatorTopics.count(topic.name)) readers_.push_back(std::make_unique<dds::UntypedReader>(participant, topic));
+  }
+}
+
+Recorder::~Recorder() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    spdlog::error("recorder: closing: {}", e.what());
+  }
+}
+
+std::vector<const dds::UntypedReader*> Recorder::readers() const {
+  std::vector<const dds::UntypedReader*> out;
+  for (const auto& r : readers_) out.push_back(r.get());
+  return out;
+}
+
+uint64_t Recorder::rejected() const {
+  uint64_t n = 0;
+  for (const auto& r : readers_) n += r->rejected();
+  return n;
+}
+
+void Recorder::buffer(const dds::TopicInfo& topic, const void* sample) {
+  const auto& h = topic.header(sample);
+  pending_.push_back(Pending{h.stamp_ns(), channel_of_.at(topic.name), h.source(), h.seq(), dds::serialize(topic, sample)});
+}
+
+void Recorder::record(const dds::TopicInfo& topic, const void* sample) {
+  if (closed_) return;
+  buffer(topic, sample);
+}
+
+void Recorder::flush_until(std::chrono::nanoseconds t) {
+  if (closed_) return;
+  for (auto& reader : readers_) {
+    for (const auto& sample : reader->take_all()) buffer(reader->topic(), sample.get());
+  }
+  auto split = std::stable_partition(pending_.begin(), pending_.end(),
+                                     [&](const Pending& p) { return p.stamp <= t.count(); });
+  std::sort(pending_.begin(), split, [](const Pending& a, const Pending& b) {
+    if (a.stamp != b.stamp) return a.stamp < b.stamp;
+    if (a.channel != b.channel) return a.channel < b.channel;
+    if (a.source != b.source) return a.source < b.source;
+    return a.seq < b.seq;
+  });
+  for (auto it = pending_.begin(); it != split; ++it) {
+    const auto time = static_cast<uint64_t>(it->stamp);
+    writer_->write(it->channel, channel_sequence_[it->channel]++, time, time, it->payload.data(), it->payload.size());
+    ++counts_[topic_of_channel_.at(it->channel)];
+  }
+  pending_.erase(pending_.begin(), split);
+}
+
+void Recorder::close() {
+  if (closed_) return;
+  flush_until(std::chrono::nanoseconds::max());
+  closed_ = true;
+  writer_->close();
+}
+
+}  // namespace terrlab::runner

@@ -1,0 +1,61 @@
+#pragma once
+/// Records every sample of every topic into record.mcap: CDR payloads, the IDL text as omgidl schema,
+/// one channel per topic, log time = publish time = sample stamp (simulation time).
+///
+/// Samples arrive in any order; at the end of each step (when every participant acknowledged, so every
+/// sample of the step is in the recorder's readers) the recorder writes the samples stamped <= t_k sorted by
+/// (stamp, channel, source, seq). Two runs of the same scenario and seed thus give the same file bytes.
+/// Chunks are flushed as they fill: when the run dies, what was recorded stays readable.
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "common/dds/endpoints.h"
+#include "common/mcap/writer.h"
+
+namespace terrlab::runner {
+
+class Recorder {
+ public:
+  /// Subscribes to every topic the coordinator does not handle itself (data and durable topics).
+  Recorder(dds::Participant& participant, const std::filesystem::path& file);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Readers the coordinator must see matched before the clock starts.
+  std::vector<const dds::UntypedReader*> readers() const;
+  /// Records a sample this process produced or consumed itself (ClockStep, ClockAck, status, config).
+  void record(const dds::TopicInfo& topic, const void* sample);
+  /// Takes what the readers hold and writes every buffered sample stamped <= t, in the deterministic order.
+  void flush_until(std::chrono::nanoseconds t);
+  /// Writes everything still buffered and closes the file (summary and footer).
+  void close();
+
+  /// Messages written per topic.
+  const std::map<std::string, uint64_t>& counts() const { return counts_; }
+  uint64_t rejected() const;
+
+ private:
+  struct Pending {
+    int64_t stamp;
+    uint16_t channel;
+    std::string source;
+    uint32_t seq;
+    std::vector<std::byte> payload;
+  };
+  void buffer(const dds::TopicInfo& topic, const void* sample);
+
+  std::unique_ptr<mcap::Writer> writer_;
+  std::map<std::string, uint16_t> channel_of_;
+  std::vector<std::unique_ptr<dds::UntypedReader>> readers_;
+  std::vector<Pending> pending_;
+  std::map<std::string, uint64_t> counts_;
+  std::map<uint16_t, std::string> topic_of_channel_;
+  std::map<uint16_t, uint32_t> channel_sequence_;
+  bool closed_ = false;
+};
+
+}  // namespace terrlab::runner

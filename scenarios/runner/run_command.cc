@@ -1,0 +1,244 @@
+#include "scenarios/runner/run_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "common/config/config.h"
+#include "common/dds/coordinator.h"
+#include "scenarios/runner/domain_lock.h"
+#include "scenarios/runner/process_group.h"
+#include "scenarios/runner/progress.h"
+#include "scenarios/runner/recorder.h"
+#include "scenarios/runner/scenario.h"
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+/// The participant's --config file: its own config section plus the run-wide keys it may need.
+std::string participant_config(const Scenario& sc, const ParticipantSpec& p) {
+  YAML::Node node = YAML::Clone(p.config);
+  YAML::Node scenario;
+  scenario["name"] = sc.name;
+  scenario["seed"] = sc.seed;
+  scenario["duration_s"] = sc.duration_s;
+  scenario["step_s"] = sc.step_s;
+  node["scenario"] = scenario;
+  YAML::Emitter out;
+  out << node;
+  return std::string(out.c_str()) + "\n";
+}
+}  // namespace
+
+void install_interrupt_handlers() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
+bool interrupted() { return g_interrupted.load(); }
+
+fs::path resolve_executable(const std::string& name, const fs::path& scenario_dir) {
+  if (name.find('/') != std::string::npos) {
+    const fs::path p(name);
+    return p.is_absolute() ? p : fs::absolute(scenario_dir / p);
+  }
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(exe.parent_path() / name)) return exe.parent_path() / name;
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream dirs(path);
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+      if (!dir.empty() && access((fs::path(dir) / name).c_str(), X_OK) == 0) return fs::path(dir) / name;
+    }
+  }
+  return exe.parent_path() / name;  // spawn() reports it missing
+}
+
+int run_scenario(const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  Scenario sc;
+  std::vector<std::string> sets = options.sets;
+  if (options.seed) sets.insert(sets.begin(), "seed=" + std::to_string(*options.seed));
+  try {
+    sc = load_scenario(options.scenario, sets);
+  } catch (const config::Error& e) {
+    std::cerr << "terrlab: " << e.what() << "\n";
+    return kBadInput;
+  }
+  const fs::path out_dir = options.out_dir ? *options.out_dir : fs::path(sc.output_dir);
+  const fs::path scenario_dir = fs::absolute(options.scenario).parent_path();
+  try {
+    fs::create_directories(out_dir / "logs");
+    fs::create_directories(out_dir / "config");
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab: cannot create output folder " << out_dir << ": " << e.what() << "\n";
+    return kBadInput;
+  }
+  {
+    YAML::Emitter out;
+    out << sc.resolved;
+    write_text(out_dir / "scenario.yaml", std::string(out.c_str()) + "\n");
+  }
+  install_interrupt_handlers();
+  auto domain = options.domain ? DomainLock::fixed(*options.domain) : DomainLock::claim();
+  spdlog::info("run '{}' seed {} on DDS domain {} ({}), output {}", sc.name, sc.seed, domain.id(),
+               dds::to_string(options.transport), out_dir.string());
+
+  const auto wall_start = Clock::now();
+  ProcessGroup children;
+  std::vector<std::string> expected;
+  int exit_code = kOk;
+  std::string failure;
+  uint64_t steps_done = 0;
+  std::map<std::string, uint64_t> counts;
+  uint64_t rejected = 0;
+  try {
+    for (const auto& p : sc.participants) {
+      const fs::path config_file = fs::absolute(out_dir / "config" / (p.name + ".yaml"));
+      write_text(config_file, participant_config(sc, p));
+      ChildSpec spec{p.name, resolve_executable(p.executable, scenario_dir),
+                     {"--name", p.name, "--domain", std::to_string(domain.id()), "--transport",
+                      dds::to_string(options.transport), "--config", config_file.string(), "--qos",
+                      dds::default_qos_file().string()},
+                     out_dir / "logs" / (p.name + ".log")};
+      for (const auto& a : p.args) spec.args.push_back(a);
+      children.spawn(spec);
+      expected.push_back(p.name);
+    }
+
+    dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file()});
+    Recorder recorder(participant, out_dir / "record.mcap");
+    dds::Writer<msg::ScenarioConfig> config_writer(participant);
+    {
+      msg::ScenarioConfig cfg;
+      cfg.header().stamp_ns(0);
+      cfg.name(sc.name);
+      cfg.seed(sc.seed);
+      cfg.yaml(config_text(sc));
+      config_writer.write(cfg);
+      recorder.record(dds::topic_info("ScenarioConfig"), &cfg);
+    }
+    Progress progress(sc.duration_s);
+    dds::Coordinator* coordinator_ptr = nullptr;
+    dds::CoordinatorHooks hooks;
+    hooks.poll = [&] {
+      if (interrupted()) throw dds::RunAborted("interrupted");
+      for (const auto& e : children.reap()) {
+        const uint64_t at = coordinator_ptr ? coordinator_ptr->current_step() : 0;
+        throw dds::RunAborted("participant '" + e.name + "' (pid " + std::to_string(e.pid) + ") " + e.describe() +
+                              " at step " + std::to_string(at) + "; see " + (out_dir / "logs" / (e.name + ".log")).string());
+      }
+    };
+    hooks.step_sent = [&](const msg::ClockStep& s) { recorder.record(dds::topic_info("ClockStep"), &s); };
+    hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
+      for (const auto& a : acks) recorder.record(dds::topic_info("ClockAck"), &a);
+      recorder.flush_until(std::chrono::nanoseconds(s.t_ns()));
+      steps_done = s.step() + 1;
+      progress.update(static_cast<double>(s.t_ns()) * 1e-9);
+    };
+    hooks.status = [&](const msg::ParticipantStatus& s) {
+      // Discovery-time announcements depend on timing; the run's own states are recorded.
+      if (s.state() != msg::ParticipantState::STARTING && s.state() != msg::ParticipantState::READY) {
+        recorder.record(dds::topic_info("ParticipantStatus"), &s);
+      }
+    };
+    dds::CoordinatorOptions copt;
+    copt.step_length = sc.step();
+    copt.steps = sc.steps();
+    copt.expected = expected;
+    copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.ready_timeout_s * 1000));
+    copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.step_timeout_s * 1000));
+    copt.finish_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
+    dds::Coordinator coordinator(participant, copt, hooks, recorder.readers());
+    coordinator_ptr = &coordinator;
+    try {
+      coordinator.wait_ready();
+      coordinator.run();
+      coordinator.stop();
+    } catch (const dds::RunAborted& e) {
+      failure = e.what();
+      exit_code = interrupted() ? kInterrupted : kRunFailed;
+      coordinator.stop();
+    }
+    progress.finish();
+    recorder.close();
+    counts = recorder.counts();
+    rejected = recorder.rejected();
+  } catch (const std::exception& e) {
+    failure = e.what();
+    exit_code = kRunFailed;
+  }
+  for (const auto& e : children.shutdown(std::chrono::milliseconds(3000))) {
+    if (exit_code == kOk && (e.signaled || e.code != 0)) {
+      failure = "participant '" + e.name + "' " + e.describe() + " while finishing; see " +
+                (out_dir / "logs" / (e.name + ".log")).string();
+      exit_code = kRunFailed;
+    }
+  }
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const double sim_s = steps_done > 0 ? static_cast<double>(steps_done - 1) * sc.step_s : 0.0;
+  {
+    std::ostringstream m;
+    m << std::setprecision(10) << "{\n  \"run\": {\n"
+      << "    \"scenario\": \"" << json_escape(sc.name) << "\",\n"
+      << "    \"seed\": " << sc.seed << ",\n"
+      << "    \"ok\": " << (exit_code == kOk ? "true" : "false") << ",\n"
+      << "    \"failure\": \"" << json_escape(failure) << "\",\n"
+      << "    \"sim_duration_s\": " << sim_s << ",\n"
+      << "    \"wall_s\": " << wall_s << ",\n"
+      << "    \"rtf\": " << (wall_s > 0 ? sim_s / wall_s : 0.0) << ",\n"
+      << "    \"steps\": " << steps_done << ",\n"
+      << "    \"rejected_samples\": " << rejected << ",\n"
+      << "    \"messages\": {";
+    bool first = true;
+    for (const auto& [topic, n] : counts) {
+      m << (first ? "" : ", ") << "\"" << topic << "\": " << n;
+      first = false;
+    }
+    m << "}\n  }\n}\n";
+    write_text(out_dir / "metrics.json", m.str());
+  }
+  if (exit_code != kOk) {
+    std::cerr << "terrlab: run '" << sc.name << "' failed: " << failure << "\n"
+              << "terrlab: what was recorded is in " << (out_dir / "record.mcap").string() << "\n";
+  } else {
+    spdlog::info("run '{}' finished: {} steps, {:.1f} s simulated in {:.2f} s ({:.0f}x real time)", sc.name, steps_done,
+                 sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
+  }
+  return exit_code;
+}
+
+}  // namespace terrlab::runner

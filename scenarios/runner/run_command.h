@@ -1,0 +1,34 @@
+#pragma once
+/// `terrlab run`: load and validate the scenario, write the resolved scenario.yaml, start every participant,
+/// coordinate the lockstep run while recording it, shut everything down, write metrics.json.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.h"
+
+namespace terrlab::runner {
+
+struct RunOptions {
+  std::filesystem::path scenario;
+  std::optional<uint64_t> seed;
+  std::optional<std::filesystem::path> out_dir;
+  std::vector<std::string> sets;
+  std::optional<int> domain;
+  dds::Transport transport = dds::Transport::Shm;
+};
+
+/// Exit codes of the terrlab command.
+enum ExitCode : int { kOk = 0, kRunFailed = 1, kBadInput = 2, kInterrupted = 130 };
+
+int run_scenario(const RunOptions& options);
+
+/// Installs SIGINT/SIGTERM handlers that set interrupted().
+void install_interrupt_handlers();
+bool interrupted();
+
+/// Where a participant executable named in a scenario is found (see ParticipantSpec::executable).
+std::filesystem::path resolve_executable(const std::string& name, const std::filesystem::path& scenario_dir);
+
+}  // namespace terrlab::runner

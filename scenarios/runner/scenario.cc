@@ -1,0 +1,71 @@
+#include "scenarios/runner/scenario.h"
+
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "common/config/config.h"
+
+namespace terrlab::runner {
+
+uint64_t Scenario::steps() const {
+  return static_cast<uint64_t>(std::llround(duration_s / step_s));
+}
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+  auto doc = config::Document::from_file(file);
+  for (const auto& s : sets) doc.set(s);
+  Scenario sc;
+  sc.file = file;
+  auto root = doc.root();
+  root.require("name", sc.name);
+  static const std::regex kName("[A-Za-z0-9_.-]+");
+  if (!std::regex_match(sc.name, kName)) root.fail("name", "must be letters, digits, '_', '-' or '.', got '" + sc.name + "'");
+  root.get("seed", sc.seed);
+  root.get("duration_s", sc.duration_s, config::Check::positive());
+  root.get("step_s", sc.step_s, config::Check::range(1e-6, 3600));
+  {
+    const double n = sc.duration_s / sc.step_s;
+    if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
+      root.fail("duration_s", "must be a whole number of steps of step_s = " + std::to_string(sc.step_s) + " s");
+    }
+    if (n > 1e9) root.fail("duration_s", "more than 1e9 steps");
+  }
+  sc.output_dir = "runs/" + sc.name + "-" + std::to_string(sc.seed);
+  auto output = root.section("output");
+  output.get("dir", sc.output_dir);
+  output.finish();
+  auto run = root.section("run");
+  run.get("ready_timeout_s", sc.run.ready_timeout_s, config::Check::range(0.1, 3600));
+  run.get("step_timeout_s", sc.run.step_timeout_s, config::Check::range(0.05, 3600));
+  run.get("finish_timeout_s", sc.run.finish_timeout_s, config::Check::range(0.05, 600));
+  run.finish();
+  std::set<std::string> names;
+  for (auto p : root.list("participants")) {
+    ParticipantSpec spec;
+    p.require("name", spec.name);
+    if (!std::regex_match(spec.name, kName)) p.fail("name", "must be letters, digits, '_', '-' or '.', got '" + spec.name + "'");
+    if (!names.insert(spec.name).second) p.fail("name", "participant '" + spec.name + "' is defined twice");
+    if (spec.name == "terrlab") p.fail("name", "'terrlab' is the coordinator's name");
+    p.get("role", spec.role);
+    p.require("executable", spec.executable);
+    p.get("args", spec.args);
+    spec.config = p.has("config") ? p.node("config") : YAML::Node(YAML::NodeType::Map);
+    if (!spec.config.IsMap()) p.fail("config", "must be a mapping");
+    p.finish();
+    sc.participants.push_back(std::move(spec));
+  }
+  root.finish();
+  sc.resolved = doc.resolved();
+  return sc;
+}
+
+std::string config_text(const Scenario& scenario) {
+  YAML::Node copy = YAML::Clone(scenario.resolved);
+  copy.remove("output");
+  YAML::Emitter out;
+  out << copy;
+  return out.c_str();
+}
+
+}  // namespace terrlab::runner

@@ -1,0 +1,52 @@
+#pragma once
+/// The scenario file (DESIGN.md section 7), read and validated in one place. Sections of components that
+/// have not landed yet are not accepted: an unknown key is an error naming it and its line.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/core/sim_time.h"
+
+namespace terrlab::runner {
+
+/// A process the launcher starts as a lockstep participant.
+struct ParticipantSpec {
+  std::string name;                  ///< unique in the run; [A-Za-z0-9_-]+
+  std::string role = "custom";
+  std::string executable;            ///< absolute, relative to the scenario file, or found beside terrlab / on PATH
+  std::vector<std::string> args;     ///< extra command-line arguments
+  YAML::Node config;                 ///< written to the participant's --config file
+};
+
+struct RunSettings {
+  double ready_timeout_s = 30.0;     ///< every participant must be READY (and matched) within this
+  double step_timeout_s = 2.0;       ///< a step not acknowledged within this aborts the run (hung participant)
+  double finish_timeout_s = 3.0;     ///< participants must report FINISHED within this after STOP
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name = "scenario";
+  uint64_t seed = 1;
+  double duration_s = 60.0;
+  double step_s = 0.1;
+  std::string output_dir;            ///< default runs/<name>-<seed>
+  RunSettings run;
+  std::vector<ParticipantSpec> participants;
+
+  SimTime step() const { return from_seconds(step_s); }
+  uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
+  YAML::Node resolved;               ///< the whole scenario, every default filled in
+};
+
+/// Loads FILE, applies the --set assignments in order, validates. Throws config::Error (one line naming
+/// the key and FILE:LINE or the --set argument).
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets);
+
+/// The resolved scenario as YAML text, without the run location (output), as published in ScenarioConfig.
+std::string config_text(const Scenario& scenario);
+
+}  // namespace terrlab::runner
