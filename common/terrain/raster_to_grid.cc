@@ -153,7 +153,7 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
       node_std[i] = std::isnan(d) ? Grid::kNoData : static_cast<float>(std::isnan(s) ? options.node_std_m : s);
     }
   }
-  if (grid.nodata_count() == grid.depth_data().size()) {
+  if (!options.window && grid.nodata_count() == grid.depth_data().size()) {
     throw TerrainError(raster.source + ": no valid depth in the requested area");
   }
   if (has_std) {

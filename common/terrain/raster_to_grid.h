@@ -38,7 +38,8 @@ struct GridFromRasterOptions {
 /// Each node takes the raster's bilinear value at the node's exact position (WGS84 through
 /// GDAL/PROJ); a node touching a nodata cell stays nodata. A per-cell uncertainty band, if any, is
 /// resampled the same way into a per-node std.
-/// Throws TerrainError if the rectangle is empty or holds fewer than 2x2 nodes.
+/// Throws TerrainError if the rectangle is empty or holds fewer than 2x2 nodes, or (without a
+/// window) if no node has data; a window wholly in a hole gives an all-nodata grid.
 Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options = {});
 
 /// The largest N/E-aligned rectangle inside the raster's cell-centre footprint, in `frame`.

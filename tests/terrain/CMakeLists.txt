@@ -1,3 +1,11 @@
 # tests/terrain: one GoogleTest executable per unit.
 terrlab_test(terrain_map_contract_test SOURCES map_contract_test.cc DEPS terrlab_terrain)
 terrlab_test(terrain_gdal_raster_test SOURCES gdal_raster_test.cc DEPS terrlab_terrain GDAL::GDAL)
+terrlab_test(terrain_raster_to_grid_test SOURCES raster_to_grid_test.cc DEPS terrlab_terrain)
+
+# Test-only driver for the `map` subcommand (the terrlab executable belongs to scenarios/runner).
+terrlab_executable(terrain_map_cli SOURCES map_cli_main.cc DEPS terrlab_map_command)
+terrlab_test(terrain_bad_input_test SOURCES bad_input_test.cc DEPS terrlab_terrain GDAL::GDAL)
+add_dependencies(terrain_bad_input_test terrain_map_cli)
+terrlab_test(terrain_map_cli_test SOURCES map_cli_test.cc DEPS terrlab_terrain)
+add_dependencies(terrain_map_cli_test terrain_map_cli)
