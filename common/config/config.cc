@@ -311,7 +311,56 @@ Problem to_string(const YAML::Node& n, std::string& out) {
 
 YAML::Node encode(bool v) { return YAML::Node(v ? "true" : "false"); }
 YAML::Node encode(double v) { return YAML::Node(format_number(v)); }
-YAML::Node encode(const std::string& v) { return YAML::Node(v); }
+YAML::Node encode(const std::string& v) {
+  YAML::Node n(v);
+  n.SetTag("!");  // a string: resolved_text() quotes it when it would read as something else
+  return n;
+}
+
+/// Whether a plain scalar `s` would be read by YAML 1.1 or 1.2 readers as other than a string.
+bool reads_as_non_string(const std::string& s) {
+  static const std::set<std::string> kWords = {
+      "~",   "null", "Null", "NULL", "true", "True", "TRUE", "false", "False", "FALSE", "yes",
+      "Yes", "YES",  "no",   "No",   "NO",   "on",   "On",   "ON",    "off",   "Off",   "OFF",
+      "y",   "Y",    "n",    "N",    ".inf", ".Inf", ".INF", "-.inf", "-.Inf", "-.INF", "+.inf",
+      ".nan", ".NaN", ".NAN"};
+  if (s.empty() || kWords.count(s) != 0) return true;
+  // Numbers in any schema (1e3, 0x1f, 0o7, 1_000, 12:30, 2024-01-01) start with a digit, or with
+  // a sign or point and a digit; quoting a few strings like "3d_survey" too is harmless.
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  return digit(s[0]) || (s.size() > 1 && (s[0] == '+' || s[0] == '-' || s[0] == '.') &&
+                         (digit(s[1]) || (s[1] == '.' && s.size() > 2 && digit(s[2]))));
+}
+
+void emit(YAML::Emitter& out, const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map:
+      if (n.Style() == YAML::EmitterStyle::Flow) out << YAML::Flow;
+      out << YAML::BeginMap;
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        out << YAML::Key;
+        emit(out, it->first);
+        out << YAML::Value;
+        emit(out, it->second);
+      }
+      out << YAML::EndMap;
+      break;
+    case YAML::NodeType::Sequence:
+      if (n.Style() == YAML::EmitterStyle::Flow) out << YAML::Flow;
+      out << YAML::BeginSeq;
+      for (auto it = n.begin(); it != n.end(); ++it) emit(out, *it);
+      out << YAML::EndSeq;
+      break;
+    case YAML::NodeType::Scalar:
+      if (n.Tag() == "!" && reads_as_non_string(n.Scalar())) out << YAML::DoubleQuoted;
+      out << n.Scalar();
+      break;
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      out << YAML::Null;
+      break;
+  }
+}
 template <class I>
 YAML::Node encode_integer(I v) {
   return YAML::Node(std::to_string(v));
@@ -514,6 +563,12 @@ Section Document::root() {
 }
 
 YAML::Node Document::resolved() const { return YAML::Clone(state_->resolved); }
+
+std::string Document::resolved_text() const {
+  YAML::Emitter out;
+  emit(out, state_->resolved);
+  return std::string(out.c_str()) + "\n";
+}
 
 const YAML::Node& Document::raw() const { return state_->root; }
 

@@ -96,6 +96,9 @@ class Document {
   /// Everything read through Sections so far, defaults filled in (for writing the resolved
   /// scenario.yaml). A deep copy.
   YAML::Node resolved() const;
+  /// resolved() as YAML text, with string values that a YAML reader would take for something
+  /// else ("007", "true", "1e3", "null", "") double-quoted, so any reader gets the same values.
+  std::string resolved_text() const;
   /// The document as loaded and overridden.
   const YAML::Node& raw() const;
 

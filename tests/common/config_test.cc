@@ -143,6 +143,33 @@ TEST(ConfigTest, ResolvedContainsDefaultsAndReadsBack) {
   EXPECT_EQ(t.aiding, s.aiding);
 }
 
+TEST(ConfigTest, ResolvedTextQuotesStringsThatLookLikeOtherTypes) {
+  Document doc = Document::from_string(
+      "id: '007'\nword: 'true'\nempty: ''\nplain: dvl\nnum: 7\nflag: true\nneg: '-1.5'\n", "t.yaml");
+  Section r = doc.root();
+  std::string id, word, empty, plain, neg;
+  int num = 0;
+  bool flag = false;
+  std::vector<std::string> tags{"1", "a"};
+  r.get("id", id);
+  r.get("word", word);
+  r.get("empty", empty);
+  r.get("plain", plain);
+  r.get("num", num);
+  r.get("flag", flag);
+  r.get("neg", neg);
+  r.get("tags", tags);
+  r.node("plain");
+  const std::string text = doc.resolved_text();
+  EXPECT_EQ(text,
+            "id: \"007\"\nword: \"true\"\nempty: \"\"\nplain: dvl\nnum: 7\nflag: true\n"
+            "neg: \"-1.5\"\ntags: [\"1\", a]\n");
+  // Read back by plain yaml-cpp, the types survive.
+  const YAML::Node back = YAML::Load(text);
+  EXPECT_EQ(back["id"].Tag(), "!");
+  EXPECT_EQ(back["num"].as<int>(), 7);
+}
+
 TEST(ConfigTest, AbsentSectionStillRecordsItsDefaults) {
   Document doc = Document::from_string("a: 1\n", "x.yaml");
   Section root = doc.root();
