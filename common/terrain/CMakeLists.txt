@@ -13,6 +13,10 @@ terrlab_library(terrlab_terrain
     bilinear_map.cc
     bicubic_map.cc
     make_map.cc
+    synthetic_seabed.cc
+    dtm_simulator.cc
+    triangle_mesh.cc
+    bullet_heightfield.cc
   DEPS
     Eigen3::Eigen
     terrlab::geographiclib

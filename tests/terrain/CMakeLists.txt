@@ -9,3 +9,6 @@ terrlab_test(terrain_bad_input_test SOURCES bad_input_test.cc DEPS terrlab_terra
 add_dependencies(terrain_bad_input_test terrain_map_cli)
 terrlab_test(terrain_map_cli_test SOURCES map_cli_test.cc DEPS terrlab_terrain)
 add_dependencies(terrain_map_cli_test terrain_map_cli)
+terrlab_test(terrain_synthetic_seabed_test SOURCES synthetic_seabed_test.cc DEPS terrlab_terrain)
+terrlab_test(terrain_dtm_simulator_test SOURCES dtm_simulator_test.cc DEPS terrlab_terrain)
+terrlab_test(terrain_meshes_test SOURCES meshes_test.cc DEPS terrlab_terrain embree PkgConfig::BULLET64)
