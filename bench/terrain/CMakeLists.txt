@@ -1,1 +1,3 @@
-# bench/terrain
+# bench/terrain: Google Benchmark executables (not run by ctest).
+terrlab_benchmark(terrain_map_bench SOURCES map_bench.cc DEPS terrlab_terrain)
+terrlab_benchmark(terrain_mesh_bench SOURCES mesh_bench.cc DEPS terrlab_terrain embree)
