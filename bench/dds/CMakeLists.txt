@@ -1,1 +1,2 @@
-# bench/dds
+terrlab_benchmark(lockstep_barrier_bench SOURCES lockstep_barrier_bench.cc DEPS terrlab_runner)
+add_dependencies(lockstep_barrier_bench test_participant)

@@ -52,7 +52,8 @@ Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, C
       hooks_(std::move(hooks)),
       local_readers_(std::move(local_readers)),
       local_writers_(std::move(local_writers)),
-      listener_(std::make_unique<StatusListener>()) {
+      listener_(std::make_unique<StatusListener>()),
+      expected_(options_.expected.begin(), options_.expected.end()) {
   clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
   acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
   status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_, listener_.get());
@@ -162,8 +163,25 @@ void Coordinator::wait_ready() {
   }
 }
 
+std::vector<msg::WriterCount> Coordinator::written_counts() const {
+  auto all = written_;
+  for (const auto* w : local_writers_) {
+    for (const auto& [source, count] : w->written()) all[{source, w->topic().name}] = count;
+  }
+  std::vector<msg::WriterCount> out;
+  for (const auto& [key, count] : all) {
+    msg::WriterCount c;
+    c.source(key.first);
+    c.topic(key.second);
+    c.count(count);
+    out.push_back(c);
+  }
+  return out;
+}
+
 void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
   msg::ClockStep s;
+  s.written(written_counts());
   s.header().stamp_ns(static_cast<int64_t>(k) * options_.step_length.count());
   s.step(k);
   s.t_ns(s.header().stamp_ns());
@@ -175,36 +193,40 @@ void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
 }
 
 void Coordinator::run() {
-  const std::set<std::string> expected(options_.expected.begin(), options_.expected.end());
-  for (uint64_t k = 0; k <= options_.steps; ++k) {
-    step_ = k;
-    publish_step(k, msg::ClockCommand::STEP);
-    const auto deadline = Clock::now() + options_.step_timeout;
-    std::map<std::string, msg::ClockAck> acked;
-    while (acked.size() < expected.size()) {
-      for (auto& ack : acks_->take()) {
-        if (ack.step() == k && expected.count(ack.participant())) acked[ack.participant()] = std::move(ack);
-      }
-      if (acked.size() == expected.size()) break;
-      if (!acks_->wait_for_data(20ms)) {
-        check_health();
-        if (Clock::now() > deadline) {
-          std::string late;
-          for (const auto& name : expected) {
-            if (!acked.count(name)) late += (late.empty() ? "'" : ", '") + name + "'";
-          }
-          throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
-                           std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
-                           std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)");
+  for (uint64_t k = 0; k <= options_.steps; ++k) run_step(k);
+}
+
+void Coordinator::run_step(uint64_t k) {
+  step_ = k;
+  publish_step(k, msg::ClockCommand::STEP);
+  const auto deadline = Clock::now() + options_.step_timeout;
+  std::map<std::string, msg::ClockAck> acked;
+  while (acked.size() < expected_.size()) {
+    for (auto& ack : acks_->take()) {
+      if (ack.step() == k && expected_.count(ack.participant())) acked[ack.participant()] = std::move(ack);
+    }
+    if (acked.size() == expected_.size()) break;
+    if (!acks_->wait_for_data(20ms)) {
+      check_health();
+      if (Clock::now() > deadline) {
+        std::string late;
+        for (const auto& name : expected_) {
+          if (!acked.count(name)) late += (late.empty() ? "'" : ", '") + name + "'";
         }
+        throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
+                         std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
+                         std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)");
       }
     }
-    if (k % 64 == 0) check_health();
-    if (hooks_.step_done) {
-      std::vector<msg::ClockAck> sorted;
-      for (auto& [name, ack] : acked) sorted.push_back(std::move(ack));
-      hooks_.step_done(last_step_, sorted);
-    }
+  }
+  if (k % 64 == 0) check_health();
+  for (const auto& [name, ack] : acked) {
+    for (const auto& c : ack.written()) written_[{c.source(), c.topic()}] = c.count();
+  }
+  if (hooks_.step_done) {
+    std::vector<msg::ClockAck> sorted;
+    for (auto& [name, ack] : acked) sorted.push_back(std::move(ack));
+    hooks_.step_done(last_step_, sorted);
   }
 }
 

@@ -58,10 +58,14 @@ class Coordinator {
   void wait_ready();
   /// Steps 0..steps. Throws RunAborted.
   void run();
+  /// One step: ClockStep{k}, then every acknowledgement. run() is a loop over it.
+  void run_step(uint64_t k);
   /// Publishes STOP and waits (up to finish_timeout) for FINISHED statuses. Never throws.
   void stop();
 
   uint64_t current_step() const { return step_; }
+  /// Every lockstep writer's sample count after the last completed step (from the acks and local writers).
+  std::vector<msg::WriterCount> written_counts() const;
   /// Latest status of each participant.
   const std::map<std::string, msg::ParticipantStatus>& statuses() const { return statuses_; }
 
@@ -78,11 +82,13 @@ class Coordinator {
   std::vector<const UntypedReader*> local_readers_;
   std::vector<const UntypedWriter*> local_writers_;
   std::unique_ptr<StatusListener> listener_;
+  std::set<std::string> expected_;
   std::unique_ptr<Writer<msg::ClockStep>> clock_;
   std::unique_ptr<Reader<msg::ClockAck>> acks_;
   std::unique_ptr<Reader<msg::ParticipantStatus>> status_reader_;
   std::map<std::string, msg::ParticipantStatus> statuses_;
   std::map<std::string, std::string> writer_of_;   ///< status publication handle -> participant name
+  std::map<std::pair<std::string, std::string>, uint32_t> written_;  ///< (source, topic) -> count
   uint64_t step_ = 0;
   msg::ClockStep last_step_;
 };

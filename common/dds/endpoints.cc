@@ -46,6 +46,9 @@ void UntypedWriter::write_raw(const void* sample) {
   if (!writer_->write(const_cast<void*>(sample))) {
     throw DdsError("write of " + topic_.name + " by '" + participant_.name() + "' failed (history full or timeout)");
   }
+  const auto& h = topic_.header(sample);
+  auto& n = written_[h.source()];
+  n = std::max(n, h.seq() + 1);
 }
 
 bool UntypedWriter::wait_for_acks(std::chrono::nanoseconds timeout) {
@@ -79,6 +82,7 @@ std::vector<std::shared_ptr<void>> UntypedReader::take_all() {
     auto sample = topic_.make_sample();
     if (reader_->take_next_sample(sample.get(), &info) != ReturnCode_t::RETCODE_OK) break;
     if (!info.valid_data) continue;
+    note_received(topic_.header(sample.get()));
     if (auto problem = topic_.validate(sample.get())) {
       reject(sample.get(), *problem);
       continue;
@@ -96,6 +100,26 @@ int UntypedReader::matched_writers() const {
   fdds::SubscriptionMatchedStatus status;
   reader_->get_subscription_matched_status(status);
   return status.current_count;
+}
+
+uint32_t UntypedReader::received(const std::string& source) const {
+  auto it = received_.find(source);
+  return it == received_.end() ? 0 : it->second;
+}
+
+bool UntypedReader::has_all(const std::vector<msg::WriterCount>& counts, std::string* missing) const {
+  for (const auto& c : counts) {
+    if (c.topic() != topic_.name) continue;
+    const uint32_t have = received(c.source());
+    if (have < c.count()) {
+      if (missing) {
+        *missing = std::to_string(have) + " of the " + std::to_string(c.count()) + " " + topic_.name + " samples of '" +
+                   c.source() + "' arrived";
+      }
+      return false;
+    }
+  }
+  return true;
 }
 
 void UntypedReader::reject(const void* sample, const std::string& why) {

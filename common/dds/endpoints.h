@@ -2,7 +2,10 @@
 /// Typed and type-erased DataWriter / DataReader wrappers (RAII, QoS from the profile of the topic's class).
 /// Readers validate every sample from the wire (validate.h) and count what they refuse.
 #include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <map>
+#include <string>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -13,6 +16,7 @@
 
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
+#include "terrlab_msgs/clock.h"
 
 namespace terrlab::dds {
 
@@ -30,11 +34,14 @@ class UntypedWriter {
   int matched_readers() const;
   const TopicInfo& topic() const { return topic_; }
   eprosima::fastdds::dds::DataWriter& dds() { return *writer_; }
+  /// Samples written so far per header.source (max seq + 1): what the lockstep counts announce.
+  const std::map<std::string, uint32_t>& written() const { return written_; }
 
  protected:
   Participant& participant_;
   const TopicInfo& topic_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::map<std::string, uint32_t> written_;
 };
 
 template <class T>
@@ -67,12 +74,22 @@ class UntypedReader {
   bool wait_for_data(std::chrono::nanoseconds timeout);
   uint64_t rejected() const { return rejected_; }
   int matched_writers() const;
+  /// Samples received so far from a source (max seq + 1; reliable delivery keeps each writer in order).
+  uint32_t received(const std::string& source) const;
+  /// True when, for every count of this reader's topic, that many samples of the source have arrived;
+  /// otherwise `missing` says which.
+  bool has_all(const std::vector<msg::WriterCount>& counts, std::string* missing = nullptr) const;
   const TopicInfo& topic() const { return topic_; }
   eprosima::fastdds::dds::DataReader& dds() { return *reader_; }
 
  protected:
   /// Counts and logs a refused sample (the first few of each reader in full, then every 1000th).
   void reject(const void* sample, const std::string& why);
+  void note_received(const msg::Header& h) {
+    auto& n = received_[h.source()];
+    n = std::max(n, h.seq() + 1);
+  }
+  std::map<std::string, uint32_t> received_;
 
   Participant& participant_;
   const TopicInfo& topic_;
@@ -93,6 +110,7 @@ class Reader : public UntypedReader {
     T sample;
     while (reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      note_received(sample.header());
       if (auto problem = topic_.validate(&sample)) {
         reject(&sample, *problem);
         continue;

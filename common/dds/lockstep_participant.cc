@@ -93,7 +93,7 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
       ctx.step_length = nanoseconds(step.step_ns());
       ctx.t_prev = ctx.step == 0 ? t : t - ctx.step_length;
       const nanoseconds until = ctx.step == 0 ? nanoseconds(-1) : ctx.t_prev;
-      for (auto& in : inputs_) in->gather(until);
+      for (auto& in : inputs_) in->gather(until, step.written(), options_.ack_timeout);
       last_step_ = ctx.step;
       if (!started) {
         started = true;
@@ -106,21 +106,21 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
         status_->wait_for_acks(1s);
         throw;
       }
-      for (auto& out : outputs_) {
-        if (!out->wait_for_acks(options_.ack_timeout)) {
-          const std::string why = "readers of " + out->topic().name + " did not acknowledge step " +
-                                  std::to_string(ctx.step) + " within " +
-                                  std::to_string(options_.ack_timeout.count()) + " ms";
-          publish_status(static_cast<int>(msg::ParticipantState::FAILED), why, t);
-          throw DdsError(participant_.name() + ": " + why);
-        }
-      }
-      status_->wait_for_acks(options_.ack_timeout);
+      if (ctx.step == 0) status_->wait_for_acks(options_.ack_timeout);  // RUNNING is recorded with step 0
       msg::ClockAck ack;
       ack.header().stamp_ns(t.count());
       ack.step(ctx.step);
       ack.participant(participant_.name());
       ack.rejected_samples(rejected_samples());
+      for (const auto& out : outputs_) {
+        for (const auto& [source, count] : out->written()) {
+          msg::WriterCount c;
+          c.source(source);
+          c.topic(out->topic().name);
+          c.count(count);
+          ack.written().push_back(c);
+        }
+      }
       ack_->write(ack);
     }
   }

@@ -5,8 +5,14 @@
 /// (with matched endpoint counts, so the coordinator starts only when discovery is complete), then for
 /// each ClockStep{k, t_k}: every input is gathered (samples stamped <= t_{k-1}, i.e. produced at steps < k,
 /// sorted by (stamp, source, seq) whatever their arrival order), on_step computes and publishes the outputs
-/// for (t_{k-1}, t_k], every output writer waits until all matched readers acknowledged, then ClockAck{k} is
-/// written. Step 0 (t = 0) publishes the initial state and sees no input. run() returns after STOP.
+/// for (t_{k-1}, t_k], then ClockAck{k} is written with the number of samples each output writer has
+/// published so far. Step 0 (t = 0) publishes the initial state and sees no input. run() returns after STOP.
+///
+/// Completeness: instead of DataWriter::wait_for_acknowledgments() after every step (a round trip that waits
+/// for the writer's next heartbeat: 5 ms a step measured here), ClockStep{k} carries every writer's count
+/// at the end of step k-1 and an input is gathered only once its reader holds that many samples of each
+/// source (header.seq runs 0..count-1 per writer, and reliable delivery keeps a writer's samples in order).
+/// Same guarantee -- nothing of an earlier step is missed -- without the extra round trip.
 /// An exception from on_step is reported as a FAILED status naming the participant and is rethrown.
 #include <atomic>
 #include <chrono>
@@ -30,8 +36,10 @@ struct StepContext {
 class LockstepInputBase {
  public:
   virtual ~LockstepInputBase() = default;
-  /// Moves newly arrived samples into the pending buffer and releases those stamped <= until.
-  virtual void gather(std::chrono::nanoseconds until) = 0;
+  /// Waits (up to timeout) until the reader holds every sample announced in counts, then moves newly
+  /// arrived samples into the pending buffer and releases those stamped <= until. Throws DdsError on timeout.
+  virtual void gather(std::chrono::nanoseconds until, const std::vector<msg::WriterCount>& counts,
+                      std::chrono::milliseconds timeout) = 0;
   virtual const UntypedReader& reader() const = 0;
 };
 
@@ -43,8 +51,19 @@ class LockstepInput : public LockstepInputBase {
   const std::vector<T>& samples() const { return ready_; }
   const UntypedReader& reader() const override { return reader_; }
 
-  void gather(std::chrono::nanoseconds until) override {
-    for (auto& s : reader_.take()) pending_.push_back(std::move(s));
+  void gather(std::chrono::nanoseconds until, const std::vector<msg::WriterCount>& counts,
+              std::chrono::milliseconds timeout) override {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::string missing;
+    for (;;) {
+      for (auto& s : reader_.take()) pending_.push_back(std::move(s));
+      if (reader_.has_all(counts, &missing)) break;
+      if (std::chrono::steady_clock::now() > deadline) {
+        throw DdsError("input " + reader_.topic().name + ": only " + missing + " within " +
+                       std::to_string(timeout.count()) + " ms");
+      }
+      reader_.wait_for_data(std::chrono::milliseconds(5));
+    }
     ready_.clear();
     std::vector<T> later;
     for (auto& s : pending_) {
@@ -68,7 +87,7 @@ class LockstepInput : public LockstepInputBase {
 
 struct LockstepOptions {
   std::string role;                                        ///< vehicle_sim, sensor_sim, ... or test
-  std::chrono::milliseconds ack_timeout{10000};            ///< readers must acknowledge outputs within this
+  std::chrono::milliseconds ack_timeout{10000};            ///< announced inputs must arrive within this
   std::chrono::milliseconds clock_timeout{600000};         ///< give up when no clock arrives for this long
   const std::atomic<bool>* stop_requested = nullptr;       ///< e.g. set by SIGTERM; run() then returns
 };

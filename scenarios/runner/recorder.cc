@@ -55,10 +55,18 @@ void Recorder::record(const dds::TopicInfo& topic, const void* sample) {
   buffer(topic, sample);
 }
 
-void Recorder::flush_until(std::chrono::nanoseconds t) {
+void Recorder::flush_until(std::chrono::nanoseconds t, const std::vector<msg::WriterCount>& counts,
+                           std::chrono::milliseconds timeout) {
   if (closed_) return;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (auto& reader : readers_) {
-    for (const auto& sample : reader->take_all()) buffer(reader->topic(), sample.get());
+    std::string missing;
+    for (;;) {
+      for (const auto& sample : reader->take_all()) buffer(reader->topic(), sample.get());
+      if (reader->has_all(counts, &missing)) break;
+      if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("recorder: only " + missing);
+      reader->wait_for_data(std::chrono::milliseconds(5));
+    }
   }
   auto split = std::stable_partition(pending_.begin(), pending_.end(),
                                      [&](const Pending& p) { return p.stamp <= t.count(); });

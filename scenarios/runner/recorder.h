@@ -29,8 +29,10 @@ class Recorder {
   std::vector<const dds::UntypedReader*> readers() const;
   /// Records a sample this process produced or consumed itself (ClockStep, ClockAck, status, config).
   void record(const dds::TopicInfo& topic, const void* sample);
-  /// Takes what the readers hold and writes every buffered sample stamped <= t, in the deterministic order.
-  void flush_until(std::chrono::nanoseconds t);
+  /// Waits until the readers hold every sample announced in counts (throws std::runtime_error naming what is
+  /// missing after timeout), then writes every buffered sample stamped <= t, in the deterministic order.
+  void flush_until(std::chrono::nanoseconds t, const std::vector<msg::WriterCount>& counts = {},
+                   std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
   /// Writes everything still buffered and closes the file (summary and footer).
   void close();
 

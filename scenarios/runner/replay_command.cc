@@ -96,6 +96,7 @@ int replay_recording(const ReplayOptions& options) {
       local_readers = recorder->readers();
     }
     std::size_t next = 0;
+    dds::Coordinator* coordinator_ptr = nullptr;
     dds::CoordinatorHooks hooks;
     hooks.poll = [&] {
       if (interrupted()) throw dds::RunAborted("interrupted");
@@ -107,14 +108,11 @@ int replay_recording(const ReplayOptions& options) {
         writers.at(samples[next].topic)->write_raw(samples[next].sample.get());
         ++next;
       }
-      for (auto& [t, w] : writers) {
-        if (!w->wait_for_acks(std::chrono::seconds(10))) throw dds::RunAborted("replay: readers of " + t->name + " did not acknowledge");
-      }
     };
     hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
       if (!recorder) return;
       for (const auto& a : acks) recorder->record(dds::topic_info("ClockAck"), &a);
-      recorder->flush_until(std::chrono::nanoseconds(s.t_ns()));
+      recorder->flush_until(std::chrono::nanoseconds(s.t_ns()), coordinator_ptr->written_counts());
     };
     hooks.status = [&](const msg::ParticipantStatus& s) {
       if (recorder && s.state() != msg::ParticipantState::STARTING && s.state() != msg::ParticipantState::READY) {
@@ -128,6 +126,7 @@ int replay_recording(const ReplayOptions& options) {
     copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(options.ready_timeout_s * 1000));
     copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(options.step_timeout_s * 1000));
     dds::Coordinator coordinator(participant, copt, hooks, local_readers, local_writers);
+    coordinator_ptr = &coordinator;
     try {
       coordinator.wait_ready();
       coordinator.run();

@@ -135,6 +135,13 @@ int run_scenario(const RunOptions& options) {
                       dds::default_qos_file().string()},
                      out_dir / "logs" / (p.name + ".log")};
       for (const auto& a : p.args) spec.args.push_back(a);
+      if (!p.launch_prefix.empty()) {
+        std::vector<std::string> args(p.launch_prefix.begin() + 1, p.launch_prefix.end());
+        args.push_back(spec.executable.string());
+        args.insert(args.end(), spec.args.begin(), spec.args.end());
+        spec.args = std::move(args);
+        spec.executable = resolve_executable(p.launch_prefix.front(), scenario_dir);
+      }
       children.spawn(spec);
       expected.push_back(p.name);
     }
@@ -165,7 +172,7 @@ int run_scenario(const RunOptions& options) {
     hooks.step_sent = [&](const msg::ClockStep& s) { recorder.record(dds::topic_info("ClockStep"), &s); };
     hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
       for (const auto& a : acks) recorder.record(dds::topic_info("ClockAck"), &a);
-      recorder.flush_until(std::chrono::nanoseconds(s.t_ns()));
+      recorder.flush_until(std::chrono::nanoseconds(s.t_ns()), coordinator_ptr->written_counts());
       steps_done = s.step() + 1;
       progress.update(static_cast<double>(s.t_ns()) * 1e-9);
     };

@@ -50,6 +50,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     p.get("role", spec.role);
     p.require("executable", spec.executable);
     p.get("args", spec.args);
+    p.get("launch_prefix", spec.launch_prefix);
     spec.config = p.has("config") ? p.node("config") : YAML::Node(YAML::NodeType::Map);
     if (!spec.config.IsMap()) p.fail("config", "must be a mapping");
     p.finish();

@@ -18,6 +18,9 @@ struct ParticipantSpec {
   std::string role = "custom";
   std::string executable;            ///< absolute, relative to the scenario file, or found beside terrlab / on PATH
   std::vector<std::string> args;     ///< extra command-line arguments
+  /// Command put in front of the executable, like ROS 2 launch-prefix: [gdb, -batch, -ex, run, --args],
+  /// [valgrind], [ip, netns, exec, NS] (a participant in another network namespace), [taskset, -c, 1].
+  std::vector<std::string> launch_prefix;
   YAML::Node config;                 ///< written to the participant's --config file
 };
 
