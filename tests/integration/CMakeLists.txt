@@ -1,2 +1,17 @@
 # Integration tests: real processes over real DDS, through the real terrlab command.
 terrlab_executable(test_participant SOURCES test_participant.cc DEPS terrlab_dds)
+
+add_library(terrlab_test_command STATIC command.cc)
+target_include_directories(terrlab_test_command PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(terrlab_test_command PRIVATE ${TERRLAB_WARNINGS})
+target_compile_definitions(terrlab_test_command PRIVATE
+  TERRLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TERRLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(terrlab_test_command PUBLIC GTest::gtest)
+
+# Integration tests start terrlab and test_participant: build them first.
+function(terrlab_integration_test name)
+  terrlab_test(${name} SOURCES ${name}.cc DEPS terrlab_test_command ${ARGN} LABELS integration TIMEOUT 300)
+  add_dependencies(${name} terrlab test_participant)
+endfunction()
+
+terrlab_integration_test(lockstep_run_test)
