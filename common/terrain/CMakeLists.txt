@@ -17,6 +17,7 @@ terrlab_library(terrlab_terrain
     dtm_simulator.cc
     triangle_mesh.cc
     bullet_heightfield.cc
+    sounding_grid.cc
   DEPS
     Eigen3::Eigen
     terrlab::geographiclib

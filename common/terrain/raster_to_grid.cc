@@ -29,6 +29,92 @@ std::vector<std::vector<CellCoord>> edge_cells(const Raster& raster, int samples
 
 double round_to_mm(double v) { return std::round(v * 1000.0) / 1000.0; }
 
+/// Exact raster cell coordinates of a list of grid nodes (local N/E -> WGS84 -> raster CRS).
+std::vector<CellCoord> exact_cells(const Grid& grid, const RasterGeoref& georef,
+                                   const std::vector<std::pair<int, int>>& nodes) {
+  std::vector<GeoPoint> geo(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    geo[k] = grid.frame().to_geodetic(grid.node_position(nodes[k].first, nodes[k].second));
+  }
+  std::vector<CellCoord> cells(nodes.size());
+  georef.geodetic_to_cell(geo, cells);
+  return cells;
+}
+
+/// Raster cell coordinates of every grid node. Like GDAL's approximate transformer: exact on a
+/// coarse lattice (every kBlock nodes), bilinear in between, checked against the exact transform
+/// at each block's centre and done exactly for a block whose error exceeds kMaxErrorCells.
+std::vector<CellCoord> node_cells(const Grid& grid, const RasterGeoref& georef) {
+  constexpr int kBlock = 16;
+  constexpr double kMaxErrorCells = 1e-4;
+  const int rows = grid.rows();
+  const int cols = grid.cols();
+  std::vector<int> knot_rows;
+  std::vector<int> knot_cols;
+  for (int r = 0; r < rows - 1; r += kBlock) knot_rows.push_back(r);
+  knot_rows.push_back(rows - 1);
+  for (int c = 0; c < cols - 1; c += kBlock) knot_cols.push_back(c);
+  knot_cols.push_back(cols - 1);
+  std::vector<std::pair<int, int>> knots;
+  for (int r : knot_rows) {
+    for (int c : knot_cols) knots.emplace_back(r, c);
+  }
+  const std::vector<CellCoord> knot_cells = exact_cells(grid, georef, knots);
+  const std::size_t nkc = knot_cols.size();
+  auto knot = [&](std::size_t a, std::size_t b) { return knot_cells[a * nkc + b]; };
+  // Block centres, exact, to check the interpolation.
+  std::vector<std::pair<int, int>> centres;
+  for (std::size_t a = 0; a + 1 < knot_rows.size(); ++a) {
+    for (std::size_t b = 0; b + 1 < nkc; ++b) {
+      centres.emplace_back((knot_rows[a] + knot_rows[a + 1]) / 2, (knot_cols[b] + knot_cols[b + 1]) / 2);
+    }
+  }
+  const std::vector<CellCoord> centre_cells = exact_cells(grid, georef, centres);
+  std::vector<CellCoord> cells(grid.geometry().node_count());
+  std::vector<std::pair<int, int>> fallback;
+  for (std::size_t a = 0; a + 1 < knot_rows.size(); ++a) {
+    for (std::size_t b = 0; b + 1 < nkc; ++b) {
+      const int r0 = knot_rows[a];
+      const int r1 = knot_rows[a + 1];
+      const int c0 = knot_cols[b];
+      const int c1 = knot_cols[b + 1];
+      const CellCoord k00 = knot(a, b);
+      const CellCoord k01 = knot(a, b + 1);
+      const CellCoord k10 = knot(a + 1, b);
+      const CellCoord k11 = knot(a + 1, b + 1);
+      auto interp = [&](int r, int c) {
+        const double s = static_cast<double>(r - r0) / (r1 - r0);
+        const double t = static_cast<double>(c - c0) / (c1 - c0);
+        return CellCoord{(1 - s) * ((1 - t) * k00.col + t * k01.col) + s * ((1 - t) * k10.col + t * k11.col),
+                         (1 - s) * ((1 - t) * k00.row + t * k01.row) + s * ((1 - t) * k10.row + t * k11.row)};
+      };
+      const std::size_t block = a * (nkc - 1) + b;
+      const CellCoord guess = interp(centres[block].first, centres[block].second);
+      const CellCoord truth = centre_cells[block];
+      const bool ok = std::isfinite(k00.col) && std::isfinite(k01.col) && std::isfinite(k10.col) &&
+                      std::isfinite(k11.col) && std::isfinite(truth.col) &&
+                      std::abs(guess.col - truth.col) <= kMaxErrorCells &&
+                      std::abs(guess.row - truth.row) <= kMaxErrorCells;
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          if (ok) {
+            cells[grid.index(r, c)] = interp(r, c);
+          } else {
+            fallback.emplace_back(r, c);
+          }
+        }
+      }
+    }
+  }
+  if (!fallback.empty()) {
+    const std::vector<CellCoord> exact = exact_cells(grid, georef, fallback);
+    for (std::size_t k = 0; k < fallback.size(); ++k) {
+      cells[grid.index(fallback[k].first, fallback[k].second)] = exact[k];
+    }
+  }
+  return cells;
+}
+
 }  // namespace
 
 GeoPoint raster_centre(const Raster& raster) {
@@ -97,8 +183,7 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
   }
 
   const NorthEastBounds b = raster_footprint(raster, frame);
-  // The node lattice is anchored at the footprint, so a window selects nodes of the full grid
-  // (a windowed grid answers exactly like the full one). Shrink by a hair so the outermost nodes
+  // The node lattice is anchored at the footprint, so a window selects nodes of the full grid. Shrink by a hair so the outermost nodes
   // stay inside the footprint after round-off.
   const double shrink_m = 1e-6;
   const double north0_m = b.north_min_m + shrink_m;
@@ -132,20 +217,13 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
   Grid grid(frame, geometry);
   grid.set_source(raster.source);
 
-  std::vector<GeoPoint> nodes(geometry.node_count());
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      nodes[grid.index(r, c)] = frame.to_geodetic(grid.node_position(r, c));
-    }
-  }
-  std::vector<CellCoord> cells(nodes.size());
-  georef.geodetic_to_cell(nodes, cells);
+  const std::vector<CellCoord> cells = node_cells(grid, georef);
   const bool has_std = !raster.std_m.empty();
   std::vector<float> node_std;
   if (has_std) {
-    node_std.resize(nodes.size());
+    node_std.resize(cells.size());
   }
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
     const double d = sample_raster_bilinear(raster, cells[i]);
     grid.depth_data()[i] = static_cast<float>(d);
     if (has_std) {

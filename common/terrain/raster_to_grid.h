@@ -24,8 +24,8 @@ struct GridFromRasterOptions {
   /// Node spacing, same north and east; default: the raster's ground cell size at its centre,
   /// separately along north and east (rounded to the millimetre).
   std::optional<double> spacing_m;
-  /// Keep only the nodes of the full grid inside this rectangle (same node positions and answers as
-  /// the full grid, far less work for a local query).
+  /// Keep only the nodes of the full grid inside this rectangle (same node positions, and values
+  /// equal to within the 1e-4-cell transform approximation; far less work for a local query).
   std::optional<NorthEastBounds> window;
   /// Node std when the raster has no per-cell uncertainty band.
   double node_std_m = 0.0;
@@ -35,8 +35,9 @@ struct GridFromRasterOptions {
 ///
 /// The grid covers the largest north/east-aligned rectangle inside the raster's cell-centre
 /// footprint (so "outside the grid" means outside the data), possibly cut by options.window.
-/// Each node takes the raster's bilinear value at the node's exact position (WGS84 through
-/// GDAL/PROJ); a node touching a nodata cell stays nodata. A per-cell uncertainty band, if any, is
+/// Each node takes the raster's bilinear value at the node's position (WGS84 through GDAL/PROJ,
+/// exact every 16 nodes and interpolated in between to within 1e-4 cells, checked per block);
+/// a node touching a nodata cell stays nodata. A per-cell uncertainty band, if any, is
 /// resampled the same way into a per-node std.
 /// Throws TerrainError if the rectangle is empty or holds fewer than 2x2 nodes, or (without a
 /// window) if no node has data; a window wholly in a hole gives an all-nodata grid.

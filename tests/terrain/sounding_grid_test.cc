@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "common/terrain/sounding_grid.h"
+#include "common/terrain/terrain_error.h"
+#include "tests/terrain/temp_dir.h"
+#include "tests/terrain/test_grids.h"
+
+namespace terrlab::terrain {
+namespace {
+
+const LocalFrame kFrame(GeoPoint{deg_to_rad(42.05), deg_to_rad(3.22)});
+
+TEST(SoundingGrid, DenseSoundingsOfAPlaneGiveThePlane) {
+  std::mt19937_64 rng(3);
+  std::vector<Sounding> s;
+  for (int k = 0; k < 20000; ++k) {
+    const NorthEast p{-500 + 1000 * testing::uniform01(rng), -500 + 1000 * testing::uniform01(rng)};
+    s.push_back({kFrame.to_geodetic(p), 100.0 + 0.02 * p.north_m - 0.01 * p.east_m});
+  }
+  SoundingGridSpec spec;
+  spec.spacing_m = 20.0;
+  spec.node_std_m = 0.4;
+  spec.bounds = NorthEastBounds{-400, 400, -400, 400};
+  const Grid g = grid_soundings(s, kFrame, spec);
+  EXPECT_EQ(g.rows(), 41);
+  EXPECT_EQ(g.nodata_count(), 0U);
+  EXPECT_FLOAT_EQ(g.uniform_node_std_m(), 0.4F);
+  for (int r = 0; r < g.rows(); r += 5) {
+    for (int c = 0; c < g.cols(); c += 5) {
+      const NorthEast p = g.node_position(r, c);
+      EXPECT_NEAR(g.depth_m(r, c), 100.0 + 0.02 * p.north_m - 0.01 * p.east_m, 0.15);
+    }
+  }
+}
+
+TEST(SoundingGrid, NodesFarFromSoundingsStayNoData) {
+  std::vector<Sounding> s{{kFrame.to_geodetic({0, 0}), 50.0}, {kFrame.to_geodetic({200, 200}), 60.0}};
+  SoundingGridSpec spec;
+  spec.spacing_m = 10.0;
+  const Grid g = grid_soundings(s, kFrame, spec);
+  EXPECT_EQ(g.rows(), 21);
+  EXPECT_FLOAT_EQ(g.depth_m(0, 0), 50.0F);
+  EXPECT_FLOAT_EQ(g.depth_m(20, 20), 60.0F);
+  EXPECT_TRUE(std::isnan(g.depth_m(10, 10)));
+}
+
+TEST(SoundingGrid, ReadsXyzTextAndNamesBadLines) {
+  const testing::TempDir dir("xyz");
+  const std::string ok = dir.write("ok.xyz", "# lon lat elevation\n3.22 42.05 -20.5\n3.2201,42.0501,-21\n\n");
+  const auto s = read_xyz_soundings(ok, ZConvention::kElevation);
+  ASSERT_EQ(s.size(), 2U);
+  EXPECT_DOUBLE_EQ(s[0].depth_m, 20.5);
+  EXPECT_NEAR(rad_to_deg(s[1].position.lat_rad), 42.0501, 1e-12);
+  const std::string bad = dir.write("bad.xyz", "3.22 42.05 -20.5\n3.22 oops -1\n");
+  try {
+    read_xyz_soundings(bad, ZConvention::kElevation);
+    FAIL();
+  } catch (const TerrainError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_xyz_soundings(ok, ZConvention::kAuto), TerrainError);
+  EXPECT_THROW(read_xyz_soundings(dir.file("missing.xyz"), ZConvention::kDepth), TerrainError);
+  EXPECT_THROW(grid_soundings({}, kFrame, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace terrlab::terrain
