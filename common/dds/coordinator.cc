@@ -7,7 +7,6 @@
 #include <mutex>
 #include <sstream>
 
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
 namespace terrlab::dds {
 
@@ -23,27 +22,6 @@ std::string handle_key(const fdds::InstanceHandle_t& h) {
 }
 }  // namespace
 
-/// Liveliness of the status writers is how a participant's death shows (lease 1 s, terrlab_qos.xml).
-class Coordinator::StatusListener : public fdds::DataReaderListener {
- public:
-  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change > 0) {
-      std::lock_guard<std::mutex> lock(mutex);
-      lost.insert(handle_key(status.last_publication_handle));
-    }
-  }
-  std::set<std::string> take_lost() {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto out = lost;
-    lost.clear();
-    return out;
-  }
-
- private:
-  std::mutex mutex;
-  std::set<std::string> lost;
-};
-
 Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, CoordinatorHooks hooks,
                          std::vector<const UntypedReader*> local_readers,
                          std::vector<const UntypedWriter*> local_writers)
@@ -52,16 +30,13 @@ Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, C
       hooks_(std::move(hooks)),
       local_readers_(std::move(local_readers)),
       local_writers_(std::move(local_writers)),
-      listener_(std::make_unique<StatusListener>()),
       expected_(options_.expected.begin(), options_.expected.end()) {
   clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
   acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
-  status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_, listener_.get());
+  status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_);
 }
 
-Coordinator::~Coordinator() {
-  status_reader_.reset();  // detach the listener before it goes
-}
+Coordinator::~Coordinator() = default;
 
 void Coordinator::drain_statuses() {
   fdds::SampleInfo info;
@@ -87,21 +62,14 @@ void Coordinator::drain_statuses() {
     if (hooks_.status) hooks_.status(s);
     if (s.state() == msg::ParticipantState::FAILED) {
       throw RunAborted("participant '" + s.participant() + "' failed at step " + std::to_string(s.last_step()) +
-                       ": " + s.message());
+                           ": " + s.message(),
+                       s.participant());
     }
   }
 }
 
 void Coordinator::check_health() {
   drain_statuses();
-  for (const auto& key : listener_->take_lost()) {
-    auto it = writer_of_.find(key);
-    const std::string name = it == writer_of_.end() ? std::string("(unknown)") : it->second;
-    auto st = statuses_.find(name);
-    if (st != statuses_.end() && st->second.state() == msg::ParticipantState::FINISHED) continue;
-    throw RunAborted("participant '" + name + "' lost liveliness at step " + std::to_string(step_) +
-                     " (crashed, stopped or unreachable)");
-  }
   if (hooks_.poll) hooks_.poll();
 }
 
@@ -209,13 +177,16 @@ void Coordinator::run_step(uint64_t k) {
     if (!acks_->wait_for_data(20ms)) {
       check_health();
       if (Clock::now() > deadline) {
-        std::string late;
+        std::string late, first_late;
         for (const auto& name : expected_) {
-          if (!acked.count(name)) late += (late.empty() ? "'" : ", '") + name + "'";
+          if (acked.count(name)) continue;
+          late += (late.empty() ? "'" : ", '") + name + "'";
+          if (first_late.empty()) first_late = name;
         }
         throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
                          std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
-                         std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)");
+                             std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)",
+                         first_late);
       }
     }
   }
@@ -230,15 +201,18 @@ void Coordinator::run_step(uint64_t k) {
   }
 }
 
-void Coordinator::stop() {
+void Coordinator::stop(const std::string& gone) {
   try {
     publish_step(step_ + 1, msg::ClockCommand::STOP);
     clock_->wait_for_acks(500ms);
     const auto deadline = Clock::now() + options_.finish_timeout;
     auto all_finished = [&] {
       for (const auto& name : options_.expected) {
+        if (name == gone) continue;
         auto it = statuses_.find(name);
-        if (it == statuses_.end() || it->second.state() != msg::ParticipantState::FINISHED) return false;
+        if (it == statuses_.end()) return false;
+        const auto state = it->second.state();
+        if (state != msg::ParticipantState::FINISHED && state != msg::ParticipantState::FAILED) return false;
       }
       return true;
     };

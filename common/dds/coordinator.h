@@ -1,8 +1,11 @@
 #pragma once
 /// The coordinator side of the lockstep protocol (DESIGN.md section 4): waits until every expected
 /// participant is READY and discovery is complete, then publishes ClockStep{k, t_k} for k = 0..steps and
-/// starts step k+1 only when every participant acknowledged step k. A participant that fails, dies, loses
-/// liveliness or does not acknowledge within the step timeout aborts the run with its name (RunAborted).
+/// starts step k+1 only when every participant acknowledged step k. A participant that reports FAILED, or
+/// does not acknowledge within the step timeout (hung, frozen, dead on another host), aborts the run with
+/// its name (RunAborted); the launcher's poll hook adds the instant check of local child processes.
+/// (DDS liveliness was tried for this and not relied on: with Fast DDS 2.9 a frozen writer's AUTOMATIC
+/// liveliness did not lapse in the coordinator's reader.)
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -20,7 +23,13 @@ namespace terrlab::dds {
 /// The run cannot go on; what() names the participant and the reason.
 class RunAborted : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RunAborted(const std::string& what, std::string participant = {})
+      : std::runtime_error(what), participant_(std::move(participant)) {}
+  /// The participant at fault, when there is one.
+  const std::string& participant() const { return participant_; }
+
+ private:
+  std::string participant_;
 };
 
 struct CoordinatorOptions {
@@ -28,7 +37,7 @@ struct CoordinatorOptions {
   uint64_t steps = 0;                          ///< last step index (steps + 1 clock ticks including step 0)
   std::vector<std::string> expected;           ///< participant names that must join
   std::chrono::milliseconds ready_timeout{30000};
-  std::chrono::milliseconds step_timeout{2000};
+  std::chrono::milliseconds step_timeout{1500};
   std::chrono::milliseconds finish_timeout{3000};
 };
 
@@ -60,8 +69,9 @@ class Coordinator {
   void run();
   /// One step: ClockStep{k}, then every acknowledgement. run() is a loop over it.
   void run_step(uint64_t k);
-  /// Publishes STOP and waits (up to finish_timeout) for FINISHED statuses. Never throws.
-  void stop();
+  /// Publishes STOP and waits (up to finish_timeout) for FINISHED statuses of every participant but `gone`
+  /// (one known dead). Never throws.
+  void stop(const std::string& gone = {});
 
   uint64_t current_step() const { return step_; }
   /// Every lockstep writer's sample count after the last completed step (from the acks and local writers).
@@ -70,7 +80,6 @@ class Coordinator {
   const std::map<std::string, msg::ParticipantStatus>& statuses() const { return statuses_; }
 
  private:
-  class StatusListener;
   void drain_statuses();
   void check_health();
   bool discovery_complete(std::string* missing) const;
@@ -81,7 +90,6 @@ class Coordinator {
   CoordinatorHooks hooks_;
   std::vector<const UntypedReader*> local_readers_;
   std::vector<const UntypedWriter*> local_writers_;
-  std::unique_ptr<StatusListener> listener_;
   std::set<std::string> expected_;
   std::unique_ptr<Writer<msg::ClockStep>> clock_;
   std::unique_ptr<Reader<msg::ClockAck>> acks_;

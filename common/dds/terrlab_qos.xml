@@ -76,7 +76,7 @@
     </data_reader>
 
     <!-- Durable topics (SensorInfo, ScenarioConfig, ParticipantStatus): late joiners get the last sample
-         of every writer. Liveliness makes a dead writer visible to the coordinator within about 1 s. -->
+         of every writer. -->
     <data_writer profile_name="terrlab_durable_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -87,11 +87,6 @@
           <max_blocking_time><sec>5</sec></max_blocking_time>
         </reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period>
-        </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <times>
@@ -107,10 +102,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec></lease_duration>
-        </liveliness>
       </qos>
       <times>
         <initialAcknackDelay><sec>0</sec><nanosec>0</nanosec></initialAcknackDelay>

@@ -22,7 +22,7 @@
 namespace terrlab::dds {
 
 /// Stream topics are RELIABLE + KEEP_ALL + VOLATILE; durable ones keep the last sample per writer
-/// for late joiners (TRANSIENT_LOCAL) and carry liveliness.
+/// for late joiners (TRANSIENT_LOCAL).
 enum class QosClass { Stream, Durable };
 
 template <class T>

@@ -166,7 +166,9 @@ int run_scenario(const RunOptions& options) {
       for (const auto& e : children.reap()) {
         const uint64_t at = coordinator_ptr ? coordinator_ptr->current_step() : 0;
         throw dds::RunAborted("participant '" + e.name + "' (pid " + std::to_string(e.pid) + ") " + e.describe() +
-                              " at step " + std::to_string(at) + "; see " + (out_dir / "logs" / (e.name + ".log")).string());
+                                  " at step " + std::to_string(at) + "; see " +
+                                  (out_dir / "logs" / (e.name + ".log")).string(),
+                              e.name);
       }
     };
     hooks.step_sent = [&](const msg::ClockStep& s) { recorder.record(dds::topic_info("ClockStep"), &s); };
@@ -198,7 +200,9 @@ int run_scenario(const RunOptions& options) {
     } catch (const dds::RunAborted& e) {
       failure = e.what();
       exit_code = interrupted() ? kInterrupted : kRunFailed;
-      coordinator.stop();
+      progress.finish();
+      spdlog::error("{}", failure);  // reported now; the orderly shutdown follows
+      coordinator.stop(e.participant());
     }
     progress.finish();
     recorder.close();

@@ -15,3 +15,4 @@ function(terrlab_integration_test name)
 endfunction()
 
 terrlab_integration_test(lockstep_run_test)
+terrlab_integration_test(fault_test terrlab_mcap)
