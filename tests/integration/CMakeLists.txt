@@ -16,3 +16,5 @@ endfunction()
 
 terrlab_integration_test(lockstep_run_test)
 terrlab_integration_test(fault_test terrlab_mcap)
+terrlab_integration_test(netns_test)
+terrlab_integration_test(bad_samples_test)

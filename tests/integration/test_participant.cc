@@ -5,6 +5,7 @@
 ///                    [--samples-per-step 1] [--beams 16] [--crash-at K] [--hang-at K] [--fail-at K]
 #include <csignal>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   int samples_per_step = 1;
   int beams = 16;
   long long crash_at = -1, hang_at = -1, fail_at = -1;
+  int corrupt_every = 0;
   app.add_option("--publish", publish, "topics to publish")->delimiter(',');
   app.add_option("--subscribe", subscribe, "topics to consume")->delimiter(',');
   app.add_option("--samples-per-step", samples_per_step)->check(CLI::Range(1, 1000));
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--crash-at", crash_at, "abort() at this step");
   app.add_option("--hang-at", hang_at, "stop responding at this step");
   app.add_option("--fail-at", fail_at, "throw (report FAILED) at this step");
+  app.add_option("--corrupt-every", corrupt_every,
+                 "make every Nth step's samples invalid: NaN, out-of-range enum, beams over the bound (in turn)");
   CLI11_PARSE(app, argc, argv);
   start_node(node);
 
@@ -87,6 +91,8 @@ int main(int argc, char** argv) {
       if (in_truth) for (const auto& s : in_truth->samples()) acc = mix(fold_header(acc, s.header()), static_cast<uint64_t>(s.depth_m() * 100));
       if (in_nav) for (const auto& s : in_nav->samples()) acc = mix(fold_header(acc, s.header()), static_cast<uint64_t>(s.depth_m() * 100));
       if (in_ping) for (const auto& s : in_ping->samples()) acc = mix(fold_header(acc, s.header()), s.beams().size());
+      // Which kind of corruption this step carries (0 = none).
+      const int corrupt = corrupt_every > 0 && k > 0 && k % corrupt_every == 0 ? 1 + static_cast<int>((k / corrupt_every) % 3) : 0;
       for (int i = 0; i < samples_per_step; ++i) {
         // Exact stamps spread over (t_prev, t]; step 0 stamps everything at 0.
         const int64_t stamp = ctx.step == 0 ? 0
@@ -99,6 +105,7 @@ int main(int argc, char** argv) {
           s.lon_rad(-2.1);
           s.depth_m(as_value(acc));
           s.heading_rad(std::fmod(static_cast<double>(k) * 0.01, 6.28));
+          if (corrupt) s.depth_m(std::nan(""));
           out_truth->write(s);
         }
         if (out_nav) {
@@ -122,6 +129,9 @@ int main(int argc, char** argv) {
             beam.triple({20.0 + as_value(mix(acc, static_cast<uint64_t>(b))), 0.0, 0.5});
             beam.valid(true);
           }
+          if (corrupt == 1) s.beams()[0].triple({std::numeric_limits<double>::infinity(), 0.0, 0.5});
+          if (corrupt == 2) s.geometry(static_cast<msg::BeamGeometry>(7));
+          if (corrupt == 3) s.beams().resize(5000, s.beams().empty() ? msg::Beam() : s.beams()[0]);
           out_ping->write(s);
         }
       }
