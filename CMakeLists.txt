@@ -31,6 +31,12 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(common)
+# The components (docs/COMPONENTS.md); each joins the build when its folder exists.
+foreach(component vehicle_sim sensor_sim ins_bridge terrain_nav)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
 add_subdirectory(scenarios/runner)
 add_subdirectory(tests)
 add_subdirectory(bench)
