@@ -18,9 +18,11 @@ terrlab_library(terrlab_terrain
     triangle_mesh.cc
     bullet_heightfield.cc
     sounding_grid.cc
+    terrain_config.cc
   DEPS
     Eigen3::Eigen
     terrlab::geographiclib
+    terrlab_config
   PRIVATE_DEPS
     GDAL::GDAL
 )

@@ -1,0 +1,329 @@
+#include "common/terrain/terrain_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fnmatch.h>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "common/core/random_stream.h"
+#include "common/terrain/dtm_simulator.h"
+#include "common/terrain/gdal_raster.h"
+#include "common/terrain/raster_to_grid.h"
+#include "common/terrain/terrain_error.h"
+
+namespace terrlab::terrain {
+namespace {
+
+namespace fs = std::filesystem;
+using config::Check;
+using config::Section;
+
+constexpr double kMaxSizeM = 10000.0;
+
+/// The folder of the file `where` ("dir/file.yaml:12") names, or the current directory for a
+/// --set value or a name that is not an existing file.
+fs::path folder_of(const std::string& where) {
+  if (where.rfind("--set", 0) == 0) return fs::current_path();
+  const auto colon = where.rfind(':');
+  const fs::path file = colon == std::string::npos ? fs::path(where) : fs::path(where.substr(0, colon));
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return fs::current_path();
+  return fs::absolute(file).parent_path();
+}
+
+bool has_wildcard(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+
+/// One path entry resolved against `base`: an existing file, or the sorted files its file-name
+/// pattern matches (wildcards in the last component only). Errors name the entry.
+std::vector<fs::path> resolve_entry(const Section& sec, const std::string& entry, const fs::path& base) {
+  fs::path p(entry);
+  if (p.is_relative()) p = base / p;
+  p = p.lexically_normal();
+  std::error_code ec;
+  const std::string name = p.filename().string();
+  if (!has_wildcard(name)) {
+    if (has_wildcard(p.parent_path().string())) sec.fail("path", "wildcards only in the file name, got '" + entry + "'");
+    if (!fs::exists(p, ec)) sec.fail("path", "no such file: " + p.string());
+    if (!fs::is_regular_file(p, ec)) sec.fail("path", "not a regular file: " + p.string());
+    return {p};
+  }
+  if (!fs::is_directory(p.parent_path(), ec)) sec.fail("path", "no such folder: " + p.parent_path().string());
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(p.parent_path(), ec)) {
+    if (e.is_regular_file(ec) && ::fnmatch(name.c_str(), e.path().filename().c_str(), 0) == 0) out.push_back(e.path());
+  }
+  if (out.empty()) sec.fail("path", "no file matches '" + p.string() + "'");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// `path`: one string or a list of strings, resolved; required (the caller asks only when needed).
+std::vector<fs::path> read_paths(Section& sec, const std::optional<fs::path>& base_dir) {
+  if (!sec.has("path")) sec.fail("path", "missing required key (a file or a list of files)");
+  const fs::path base = base_dir ? fs::absolute(*base_dir) : folder_of(sec.where("path"));
+  const YAML::Node n = sec.node("path");
+  std::vector<std::string> entries;
+  if (n.IsScalar()) {
+    entries.push_back(n.Scalar());
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar()) sec.fail("path", "expected a file name, got a " + std::string(n[i].IsMap() ? "map" : "list") + " at index " + std::to_string(i));
+      entries.push_back(n[i].Scalar());
+    }
+  } else {
+    sec.fail("path", "expected a file name or a list of file names");
+  }
+  if (entries.empty()) sec.fail("path", "empty list of files");
+  std::vector<fs::path> out;
+  for (const std::string& e : entries) {
+    if (e.empty()) sec.fail("path", "empty file name");
+    for (fs::path& p : resolve_entry(sec, e, base)) {
+      if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+NorthEast read_point(Section sec) {
+  NorthEast p;
+  sec.require("north_m", p.north_m);
+  sec.require("east_m", p.east_m);
+  sec.finish();
+  return p;
+}
+
+NorthEastBounds read_region(Section parent) {
+  if (!parent.has("region")) parent.fail("region", "missing required key ({north_min_m, north_max_m, east_min_m, east_max_m})");
+  Section sec = parent.section("region");
+  NorthEastBounds b;
+  sec.require("north_min_m", b.north_min_m);
+  sec.require("north_max_m", b.north_max_m);
+  sec.require("east_min_m", b.east_min_m);
+  sec.require("east_max_m", b.east_max_m);
+  if (b.north_max_m <= b.north_min_m) sec.fail("north_max_m", "must be > north_min_m");
+  if (b.east_max_m <= b.east_min_m) sec.fail("east_max_m", "must be > east_min_m");
+  sec.finish();
+  return b;
+}
+
+SyntheticSeabedSpec read_synthetic(Section sec) {
+  SyntheticSeabedSpec s;
+  sec.get("size_north_m", s.size_north_m, Check{0.0, kMaxSizeM, true, false, {}});
+  sec.get("size_east_m", s.size_east_m, Check{0.0, kMaxSizeM, true, false, {}});
+  sec.get("spacing_m", s.spacing_m, Check::positive());
+  if (s.spacing_m > std::min(s.size_north_m, s.size_east_m) / 2.0) {
+    sec.fail("spacing_m", "must give at least 3x3 nodes over the size");
+  }
+  sec.get("base_depth_m", s.base_depth_m, Check::non_negative());
+  sec.get("slope_north", s.slope_north, Check::range(-1.0, 1.0));
+  sec.get("slope_east", s.slope_east, Check::range(-1.0, 1.0));
+  {
+    Section f = sec.section("fractal");
+    f.get("amplitude_m", s.fractal.amplitude_m, Check::non_negative());
+    f.get("roughness", s.fractal.roughness, Check{0.0, 1.0, false, true, {}});
+    f.get("wavelength_m", s.fractal.wavelength_m, Check::positive());
+    f.finish();
+  }
+  for (Section e : sec.list("seamounts")) {
+    Seamount m;
+    e.get("north_m", m.north_m);
+    e.get("east_m", m.east_m);
+    e.get("height_m", m.height_m);
+    e.get("radius_m", m.radius_m, Check::positive());
+    e.finish();
+    s.seamounts.push_back(m);
+  }
+  for (Section e : sec.list("canyons")) {
+    Canyon c;
+    if (!e.has("start")) e.fail("start", "missing required key ({north_m, east_m})");
+    if (!e.has("end")) e.fail("end", "missing required key ({north_m, east_m})");
+    c.start = read_point(e.section("start"));
+    c.end = read_point(e.section("end"));
+    e.get("depth_m", c.depth_m);
+    e.get("width_m", c.width_m, Check::positive());
+    e.finish();
+    s.canyons.push_back(c);
+  }
+  for (Section e : sec.list("ridge_fields")) {
+    RidgeField r;
+    r.region = read_region(e);
+    e.get("count", r.count, Check::range(0, 10000));
+    e.get("height_m", r.height_m);
+    e.get("width_m", r.width_m, Check::positive());
+    e.finish();
+    s.ridge_fields.push_back(r);
+  }
+  for (Section e : sec.list("plains")) {
+    FlatPlain p;
+    p.region = read_region(e);
+    e.get("depth_m", p.depth_m, Check::non_negative());
+    e.get("taper_m", p.taper_m, Check::non_negative());
+    e.finish();
+    s.plains.push_back(p);
+  }
+  for (Section e : sec.list("parallel_ridges")) {
+    ParallelRidges p;
+    p.region = read_region(e);
+    e.get("depth_m", p.depth_m, Check::non_negative());
+    e.get("amplitude_m", p.amplitude_m, Check::non_negative());
+    e.get("wavelength_m", p.wavelength_m, Check::positive());
+    double azimuth_deg = 0.0;
+    e.get("azimuth_deg", azimuth_deg, Check::range(-360.0, 360.0));
+    p.azimuth_rad = deg_to_rad(azimuth_deg);
+    e.get("taper_m", p.taper_m, Check::non_negative());
+    e.finish();
+    s.parallel_ridges.push_back(p);
+  }
+  sec.finish();
+  return s;
+}
+
+void read_origin(Section parent, TruthConfig& t) {
+  if (!parent.has("origin")) return;
+  Section o = parent.section("origin");
+  double lat = 0.0;
+  double lon = 0.0;
+  o.require("lat_deg", lat, Check::range(-89.0, 89.0));
+  o.require("lon_deg", lon, Check::range(-180.0, 180.0));
+  o.finish();
+  t.origin_lat_deg = lat;
+  t.origin_lon_deg = lon;
+}
+
+TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
+  TerrainConfig c;
+  {
+    Section t = terrain.section("truth");
+    std::string source = "synthetic";
+    t.get("source", source, Check::choices({"synthetic", "file"}));
+    c.truth.source = source == "file" ? TruthSource::kFile : TruthSource::kSynthetic;
+    read_origin(t, c.truth);
+    if (c.truth.source == TruthSource::kSynthetic) {
+      if (t.has("path")) t.fail("path", "only with source: file");
+      if (t.has("spacing_m")) t.fail("spacing_m", "only with source: file (synthetic: use synthetic.spacing_m)");
+      c.truth.where = t.where("synthetic");
+      c.truth.synthetic = read_synthetic(t.section("synthetic"));
+    } else {
+      if (t.has("synthetic")) t.fail("synthetic", "only with source: synthetic");
+      c.truth.where = t.where("path");
+      c.truth.paths = read_paths(t, base_dir);
+      if (t.has("spacing_m")) {
+        double spacing = 0.0;
+        t.get("spacing_m", spacing, Check::positive());
+        c.truth.spacing_m = spacing;
+      }
+    }
+    t.finish();
+  }
+  {
+    Section d = terrain.section("dtm");
+    std::string from = "truth";
+    d.get("from", from, Check::choices({"truth", "file"}));
+    c.dtm.from = from == "file" ? DtmSource::kFile : DtmSource::kTruth;
+    c.dtm.where = d.where(c.dtm.from == DtmSource::kFile ? "path" : "");
+    if (c.dtm.from == DtmSource::kFile) {
+      c.dtm.paths = read_paths(d, base_dir);
+    } else if (d.has("path")) {
+      d.fail("path", "only with from: file");
+    }
+    if (d.has("spacing_m") || c.dtm.from == DtmSource::kTruth) {
+      double spacing = DtmConfig::kDefaultSpacingM;
+      d.get("spacing_m", spacing, Check::positive());
+      c.dtm.spacing_m = spacing;
+    }
+    d.get("node_std_m", c.dtm.node_std_m, Check::non_negative());
+    d.get("node_correlation", c.dtm.node_correlation, Check{0.0, 1.0, false, true, {}});
+    std::string interpolation = "bilinear";
+    d.get("interpolation", interpolation, Check::choices({"nearest", "bilinear", "bicubic"}));
+    c.dtm.interpolation = parse_interpolation(interpolation);
+    d.finish();
+  }
+  terrain.finish();
+  return c;
+}
+
+[[noreturn]] void rethrow_as_config(const std::string& where, const std::string& key, const std::exception& e) {
+  throw config::Error(where + ": key '" + key + "': " + e.what());
+}
+
+GridFromRasterOptions raster_options(std::optional<double> spacing_m, std::optional<GeoPoint> origin) {
+  GridFromRasterOptions o;
+  o.spacing_m = spacing_m;
+  o.origin = origin;
+  return o;
+}
+
+std::vector<std::string> as_strings(const std::vector<fs::path>& paths) {
+  std::vector<std::string> out;
+  out.reserve(paths.size());
+  for (const auto& p : paths) out.push_back(p.string());
+  return out;
+}
+
+}  // namespace
+
+TerrainConfig read_terrain_config(Section terrain) { return read(std::move(terrain), std::nullopt); }
+
+TerrainConfig read_terrain_config(Section terrain, const fs::path& base_dir) {
+  return read(std::move(terrain), base_dir);
+}
+
+std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64_t scenario_seed) {
+  const TruthConfig& t = config.truth;
+  std::optional<GeoPoint> origin;
+  if (t.origin_lat_deg && t.origin_lon_deg) origin = GeoPoint{deg_to_rad(*t.origin_lat_deg), deg_to_rad(*t.origin_lon_deg)};
+  if (t.source == TruthSource::kSynthetic) {
+    RandomStream stream(scenario_seed, "terrain/truth");
+    const GeoPoint o = origin.value_or(GeoPoint{deg_to_rad(TerrainConfig::kDefaultOriginLatDeg),
+                                                deg_to_rad(TerrainConfig::kDefaultOriginLonDeg)});
+    try {
+      return std::make_shared<const Grid>(make_synthetic_seabed(t.synthetic, o, stream.next_u64()));
+    } catch (const std::invalid_argument& e) {
+      rethrow_as_config(t.where, "terrain.truth.synthetic", e);
+    }
+  }
+  try {
+    const Raster raster = read_rasters(as_strings(t.paths));
+    return std::make_shared<const Grid>(raster_to_grid(raster, raster_options(t.spacing_m, origin)));
+  } catch (const TerrainError& e) {
+    rethrow_as_config(t.where, "terrain.truth.path", e);
+  } catch (const std::invalid_argument& e) {
+    rethrow_as_config(t.where, "terrain.truth", e);
+  }
+}
+
+std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed) {
+  const DtmConfig& d = config.dtm;
+  RandomStream stream(scenario_seed, "terrain/dtm");
+  if (d.from == DtmSource::kTruth) {
+    DtmSimSpec spec;
+    spec.spacing_m = d.spacing_m.value_or(DtmConfig::kDefaultSpacingM);
+    spec.node_std_m = d.node_std_m;
+    spec.node_correlation = d.node_correlation;
+    try {
+      return std::make_shared<const Grid>(simulate_dtm(truth, spec, stream.next_u64()));
+    } catch (const std::invalid_argument& e) {
+      rethrow_as_config(d.where, "terrain.dtm", e);
+    }
+  }
+  try {
+    const Raster raster = read_rasters(as_strings(d.paths));
+    GridFromRasterOptions o = raster_options(d.spacing_m, truth.frame().origin());
+    o.node_std_m = d.node_std_m;
+    return std::make_shared<const Grid>(raster_to_grid(raster, o));
+  } catch (const TerrainError& e) {
+    rethrow_as_config(d.where, "terrain.dtm.path", e);
+  } catch (const std::invalid_argument& e) {
+    rethrow_as_config(d.where, "terrain.dtm", e);
+  }
+}
+
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm) {
+  MapErrorModel model;
+  model.node_correlation = config.dtm.node_correlation;
+  return make_map(std::move(dtm), config.dtm.interpolation, model);
+}
+
+}  // namespace terrlab::terrain

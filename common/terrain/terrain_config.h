@@ -1,0 +1,108 @@
+#pragma once
+
+/// The scenario's `terrain:` section (DESIGN.md §7): where the true terrain comes from (what sensors
+/// and the hull hit) and how the DTM the filters carry is made from it or read from a survey.
+///
+///   terrain:
+///     truth:
+///       source: synthetic            # synthetic | file
+///       path: [tiles/*.tif]          # file: one path or a list; '*' and '?' allowed in the file name
+///       spacing_m: 5                 # file: grid spacing (default: the raster's native ground spacing)
+///       origin: {lat_deg: 36.8, lon_deg: -121.82}   # frame origin (file: default the raster centre)
+///       synthetic: {size_north_m, size_east_m, spacing_m, base_depth_m, slope_north, slope_east,
+///                   fractal: {amplitude_m, roughness, wavelength_m},
+///                   seamounts: [{north_m, east_m, height_m, radius_m}],
+///                   canyons: [{start: {north_m, east_m}, end: {north_m, east_m}, depth_m, width_m}],
+///                   ridge_fields: [{region: {north_min_m, north_max_m, east_min_m, east_max_m},
+///                                   count, height_m, width_m}],
+///                   plains: [{region: {...}, depth_m, taper_m}],
+///                   parallel_ridges: [{region: {...}, depth_m, amplitude_m, wavelength_m,
+///                                      azimuth_deg, taper_m}]}
+///     dtm:
+///       from: truth                  # truth (DTM simulator) | file (a survey, read as is)
+///       path: survey.tif             # file: one path or a list
+///       spacing_m: 10                # truth: DTM spacing; file: default the native spacing
+///       node_std_m: 0.5              # truth: noise std added and stored; file: stored accuracy only
+///       node_correlation: 0.0        # [0, 1): correlation of neighbouring node errors (both uses)
+///       interpolation: bilinear      # nearest | bilinear | bicubic (the Map plug-in)
+///
+/// Relative paths are relative to the folder of the YAML file the key was read from (the scenario
+/// file; for a --set value or a document not read from a file: the current directory), unless the
+/// caller passes an explicit base directory. TerrainConfig holds them resolved (absolute, globs
+/// expanded, sorted), so it can be handed to another process as is.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/config/config.h"
+#include "common/terrain/grid.h"
+#include "common/terrain/make_map.h"
+#include "common/terrain/map.h"
+#include "common/terrain/synthetic_seabed.h"
+
+namespace terrlab::terrain {
+
+enum class TruthSource { kSynthetic, kFile };
+enum class DtmSource { kTruth, kFile };
+
+/// `terrain.truth`.
+struct TruthConfig {
+  TruthSource source = TruthSource::kSynthetic;
+  std::vector<std::filesystem::path> paths;  ///< file: existing files, absolute, globs expanded
+  std::optional<double> spacing_m;           ///< file: node spacing; default native
+  /// Frame origin; synthetic default below, file default the raster centre.
+  std::optional<double> origin_lat_deg;
+  std::optional<double> origin_lon_deg;
+  SyntheticSeabedSpec synthetic;
+  std::string where;  ///< "file:line" of `synthetic` or `path`, for errors found when building
+};
+
+/// `terrain.dtm`.
+struct DtmConfig {
+  DtmSource from = DtmSource::kTruth;
+  std::vector<std::filesystem::path> paths;  ///< file: existing files, absolute, globs expanded
+  std::optional<double> spacing_m;           ///< truth: default 10 m; file: default native
+  double node_std_m = 0.5;
+  double node_correlation = 0.0;
+  Interpolation interpolation = Interpolation::kBilinear;
+  std::string where;  ///< "file:line" of `path` (file) or of the section, for errors found when building
+
+  /// DTM spacing used with from: truth.
+  static constexpr double kDefaultSpacingM = 10.0;
+};
+
+struct TerrainConfig {
+  TruthConfig truth;
+  DtmConfig dtm;
+
+  /// Origin of a synthetic truth when the scenario gives none (Monterey Bay).
+  static constexpr double kDefaultOriginLatDeg = 36.8;
+  static constexpr double kDefaultOriginLonDeg = -121.82;
+};
+
+/// Reads and validates `terrain:` (unknown keys, wrong types, bad values, missing or unmatched
+/// files are config::Error "FILE:LINE: key 'terrain.truth.path': ..."). Relative paths: against the
+/// folder of the file the key came from (see the header comment).
+TerrainConfig read_terrain_config(terrlab::config::Section terrain);
+/// As above, relative paths against `base_dir` (e.g. when the section came from a generated file).
+TerrainConfig read_terrain_config(terrlab::config::Section terrain, const std::filesystem::path& base_dir);
+
+/// The true terrain (what sensors and the hull hit), in its local N/E/D frame. Deterministic from
+/// (config, seed): synthetic relief from RandomStream(seed, "terrain/truth"), or the file(s)
+/// mosaicked and gridded. Throws config::Error (naming the section's file:line) when the files
+/// cannot be read or mosaicked, or the synthetic relief comes out above the surface.
+std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64_t scenario_seed);
+
+/// The DTM grid the filters carry (never the truth itself unless dtm.from: truth with node_std_m: 0),
+/// noise from RandomStream(seed, "terrain/dtm"). A DTM from a file is laid in the truth's frame
+/// (same origin), so N/E positions mean the same in both. Throws config::Error like build_truth.
+std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed);
+
+/// The Map plug-in of dtm.interpolation over the DTM, with dtm.node_correlation as its error model.
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm);
+
+}  // namespace terrlab::terrain
