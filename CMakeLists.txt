@@ -31,8 +31,10 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(common)
-# The components (docs/COMPONENTS.md); each joins the build when its folder exists.
-foreach(component vehicle_sim sensor_sim ins_bridge terrain_nav)
+# The components (docs/COMPONENTS.md); each joins the build when its folder exists. While components are
+# being written side by side, configure a build of only some: -DTERRLAB_COMPONENTS="ins_bridge;terrain_nav".
+set(TERRLAB_COMPONENTS "vehicle_sim;sensor_sim;ins_bridge;terrain_nav" CACHE STRING "components to build")
+foreach(component ${TERRLAB_COMPONENTS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,7 +1,7 @@
 # Google Benchmark executables (not run by ctest); figures go into the README's performance table.
 add_subdirectory(terrain)
 add_subdirectory(dds)
-foreach(component vehicle_sim sensor_sim ins_bridge terrain_nav)
+foreach(component ${TERRLAB_COMPONENTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
