@@ -8,6 +8,8 @@ terrlab_library(terrlab_runner
     recorder.cc
     run_command.cc
     replay_command.cc
-  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog)
+    evaluation.cc
+    run_outputs.cc
+  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command CLI11::CLI11)

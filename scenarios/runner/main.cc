@@ -7,6 +7,7 @@
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/replay_command.h"
 #include "scenarios/runner/run_command.h"
+#include "scenarios/runner/run_outputs.h"
 
 using namespace terrlab::runner;
 
@@ -46,6 +47,11 @@ int main(int argc, char** argv) {
     replay.transport = terrlab::dds::parse_transport(replay_transport);
     exit_code = replay_recording(replay);
   });
+
+  std::filesystem::path evaluate_dir;
+  auto* evaluate_cmd = app.add_subcommand("evaluate", "recompute the CSV files and metrics.json of a run from its record.mcap");
+  evaluate_cmd->add_option("run_dir", evaluate_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  evaluate_cmd->callback([&] { exit_code = evaluate_run(evaluate_dir); });
 
   add_map_command(app, exit_code);
 

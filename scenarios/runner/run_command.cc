@@ -18,6 +18,7 @@
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
+#include "scenarios/runner/run_outputs.h"
 #include "scenarios/runner/scenario.h"
 
 namespace terrlab::runner {
@@ -27,19 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-      continue;
-    }
-    out += c;
-  }
-  return out;
-}
 
 void write_text(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
@@ -123,7 +111,6 @@ int run_scenario(const RunOptions& options) {
   int exit_code = kOk;
   std::string failure;
   uint64_t steps_done = 0;
-  std::map<std::string, uint64_t> counts;
   uint64_t rejected = 0;
   try {
     for (const auto& p : sc.participants) {
@@ -206,7 +193,6 @@ int run_scenario(const RunOptions& options) {
     }
     progress.finish();
     recorder.close();
-    counts = recorder.counts();
     rejected = recorder.rejected();
   } catch (const std::exception& e) {
     failure = e.what();
@@ -221,26 +207,20 @@ int run_scenario(const RunOptions& options) {
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   const double sim_s = steps_done > 0 ? static_cast<double>(steps_done - 1) * sc.step_s : 0.0;
-  {
-    std::ostringstream m;
-    m << std::setprecision(10) << "{\n  \"run\": {\n"
-      << "    \"scenario\": \"" << json_escape(sc.name) << "\",\n"
-      << "    \"seed\": " << sc.seed << ",\n"
-      << "    \"ok\": " << (exit_code == kOk ? "true" : "false") << ",\n"
-      << "    \"failure\": \"" << json_escape(failure) << "\",\n"
-      << "    \"sim_duration_s\": " << sim_s << ",\n"
-      << "    \"wall_s\": " << wall_s << ",\n"
-      << "    \"rtf\": " << (wall_s > 0 ? sim_s / wall_s : 0.0) << ",\n"
-      << "    \"steps\": " << steps_done << ",\n"
-      << "    \"rejected_samples\": " << rejected << ",\n"
-      << "    \"messages\": {";
-    bool first = true;
-    for (const auto& [topic, n] : counts) {
-      m << (first ? "" : ", ") << "\"" << topic << "\": " << n;
-      first = false;
-    }
-    m << "}\n  }\n}\n";
-    write_text(out_dir / "metrics.json", m.str());
+  RunInfo info;
+  info.scenario = sc.name;
+  info.seed = sc.seed;
+  info.ok = exit_code == kOk;
+  info.failure = failure;
+  info.sim_duration_s = sim_s;
+  info.wall_s = wall_s;
+  info.steps = steps_done;
+  info.rejected_samples = rejected;
+  try {
+    write_run_outputs(out_dir, info);
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab: evaluating the run: " << e.what() << "\n";
+    if (exit_code == kOk) exit_code = kRunFailed;
   }
   if (exit_code != kOk) {
     std::cerr << "terrlab: run '" << sc.name << "' failed: " << failure << "\n"

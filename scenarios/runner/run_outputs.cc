@@ -1,0 +1,242 @@
+#include "scenarios/runner/run_outputs.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/dds/endpoints.h"
+#include "common/mcap/reader.h"
+#include "scenarios/runner/evaluation.h"
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan"); }
+std::string t_s(int64_t t_ns) { return fmt::format("{:.9f}", static_cast<double>(t_ns) * 1e-9); }
+
+ordered_json json_number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+ordered_json to_json(const eval::EstimateMetrics& m) {
+  ordered_json j;
+  j["fixes"] = m.fixes;
+  j["rms_horizontal_error_m"] = json_number(m.rms_horizontal_error_m);
+  j["cep50_m"] = json_number(m.cep50_m);
+  j["cep95_m"] = json_number(m.cep95_m);
+  j["final_horizontal_error_m"] = json_number(m.final_horizontal_error_m);
+  j["nees_mean"] = json_number(m.nees_mean);
+  j["nees_within_95_pct"] = m.nees_within_95_pct;
+  j["convergence_time_s"] = m.convergence_time_s ? ordered_json(*m.convergence_time_s) : ordered_json(nullptr);
+  return j;
+}
+
+const char* status_name(msg::FixStatus s) {
+  switch (s) {
+    case msg::FixStatus::INITIALISING: return "initialising";
+    case msg::FixStatus::CONVERGED: return "converged";
+    case msg::FixStatus::DIVERGED: return "diverged";
+    case msg::FixStatus::NO_COVERAGE: return "no_coverage";
+  }
+  return "unknown";
+}
+
+class Csv {
+ public:
+  Csv(const fs::path& file, const std::string& header) : out_(file), file_(file) {
+    out_ << header << '\n';
+  }
+  ~Csv() = default;
+  std::ofstream& row() { return out_; }
+  void check() {
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + file_.string());
+  }
+
+ private:
+  std::ofstream out_;
+  fs::path file_;
+};
+
+}  // namespace
+
+void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double convergence_threshold_m) {
+  const fs::path record = run_dir / "record.mcap";
+  std::vector<msg::VehicleTruth> truth;
+  std::vector<msg::NavSolution> nav;
+  std::map<std::string, std::vector<msg::PositionFix>> fixes;
+  std::map<std::string, uint64_t> messages;
+  {
+    mcap::Reader reader(record);
+    std::map<uint16_t, const dds::TopicInfo*> topic_of;
+    for (const auto& [id, ch] : reader.channels()) {
+      try {
+        topic_of[id] = &dds::topic_info(ch.topic);
+      } catch (const std::out_of_range&) {
+      }
+    }
+    reader.for_each_message([&](const mcap::Message& m) {
+      auto it = topic_of.find(m.channel_id);
+      if (it == topic_of.end()) return;
+      const auto& topic = *it->second;
+      ++messages[topic.name];
+      if (topic.name == "VehicleTruth") {
+        truth.push_back(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size())));
+      } else if (topic.name == "NavSolution") {
+        nav.push_back(*std::static_pointer_cast<msg::NavSolution>(dds::deserialize(topic, m.data.data(), m.data.size())));
+      } else if (topic.name == "PositionFix") {
+        auto f = std::static_pointer_cast<msg::PositionFix>(dds::deserialize(topic, m.data.data(), m.data.size()));
+        fixes[f->estimator()].push_back(*f);
+      }
+    });
+  }
+
+  std::vector<eval::TruthSample> truth_series;
+  {
+    Csv csv(run_dir / "truth.csv",
+            "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,v_north_mps,v_east_mps,v_down_mps,altitude_m,"
+            "altitude_valid,seabed_contact");
+    for (const auto& s : truth) {
+      truth_series.push_back({s.header().stamp_ns(), s.lat_rad(), s.lon_rad(), s.depth_m()});
+      csv.row() << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
+                << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ','
+                << num(s.heading_rad()) << ',' << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ','
+                << num(s.v_N_mps().z()) << ',' << num(s.altitude_m()) << ',' << (s.altitude_valid() ? 1 : 0) << ','
+                << (s.seabed_contact() ? 1 : 0) << '\n';
+    }
+    csv.check();
+  }
+
+  ordered_json metrics;
+  {
+    ordered_json run;
+    run["scenario"] = info.scenario;
+    run["seed"] = info.seed;
+    run["ok"] = info.ok;
+    run["failure"] = info.failure;
+    run["sim_duration_s"] = info.sim_duration_s;
+    run["wall_s"] = info.wall_s;
+    run["rtf"] = info.wall_s > 0 ? info.sim_duration_s / info.wall_s : 0.0;
+    run["steps"] = info.steps;
+    run["rejected_samples"] = info.rejected_samples;
+    run["messages"] = messages;
+    metrics["run"] = run;
+  }
+
+  {
+    std::vector<eval::EstimateSample> est;
+    for (const auto& s : nav) {
+      eval::EstimateSample e;
+      e.t_ns = s.header().stamp_ns();
+      e.lat_rad = s.lat_rad();
+      e.lon_rad = s.lon_rad();
+      e.depth_m = s.depth_m();
+      e.cov_NE_m2 << s.cov_NE_m2()[0], s.cov_NE_m2()[1], s.cov_NE_m2()[2], s.cov_NE_m2()[3];
+      est.push_back(e);
+    }
+    const auto errors = eval::errors_against_truth(truth_series, est);
+    Csv csv(run_dir / "nav.csv",
+            "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,north_std_m,east_std_m,depth_std_m,cov_nn_m2,"
+            "cov_ne_m2,cov_ee_m2,fixes_accepted,fixes_rejected,north_error_m,east_error_m,horizontal_error_m,nees");
+    std::size_t k = 0;
+    for (const auto& s : nav) {
+      auto& r = csv.row();
+      r << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
+        << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
+        << num(s.north_std_m()) << ',' << num(s.east_std_m()) << ',' << num(s.depth_std_m()) << ','
+        << num(s.cov_NE_m2()[0]) << ',' << num(s.cov_NE_m2()[1]) << ',' << num(s.cov_NE_m2()[3]) << ','
+        << s.fixes_accepted() << ',' << s.fixes_rejected();
+      if (k < errors.size() && errors[k].t_ns == s.header().stamp_ns()) {
+        r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
+          << num(errors[k].nees) << '\n';
+        ++k;
+      } else {
+        r << ",,,,\n";  // outside the truth's time span
+      }
+    }
+    csv.check();
+    if (!nav.empty()) {
+      auto j = to_json(eval::summarize(errors, convergence_threshold_m));
+      j["final_fixes_accepted"] = nav.back().fixes_accepted();
+      j["final_fixes_rejected"] = nav.back().fixes_rejected();
+      metrics["ins"] = j;
+    }
+  }
+
+  ordered_json estimators = ordered_json::object();
+  for (const auto& [name, list] : fixes) {
+    std::vector<eval::EstimateSample> est;
+    for (const auto& f : list) {
+      eval::EstimateSample e;
+      e.t_ns = f.header().stamp_ns();
+      e.lat_rad = f.lat_rad();
+      e.lon_rad = f.lon_rad();
+      e.depth_m = f.depth_m();
+      e.cov_NE_m2 << f.cov_NED_m2()[0], f.cov_NED_m2()[1], f.cov_NED_m2()[3], f.cov_NED_m2()[4];
+      est.push_back(e);
+    }
+    const auto errors = eval::errors_against_truth(truth_series, est);
+    Csv csv(run_dir / ("fix_" + name + ".csv"),
+            "t_s,lat_deg,lon_deg,depth_m,cov_nn_m2,cov_ne_m2,cov_ee_m2,cov_dd_m2,depth_bias_m,depth_bias_std_m,status,"
+            "beams_used,north_error_m,east_error_m,horizontal_error_m,nees");
+    std::size_t k = 0;
+    for (const auto& f : list) {
+      auto& r = csv.row();
+      r << t_s(f.header().stamp_ns()) << ',' << num(f.lat_rad() * kDeg) << ',' << num(f.lon_rad() * kDeg) << ','
+        << num(f.depth_m()) << ',' << num(f.cov_NED_m2()[0]) << ',' << num(f.cov_NED_m2()[1]) << ','
+        << num(f.cov_NED_m2()[4]) << ',' << num(f.cov_NED_m2()[8]) << ',' << num(f.depth_bias_m()) << ','
+        << num(f.depth_bias_std_m()) << ',' << status_name(f.status()) << ',' << f.beams_used();
+      if (k < errors.size() && errors[k].t_ns == f.header().stamp_ns()) {
+        r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
+          << num(errors[k].nees) << '\n';
+        ++k;
+      } else {
+        r << ",,,,\n";
+      }
+    }
+    csv.check();
+    auto j = to_json(eval::summarize(errors, convergence_threshold_m));
+    uint64_t diverged = 0;
+    for (const auto& f : list) diverged += f.status() == msg::FixStatus::DIVERGED ? 1 : 0;
+    j["diverged_fixes"] = diverged;
+    estimators[name] = j;
+  }
+  metrics["estimators"] = estimators;
+
+  std::ofstream out(run_dir / "metrics.json");
+  out << metrics.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write " + (run_dir / "metrics.json").string());
+}
+
+int evaluate_run(const fs::path& run_dir) {
+  RunInfo info;
+  try {
+    std::ifstream in(run_dir / "metrics.json");
+    if (in) {
+      const auto old = nlohmann::json::parse(in);
+      const auto& run = old.at("run");
+      info.scenario = run.value("scenario", "");
+      info.seed = run.value("seed", uint64_t{0});
+      info.ok = run.value("ok", false);
+      info.failure = run.value("failure", "");
+      info.sim_duration_s = run.value("sim_duration_s", 0.0);
+      info.wall_s = run.value("wall_s", 0.0);
+      info.steps = run.value("steps", uint64_t{0});
+      info.rejected_samples = run.value("rejected_samples", uint64_t{0});
+    }
+    write_run_outputs(run_dir, info);
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab evaluate: " << run_dir.string() << ": " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace terrlab::runner

@@ -1,0 +1,29 @@
+#pragma once
+/// What a run leaves behind besides the recording (DESIGN.md section 8): tidy CSV time series and
+/// metrics.json, both computed from record.mcap alone, so `terrlab evaluate RUN_DIR` gives the same files.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace terrlab::runner {
+
+struct RunInfo {
+  std::string scenario;
+  uint64_t seed = 0;
+  bool ok = false;
+  std::string failure;
+  double sim_duration_s = 0;
+  double wall_s = 0;
+  uint64_t steps = 0;
+  uint64_t rejected_samples = 0;
+};
+
+/// Reads run_dir/record.mcap; writes truth.csv, nav.csv, fix_<estimator>.csv and metrics.json (run, ins,
+/// estimators). Throws std::runtime_error naming the file on an unreadable recording.
+void write_run_outputs(const std::filesystem::path& run_dir, const RunInfo& info, double convergence_threshold_m = 20.0);
+
+/// `terrlab evaluate RUN_DIR`: recomputes the CSV files and metrics.json, keeping metrics.json's run section.
+int evaluate_run(const std::filesystem::path& run_dir);
+
+}  // namespace terrlab::runner
