@@ -10,6 +10,9 @@ terrlab_library(terrlab_runner
     replay_command.cc
     evaluation.cc
     run_outputs.cc
+    report_command.cc
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command CLI11::CLI11)
+target_compile_definitions(terrlab_runner PRIVATE TERRLAB_REPORT_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/report.py")
+configure_file(report.py ${CMAKE_BINARY_DIR}/bin/report.py COPYONLY)

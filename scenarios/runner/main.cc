@@ -6,6 +6,7 @@
 
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/replay_command.h"
+#include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
 #include "scenarios/runner/run_outputs.h"
 
@@ -52,6 +53,11 @@ int main(int argc, char** argv) {
   auto* evaluate_cmd = app.add_subcommand("evaluate", "recompute the CSV files and metrics.json of a run from its record.mcap");
   evaluate_cmd->add_option("run_dir", evaluate_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
   evaluate_cmd->callback([&] { exit_code = evaluate_run(evaluate_dir); });
+
+  std::filesystem::path report_dir;
+  auto* report_cmd = app.add_subcommand("report", "regenerate report.html and its plots from a run folder");
+  report_cmd->add_option("run_dir", report_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  report_cmd->callback([&] { exit_code = make_report(report_dir); });
 
   add_map_command(app, exit_code);
 

@@ -18,6 +18,7 @@
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
+#include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_outputs.h"
 #include "scenarios/runner/scenario.h"
 
@@ -218,6 +219,7 @@ int run_scenario(const RunOptions& options) {
   info.rejected_samples = rejected;
   try {
     write_run_outputs(out_dir, info);
+    if (sc.report && make_report(out_dir) != 0 && exit_code == kOk) exit_code = kRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "terrlab: evaluating the run: " << e.what() << "\n";
     if (exit_code == kOk) exit_code = kRunFailed;

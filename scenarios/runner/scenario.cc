@@ -34,6 +34,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   sc.output_dir = "runs/" + sc.name + "-" + std::to_string(sc.seed);
   auto output = root.section("output");
   output.get("dir", sc.output_dir);
+  output.get("report", sc.report);
   output.finish();
   auto run = root.section("run");
   run.get("ready_timeout_s", sc.run.ready_timeout_s, config::Check::range(0.1, 3600));

@@ -37,6 +37,7 @@ struct Scenario {
   double duration_s = 60.0;
   double step_s = 0.1;
   std::string output_dir;            ///< default runs/<name>-<seed>
+  bool report = true;                ///< output.report: make report.html after the run
   RunSettings run;
   std::vector<ParticipantSpec> participants;
 

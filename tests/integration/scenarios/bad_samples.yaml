@@ -4,6 +4,7 @@ name: bad_samples
 seed: 3
 duration_s: 5
 step_s: 0.1
+output: {report: false}   # reports are tested on their own
 participants:
   - {name: rogue, executable: test_participant, args: [--publish, "VehicleTruth,BathyPing", --corrupt-every, "5", --beams, "8"]}
   - {name: consumer, executable: test_participant, args: [--subscribe, "VehicleTruth,BathyPing", --publish, NavSolution]}

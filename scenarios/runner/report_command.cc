@@ -1,0 +1,44 @@
+#include "scenarios/runner/report_command.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <iostream>
+#include <string>
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+/// report.py beside the executable (copied there by the build), else in the source tree.
+fs::path report_script() {
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(exe.parent_path() / "report.py")) return exe.parent_path() / "report.py";
+  return fs::path(TERRLAB_REPORT_SOURCE_FILE);
+}
+}  // namespace
+
+int make_report(const fs::path& run_dir) {
+  const std::string python = "/usr/bin/python3";  // Debian's, where python3-matplotlib lives (TOOLCHAIN.md)
+  const std::string script = report_script().string();
+  const std::string dir = run_dir.string();
+  if (access(python.c_str(), X_OK) != 0) {
+    std::cerr << "terrlab report: " << python << " not found (install python3-matplotlib)\n";
+    return 1;
+  }
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(python.c_str(), python.c_str(), script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "terrlab report: " << script << " failed for " << dir << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace terrlab::runner
