@@ -1,0 +1,24 @@
+# ins_bridge: INS error simulation (bias model, strapdown IMU + aided ESKF), pressure to depth, and the
+# bridge from external navigation systems. Pure core terrlab_ins (Eigen, no DDS); the node in node/.
+terrlab_library(terrlab_ins
+  SOURCES
+    aided_ins.cc
+    aiding_sensors.cc
+    bias_model.cc
+    depth_formula.cc
+    eskf.cc
+    external_nav.cc
+    imu_errors.cc
+    imu_simulator.cc
+    ins_config.cc
+    make_nav_model.cc
+    so3.cc
+    strapdown.cc
+  DEPS terrlab_core terrlab_config Eigen3::Eigen)
+
+# `terrlab depth ...`, wired into the terrlab command by the runner.
+terrlab_library(terrlab_depth_command
+  SOURCES depth_command.cc
+  DEPS terrlab_ins CLI11::CLI11)
+
+add_subdirectory(node)

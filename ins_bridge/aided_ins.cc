@@ -1,0 +1,256 @@
+#include "ins_bridge/aided_ins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+#include "common/core/rotations.h"
+#include "ins_bridge/so3.h"
+
+namespace terrlab::ins {
+
+namespace {
+
+Euler euler_of(const Eigen::Quaterniond& q) { return euler_from_R_N_B(q.toRotationMatrix()); }
+
+}  // namespace
+
+NavOutput nav_output(SimTime t, const NavState& x, const ErrorCov& P) {
+  NavOutput o;
+  o.t = t;
+  o.lat_rad = x.lat_rad;
+  o.lon_rad = x.lon_rad;
+  o.depth_m = x.depth_m();
+  const Euler e = euler_of(x.q_N_B);
+  o.roll_rad = e.roll;
+  o.pitch_rad = e.pitch;
+  o.heading_rad = e.heading;
+  o.north_std_m = std::sqrt(P(err::kPos, err::kPos));
+  o.east_std_m = std::sqrt(P(err::kPos + 1, err::kPos + 1));
+  o.depth_std_m = std::sqrt(P(err::kPos + 2, err::kPos + 2));
+  o.cov_NE_m2 = P.block<2, 2>(err::kPos, err::kPos);
+  o.v_N_mps = x.v_N_mps;
+  /// Σ_euler = J P_θθ Jᵀ, J by central differences of the ZYX angles under Exp(δθ).
+  Eigen::Matrix3d J;
+  const double h = 1e-6;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d(i) = h;
+    const Euler a = euler_of(quat_exp(d) * x.q_N_B);
+    const Euler b = euler_of(quat_exp(-d) * x.q_N_B);
+    J(0, i) = wrap_pi(a.roll - b.roll) / (2 * h);
+    J(1, i) = wrap_pi(a.pitch - b.pitch) / (2 * h);
+    J(2, i) = wrap_pi(a.heading - b.heading) / (2 * h);
+  }
+  const Eigen::Matrix3d S = J * P.block<3, 3>(err::kAtt, err::kAtt) * J.transpose();
+  o.roll_std_rad = std::sqrt(std::max(0.0, S(0, 0)));
+  o.pitch_std_rad = std::sqrt(std::max(0.0, S(1, 1)));
+  o.heading_std_rad = std::sqrt(std::max(0.0, S(2, 2)));
+  return o;
+}
+
+AidedIns::AidedIns(const AidedInsOptions& options, std::uint64_t seed)
+    : options_(options),
+      noise_(EskfNoise::from(options.imu)),
+      imu_errors_(options.imu, seed),
+      sensors_(options.dvl, options.depth, options.heading, options.gnss, seed),
+      initial_stream_(seed, "ins/initial"),
+      imu_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / options.imu_rate_hz))) {
+  if (!(options.imu_rate_hz > 0) || imu_period_ns_ <= 0) throw std::invalid_argument("imu_rate_hz must be > 0");
+  if (!(options.history_s > 0)) throw std::invalid_argument("history_s must be > 0");
+  if (!(options.gate_probability > 0 && options.gate_probability < 1)) {
+    throw std::invalid_argument("gate_probability must be in (0, 1)");
+  }
+}
+
+void AidedIns::add_truth(const TruthSample& truth) {
+  if (!started_) {
+    Epoch e;
+    e.t = truth.t;
+    e.x = nav_state_from_truth(truth);
+    const InitialUncertainty& u = options_.initial;
+    ErrorVector sd;
+    sd << u.horizontal_std_m, u.horizontal_std_m, u.depth_std_m, u.velocity_std_mps, u.velocity_std_mps,
+        u.velocity_std_mps, u.roll_pitch_std_rad, u.roll_pitch_std_rad, u.heading_std_rad,
+        Eigen::Vector3d::Constant(noise_.accel_bias_sigma_mps2), Eigen::Vector3d::Constant(noise_.gyro_bias_sigma_rps);
+    e.P = sd.cwiseProduct(sd).asDiagonal();
+    if (u.draw_errors) {
+      /// Estimate = truth − error: inject the negated draw (the bias estimates start at zero, their
+      /// errors are the IMU's own biases).
+      ErrorVector dx = ErrorVector::Zero();
+      for (int i = 0; i < 9; ++i) dx(i) = initial_stream_.normal(0.0, sd(i));
+      eskf_inject(e.x, -dx);
+    }
+    sensors_.sample(truth, e.measurements);
+    if (options_.filter_enabled) apply_measurements(e);
+    history_.push_back(std::move(e));
+    last_truth_ = truth;
+    started_ = true;
+    return;
+  }
+  if (truth.t <= last_truth_.t) return;
+  if ((truth.t - last_truth_.t).count() < imu_period_ns_ - imu_period_ns_ / 1000) return;  // decimate
+  Epoch e;
+  e.t = truth.t;
+  e.imu = ideal_increment(last_truth_, truth);
+  imu_errors_.corrupt(e.imu);
+  sensors_.sample(truth, e.measurements);
+  propagate(history_.back(), e);
+  history_.push_back(std::move(e));
+  last_truth_ = truth;
+  const SimTime keep = from_seconds(options_.history_s);
+  while (history_.size() > 2 && history_.back().t - history_[1].t > keep) history_.pop_front();
+  // Fixes that waited for the INS to reach their stamp.
+  std::vector<PositionFixSample> waiting;
+  waiting.swap(pending_);
+  for (auto& f : waiting) {
+    if (f.t <= truth.t) {
+      const FixOutcome o = fuse(f);
+      (o == FixOutcome::kAccepted ? accepted_ : rejected_)++;
+    } else {
+      pending_.push_back(std::move(f));
+    }
+  }
+}
+
+void AidedIns::propagate(const Epoch& prev, Epoch& next) const {
+  next.x = prev.x;
+  next.P = prev.P;
+  const double dt = next.imu.dt_s;
+  const Eigen::Vector3d dtheta = next.imu.dtheta_B_rad - prev.x.b_g_rps * dt;
+  const Eigen::Vector3d dv = next.imu.dv_B_mps - prev.x.b_a_mps2 * dt;
+  eskf_predict(prev.x, dv / dt, dt, noise_, next.P);
+  strapdown_step(next.x, dtheta, dv, dt);
+  if (options_.filter_enabled) {
+    apply_measurements(next);
+    for (const auto& f : next.fixes) apply_fix(next, f);
+  }
+}
+
+void AidedIns::apply_measurements(Epoch& e) const {
+  constexpr double kNoGate = std::numeric_limits<double>::infinity();
+  using Kind = AidingMeasurement::Kind;
+  for (const auto& m : e.measurements) {
+    switch (m.kind) {
+      case Kind::kDvlVelocity: {
+        Eigen::Vector3d y;
+        Eigen::Matrix<double, 3, kErrorStates> H;
+        Eigen::Matrix3d R;
+        velocity_B_model(e.x, m.value, m.std, y, H, R);
+        eskf_update<3>(e.x, e.P, y, H, R, kNoGate);
+        break;
+      }
+      case Kind::kDepth: {
+        Eigen::Matrix<double, 1, 1> y, R;
+        Eigen::Matrix<double, 1, kErrorStates> H;
+        depth_model(e.x, m.value.x(), m.std, y, H, R);
+        eskf_update<1>(e.x, e.P, y, H, R, kNoGate);
+        break;
+      }
+      case Kind::kHeading: {
+        Eigen::Matrix<double, 1, 1> y, R;
+        Eigen::Matrix<double, 1, kErrorStates> H;
+        heading_model(e.x, m.value.x(), m.std, y, H, R);
+        eskf_update<1>(e.x, e.P, y, H, R, kNoGate);
+        break;
+      }
+      case Kind::kGnss: {
+        Eigen::Vector2d y;
+        Eigen::Matrix<double, 2, kErrorStates> H;
+        Eigen::Matrix2d R;
+        horizontal_position_model(e.x, m.value.x(), m.value.y(), Eigen::Matrix2d::Identity() * m.std * m.std, 0.0, y,
+                                  H, R);
+        eskf_update<2>(e.x, e.P, y, H, R, kNoGate);
+        break;
+      }
+    }
+  }
+}
+
+void AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix) const {
+  Eigen::Vector2d y;
+  Eigen::Matrix<double, 2, kErrorStates> H;
+  Eigen::Matrix2d R;
+  horizontal_position_model(e.x, fix.lat_rad, fix.lon_rad, fix.cov_NED_m2.topLeftCorner<2, 2>(),
+                            to_seconds(fix.t - e.t), y, H, R);
+  eskf_update<2>(e.x, e.P, y, H, R, std::numeric_limits<double>::infinity());
+}
+
+FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
+  const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
+  const bool finite = std::isfinite(fix.lat_rad) && std::isfinite(fix.lon_rad) && R.allFinite();
+  if (!finite || R(0, 1) != R(1, 0) || Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
+    ++rejected_;
+    return FixOutcome::kRejectedInvalid;
+  }
+  if (!started_ || fix.t > history_.back().t) {
+    pending_.push_back(fix);
+    return FixOutcome::kPending;
+  }
+  const FixOutcome o = fuse(fix);
+  (o == FixOutcome::kAccepted ? accepted_ : rejected_)++;
+  return o;
+}
+
+FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
+  if (fix.t < history_.front().t) return FixOutcome::kRejectedTooOld;
+  // The epoch t_j <= t_f < t_{j+1}.
+  auto it = std::upper_bound(history_.begin(), history_.end(), fix.t,
+                             [](SimTime t, const Epoch& e) { return t < e.t; });
+  const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
+  Epoch& ej = history_[j];
+  Eigen::Vector2d y;
+  Eigen::Matrix<double, 2, kErrorStates> H;
+  Eigen::Matrix2d R;
+  horizontal_position_model(ej.x, fix.lat_rad, fix.lon_rad, fix.cov_NED_m2.topLeftCorner<2, 2>(),
+                            to_seconds(fix.t - ej.t), y, H, R);
+  const UpdateResult r = eskf_update<2>(ej.x, ej.P, y, H, R, chi2_2dof_quantile(options_.gate_probability));
+  last_nis_ = r.nis;
+  if (!r.accepted) return FixOutcome::kRejectedGate;
+  ej.fixes.push_back(fix);
+  for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
+  return FixOutcome::kAccepted;
+}
+
+bool AidedIns::is_epoch(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
+  return it != history_.end() && it->t == t;
+}
+
+std::optional<NavOutput> AidedIns::nav_at(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
+  if (it == history_.end() || it->t != t) return std::nullopt;
+  return output(*it);
+}
+
+NavOutput AidedIns::output(const Epoch& e) const {
+  NavOutput o = nav_output(e.t, e.x, e.P);
+  o.fixes_accepted = accepted_;
+  o.fixes_rejected = rejected_;
+  return o;
+}
+
+const NavState& AidedIns::state() const {
+  if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
+  return history_.back().x;
+}
+
+const ErrorCov& AidedIns::covariance() const {
+  if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
+  return history_.back().P;
+}
+
+SimTime AidedIns::latest_time() const {
+  if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
+  return history_.back().t;
+}
+
+NavOutput AidedIns::latest() const {
+  if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
+  return output(history_.back());
+}
+
+}  // namespace terrlab::ins

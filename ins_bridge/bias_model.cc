@@ -1,0 +1,180 @@
+#include "ins_bridge/bias_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+#include "common/core/rotations.h"
+#include "common/core/wgs84.h"
+#include "ins_bridge/eskf.h"
+
+namespace terrlab::ins {
+
+BiasModel::BiasModel(const BiasModelOptions& o, std::uint64_t seed) : options_(o), walk_stream_(seed, "ins/bias/random_walk") {
+  for (double v : {o.random_walk_m_per_sqrt_s, o.heading_std_rad, o.surge_scale_std, o.depth_std_m, o.initial_std_m}) {
+    if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("bias model: standard deviations must be >= 0");
+  }
+  if (!(o.gate_probability > 0 && o.gate_probability < 1)) throw std::invalid_argument("gate_probability must be in (0, 1)");
+  if (!(o.history_s > 0)) throw std::invalid_argument("history_s must be > 0");
+}
+
+Eigen::Vector2d BiasModel::dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est,
+                                                  double scale_est) const {
+  const Eigen::Vector2d v_h = truth.v_N_mps.head<2>();
+  const Eigen::Rotation2Dd sensed(options_.heading_bias_rad), corrected(-heading_bias_est);
+  const Eigen::Vector2d v_m = (1.0 + options_.surge_scale) * (sensed * v_h);
+  return (corrected * v_m) / (1.0 + scale_est);
+}
+
+void BiasModel::add_truth(const TruthSample& truth) {
+  if (history_.empty()) {
+    Epoch e;
+    e.t = truth.t;
+    e.truth = truth;
+    e.lat = truth.lat_rad;
+    e.lon = truth.lon_rad;
+    e.v_NE = dead_reckoned_velocity(truth, 0.0, 0.0);
+    const double s0 = options_.initial_std_m;
+    e.P.diagonal() << s0 * s0, s0 * s0, options_.heading_std_rad * options_.heading_std_rad,
+        options_.surge_scale_std * options_.surge_scale_std;
+    history_.push_back(e);
+    return;
+  }
+  if (truth.t <= history_.back().t) return;
+  Epoch e;
+  e.t = truth.t;
+  e.truth = truth;
+  const double dt = to_seconds(truth.t - history_.back().t);
+  const double sw = options_.random_walk_m_per_sqrt_s * std::sqrt(dt);
+  const double wn = walk_stream_.normal(0, sw), we = walk_stream_.normal(0, sw);
+  e.walk_m = Eigen::Vector2d(wn, we);
+  propagate(history_.back(), e);
+  history_.push_back(std::move(e));
+  const SimTime keep = from_seconds(options_.history_s);
+  while (history_.size() > 2 && history_.back().t - history_[1].t > keep) history_.pop_front();
+  std::vector<PositionFixSample> waiting;
+  waiting.swap(pending_);
+  for (auto& f : waiting) {
+    if (f.t <= truth.t) {
+      add_fix(f);
+    } else {
+      pending_.push_back(std::move(f));
+    }
+  }
+}
+
+void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
+  const double dt = to_seconds(next.t - prev.t);
+  next.heading_bias_est = prev.heading_bias_est;
+  next.scale_est = prev.scale_est;
+  next.v_NE = dead_reckoned_velocity(next.truth, next.heading_bias_est, next.scale_est);
+  /// Trapezoidal dead reckoning plus the random walk.
+  const Eigen::Vector2d d = 0.5 * (prev.v_NE + next.v_NE) * dt + next.walk_m;
+  const geo::LatLon p = geo::offset({prev.lat, prev.lon}, d.x(), d.y(), -prev.truth.depth_m);
+  next.lat = p.lat;
+  next.lon = p.lon;
+  const Eigen::Vector2d v = 0.5 * (prev.truth.v_N_mps.head<2>() + next.truth.v_N_mps.head<2>());
+  Eigen::Matrix4d Phi = Eigen::Matrix4d::Identity();
+  Phi(0, 2) = v.y() * dt;
+  Phi(1, 2) = -v.x() * dt;
+  Phi(0, 3) = -v.x() * dt;
+  Phi(1, 3) = -v.y() * dt;
+  next.P = Phi * prev.P * Phi.transpose();
+  const double q = options_.random_walk_m_per_sqrt_s * options_.random_walk_m_per_sqrt_s * dt;
+  next.P(0, 0) += q;
+  next.P(1, 1) += q;
+  for (const auto& f : next.fixes) apply_fix(next, f, std::numeric_limits<double>::infinity(), nullptr);
+}
+
+bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate, double* nis) const {
+  const geo::NorthEast d = geo::displacement({e.lat, e.lon}, {fix.lat_rad, fix.lon_rad}, -e.truth.depth_m);
+  const double ahead = to_seconds(fix.t - e.t);
+  const Eigen::Vector2d y(d.north - e.v_NE.x() * ahead, d.east - e.v_NE.y() * ahead);
+  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+  H(0, 0) = 1;
+  H(1, 1) = 1;
+  const Eigen::Matrix2d S = H * e.P * H.transpose() + fix.cov_NED_m2.topLeftCorner<2, 2>();
+  const Eigen::LDLT<Eigen::Matrix2d> ldlt(S);
+  const double r = y.dot(ldlt.solve(y));
+  if (nis) *nis = r;
+  if (!(r <= gate)) return false;
+  const Eigen::Matrix<double, 4, 2> K = ldlt.solve(H * e.P).transpose();
+  const Eigen::Vector4d dx = K * y;
+  const Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity() - K * H;
+  e.P = IKH * e.P * IKH.transpose() + K * fix.cov_NED_m2.topLeftCorner<2, 2>() * K.transpose();
+  const geo::LatLon p = geo::offset({e.lat, e.lon}, dx(0), dx(1), -e.truth.depth_m);
+  e.lat = p.lat;
+  e.lon = p.lon;
+  e.heading_bias_est += dx(2);
+  e.scale_est += dx(3);
+  e.v_NE = dead_reckoned_velocity(e.truth, e.heading_bias_est, e.scale_est);
+  return true;
+}
+
+FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
+  const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
+  if (!std::isfinite(fix.lat_rad) || !std::isfinite(fix.lon_rad) || !R.allFinite() || R(0, 1) != R(1, 0) ||
+      Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
+    ++rejected_;
+    return FixOutcome::kRejectedInvalid;
+  }
+  if (history_.empty() || fix.t > history_.back().t) {
+    pending_.push_back(fix);
+    return FixOutcome::kPending;
+  }
+  if (fix.t < history_.front().t) {
+    ++rejected_;
+    return FixOutcome::kRejectedTooOld;
+  }
+  auto it = std::upper_bound(history_.begin(), history_.end(), fix.t, [](SimTime t, const Epoch& e) { return t < e.t; });
+  const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
+  if (!apply_fix(history_[j], fix, chi2_2dof_quantile(options_.gate_probability), nullptr)) {
+    ++rejected_;
+    return FixOutcome::kRejectedGate;
+  }
+  history_[j].fixes.push_back(fix);
+  for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
+  ++accepted_;
+  return FixOutcome::kAccepted;
+}
+
+bool BiasModel::is_epoch(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
+  return it != history_.end() && it->t == t;
+}
+
+std::optional<NavOutput> BiasModel::nav_at(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
+  if (it == history_.end() || it->t != t) return std::nullopt;
+  return output(*it);
+}
+
+NavOutput BiasModel::latest() const {
+  if (history_.empty()) throw std::logic_error("BiasModel: no truth yet");
+  return output(history_.back());
+}
+
+NavOutput BiasModel::output(const Epoch& e) const {
+  NavOutput o;
+  o.t = e.t;
+  o.lat_rad = e.lat;
+  o.lon_rad = e.lon;
+  o.depth_m = e.truth.depth_m + options_.depth_bias_m;
+  o.roll_rad = e.truth.roll_rad;
+  o.pitch_rad = e.truth.pitch_rad;
+  o.heading_rad = wrap_pi(e.truth.heading_rad + options_.heading_bias_rad - e.heading_bias_est);
+  o.cov_NE_m2 = e.P.topLeftCorner<2, 2>();
+  o.north_std_m = std::sqrt(e.P(0, 0));
+  o.east_std_m = std::sqrt(e.P(1, 1));
+  o.depth_std_m = options_.depth_std_m;
+  o.heading_std_rad = std::sqrt(e.P(2, 2));
+  o.v_N_mps = Eigen::Vector3d(e.v_NE.x(), e.v_NE.y(), e.truth.v_N_mps.z());
+  o.fixes_accepted = accepted_;
+  o.fixes_rejected = rejected_;
+  return o;
+}
+
+}  // namespace terrlab::ins

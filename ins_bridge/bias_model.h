@@ -1,0 +1,77 @@
+#pragma once
+
+/// TerrLab's basic INS simulator (issue 6 part 1): the truth dead-reckoned with a fixed heading bias, a
+/// surge (speed scale) bias and a depth bias, plus a random-walk position drift, with the covariance
+/// growing accordingly; terrain-navigation fixes correct it.
+///
+/// The vehicle's velocity sensor reads v_m = (1 + s) R(ψ_b) v_h (v_h the true horizontal velocity); the
+/// model dead-reckons v̂ = R(−ψ̂) v_m / (1 + ŝ) plus a random walk w (E[w wᵀ] = q dt I), and keeps a
+/// 4-state Kalman filter of its error e = [δN, δE, ψ_b − ψ̂, s − ŝ] (Titterton & Weston 2004 §10.x,
+/// dead-reckoning error model):  ė_NE = −δψ [−v_E, v_N]ᵀ − δs v_h − w,  ψ_b and s constant.
+/// So the covariance grows with distance (heading and surge) and with √t (random walk), and a fix also
+/// estimates the heading and surge biases. Delayed fixes: as AidedIns (history, rewind, re-propagate).
+/// Heading = true + ψ_b − ψ̂; depth = true + depth bias; roll, pitch, vertical velocity are the truth's.
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/core/random_stream.h"
+#include "ins_bridge/nav_model.h"
+
+namespace terrlab::ins {
+
+struct BiasModelOptions {
+  double heading_bias_rad = 0.0087;          ///< applied heading bias ψ_b (0.5°)
+  double surge_scale = 0.002;                ///< applied speed scale error s
+  double depth_bias_m = 0.2;                 ///< applied depth bias
+  double random_walk_m_per_sqrt_s = 0.01;    ///< position random walk √q
+  double heading_std_rad = 0.0175;           ///< what the model believes about ψ_b (1°)
+  double surge_scale_std = 0.005;
+  double depth_std_m = 0.3;                  ///< reported depth σ
+  double initial_std_m = 1.0;                ///< initial horizontal σ (no initial error is applied)
+  double gate_probability = 0.999;
+  double history_s = 30;
+};
+
+class BiasModel final : public NavModel {
+ public:
+  /// Throws std::invalid_argument for negative standard deviations or a gate outside (0, 1).
+  BiasModel(const BiasModelOptions& options, std::uint64_t seed);
+
+  void add_truth(const TruthSample& truth) override;
+  FixOutcome add_fix(const PositionFixSample& fix) override;
+  std::optional<NavOutput> nav_at(SimTime t) const override;
+  bool is_epoch(SimTime t) const override;
+  std::uint32_t fixes_accepted() const override { return accepted_; }
+  std::uint32_t fixes_rejected() const override { return rejected_; }
+  NavOutput latest() const;
+
+ private:
+  using Cov4 = Eigen::Matrix4d;
+  struct Epoch {
+    SimTime t{0};
+    TruthSample truth;
+    Eigen::Vector2d walk_m = Eigen::Vector2d::Zero();  ///< random-walk draw over the interval
+    std::vector<PositionFixSample> fixes;
+    double lat = 0, lon = 0;        ///< dead-reckoned position
+    double heading_bias_est = 0;    ///< ψ̂
+    double scale_est = 0;           ///< ŝ
+    Eigen::Vector2d v_NE = Eigen::Vector2d::Zero();  ///< dead-reckoned velocity
+    Cov4 P = Cov4::Zero();
+  };
+  void propagate(const Epoch& prev, Epoch& next) const;
+  bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate, double* nis) const;
+  NavOutput output(const Epoch& e) const;
+  Eigen::Vector2d dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est, double scale_est) const;
+
+  BiasModelOptions options_;
+  RandomStream walk_stream_;
+  std::deque<Epoch> history_;
+  std::vector<PositionFixSample> pending_;
+  std::uint32_t accepted_ = 0, rejected_ = 0;
+};
+
+}  // namespace terrlab::ins

@@ -1,0 +1,98 @@
+#include "ins_bridge/node/ins_node.h"
+
+#include <algorithm>
+
+#include "ins_bridge/external_nav.h"
+#include "ins_bridge/make_nav_model.h"
+
+namespace terrlab::ins {
+
+TruthSample to_truth_sample(const msg::VehicleTruth& s) {
+  TruthSample t;
+  t.t = SimTime(s.header().stamp_ns());
+  t.lat_rad = s.lat_rad();
+  t.lon_rad = s.lon_rad();
+  t.depth_m = s.depth_m();
+  t.roll_rad = s.roll_rad();
+  t.pitch_rad = s.pitch_rad();
+  t.heading_rad = s.heading_rad();
+  t.v_N_mps = Eigen::Vector3d(s.v_N_mps().x(), s.v_N_mps().y(), s.v_N_mps().z());
+  t.altitude_m = s.altitude_m();
+  t.altitude_valid = s.altitude_valid();
+  return t;
+}
+
+PositionFixSample to_fix_sample(const msg::PositionFix& s) {
+  PositionFixSample f;
+  f.t = SimTime(s.header().stamp_ns());
+  f.estimator = s.estimator();
+  f.lat_rad = s.lat_rad();
+  f.lon_rad = s.lon_rad();
+  f.depth_m = s.depth_m();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) f.cov_NED_m2(r, c) = s.cov_NED_m2()[static_cast<std::size_t>(3 * r + c)];
+  }
+  return f;
+}
+
+msg::NavSolution to_nav_solution(const NavOutput& o) {
+  msg::NavSolution s;
+  s.header().stamp_ns(o.t.count());
+  s.lat_rad(o.lat_rad);
+  s.lon_rad(o.lon_rad);
+  s.depth_m(o.depth_m);
+  s.roll_rad(o.roll_rad);
+  s.pitch_rad(o.pitch_rad);
+  s.heading_rad(o.heading_rad);
+  s.north_std_m(o.north_std_m);
+  s.east_std_m(o.east_std_m);
+  s.depth_std_m(o.depth_std_m);
+  s.roll_std_rad(o.roll_std_rad);
+  s.pitch_std_rad(o.pitch_std_rad);
+  s.heading_std_rad(o.heading_std_rad);
+  s.cov_NE_m2({o.cov_NE_m2(0, 0), o.cov_NE_m2(0, 1), o.cov_NE_m2(1, 0), o.cov_NE_m2(1, 1)});
+  msg::Vector3 v;
+  v.x(o.v_N_mps.x());
+  v.y(o.v_N_mps.y());
+  v.z(o.v_N_mps.z());
+  s.v_N_mps(v);
+  s.fixes_accepted(o.fixes_accepted);
+  s.fixes_rejected(o.fixes_rejected);
+  return s;
+}
+
+InsNode::InsNode(InsConfig config, std::uint64_t seed)
+    : config_(std::move(config)), model_(make_nav_model(config_, seed)), output_clock_(config_.rate_hz) {
+  if (config_.model == InsModelKind::kExternal) external_ = read_external_nav_csv(config_.external_csv);
+}
+
+std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const std::vector<msg::VehicleTruth>& truth,
+                                            const std::vector<msg::PositionFix>& fixes) {
+  std::vector<msg::NavSolution> out;
+  if (!model_) {
+    while (external_next_ < external_.size() && external_[external_next_].t <= ctx.t) {
+      out.push_back(to_nav_solution(external_[external_next_++]));
+    }
+    return out;
+  }
+  std::vector<SimTime> stamps;
+  for (const auto& s : truth) {
+    const TruthSample t = to_truth_sample(s);
+    model_->add_truth(t);
+    if (model_->is_epoch(t.t) && output_clock_.due(t.t)) stamps.push_back(t.t);
+  }
+  for (const auto& f : fixes) {
+    if (std::find(config_.aiding.begin(), config_.aiding.end(), f.estimator()) == config_.aiding.end()) continue;
+    model_->add_fix(to_fix_sample(f));
+  }
+  for (const SimTime t : stamps) {
+    if (auto o = model_->nav_at(t)) {
+      o->fixes_accepted = model_->fixes_accepted();
+      o->fixes_rejected = model_->fixes_rejected();
+      out.push_back(to_nav_solution(*o));
+    }
+  }
+  return out;
+}
+
+}  // namespace terrlab::ins

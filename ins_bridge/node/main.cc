@@ -1,0 +1,63 @@
+/// ins_bridge: the lockstep participant that publishes what the vehicle believes (NavSolution), from
+/// the simulated INS (bias model or aided strapdown) or an external navigation log, and takes the
+/// terrain-navigation fixes of `ins.aiding` back in.
+///   ins_bridge --name N --domain D --config FILE.yaml [--transport shm|udp] [--qos FILE.xml]
+/// FILE.yaml holds the `ins:` section (ins_config.h) and `scenario: {name, seed, duration_s, step_s}`.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "common/config/config.h"
+#include "common/dds/lockstep_participant.h"
+#include "common/dds/node_options.h"
+#include "ins_bridge/ins_config.h"
+#include "ins_bridge/node/ins_node.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"TerrLab ins_bridge: INS simulation and navigation bridge"};
+  terrlab::dds::NodeOptions node;
+  terrlab::dds::add_node_options(app, node);
+  CLI11_PARSE(app, argc, argv);
+  terrlab::dds::start_node(node);
+
+  terrlab::ins::InsConfig config;
+  std::uint64_t seed = 1;
+  try {
+    if (node.config_file.empty()) throw terrlab::config::Error("ins_bridge: --config FILE is required");
+    auto doc = terrlab::config::Document::from_file(node.config_file);
+    auto root = doc.root();
+    auto scenario = root.section("scenario");
+    scenario.get("seed", seed);
+    std::string name;
+    double duration_s = 0, step_s = 0;
+    scenario.get("name", name);
+    scenario.get("duration_s", duration_s);
+    scenario.get("step_s", step_s);
+    scenario.finish();
+    config = terrlab::ins::read_ins_config(root.section("ins"));
+    root.finish();
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    terrlab::ins::InsNode ins(config, seed);
+    terrlab::dds::Participant participant(node.participant);
+    terrlab::dds::LockstepParticipant lockstep(
+        participant, {"ins_bridge", std::chrono::milliseconds(10000), std::chrono::milliseconds(600000),
+                      &terrlab::dds::stop_requested()});
+    auto& truth_in = lockstep.subscribe<terrlab::msg::VehicleTruth>();
+    auto& fix_in = lockstep.subscribe<terrlab::msg::PositionFix>();
+    auto& nav_out = lockstep.publish<terrlab::msg::NavSolution>();
+    lockstep.run([&](const terrlab::dds::StepContext& step) {
+      for (auto& s : ins.step(step, truth_in.samples(), fix_in.samples())) nav_out.write(s);
+    });
+    spdlog::info("{}: finished", node.participant.name);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", node.participant.name, e.what());
+    return 1;
+  }
+}
