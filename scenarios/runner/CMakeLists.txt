@@ -11,6 +11,7 @@ terrlab_library(terrlab_runner
     evaluation.cc
     run_outputs.cc
     report_command.cc
+    montecarlo_command.cc
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command CLI11::CLI11)

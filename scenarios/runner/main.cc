@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "scenarios/runner/map_command.h"
+#include "scenarios/runner/montecarlo_command.h"
 #include "scenarios/runner/replay_command.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
@@ -58,6 +59,18 @@ int main(int argc, char** argv) {
   auto* report_cmd = app.add_subcommand("report", "regenerate report.html and its plots from a run folder");
   report_cmd->add_option("run_dir", report_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
   report_cmd->callback([&] { exit_code = make_report(report_dir); });
+
+  MonteCarloOptions mc;
+  auto* mc_cmd = app.add_subcommand("montecarlo", "run a scenario over many seeds and summarise the campaign");
+  mc_cmd->add_option("scenario", mc.scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  mc_cmd->add_option("--runs", mc.runs, "number of runs (seeds first_seed ...)")->check(CLI::Range(1, 100000));
+  mc_cmd->add_option("--jobs", mc.jobs, "runs at a time")->check(CLI::Range(1, 64));
+  mc_cmd->add_option("--first-seed", mc.first_seed, "seed of the first run");
+  mc_cmd->add_option("--out", mc.out_dir, "campaign folder")->required();
+  mc_cmd->add_option("--set", mc.sets, "override a key in every run")->take_all();
+  mc_cmd->add_option("--transport", mc.transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  mc_cmd->add_option("--divergence-m", mc.divergence_threshold_m, "final error above which a run counts as diverged");
+  mc_cmd->callback([&] { exit_code = run_montecarlo(mc); });
 
   add_map_command(app, exit_code);
 

@@ -66,7 +66,59 @@ def hillshade_image(run_dir):
     return shade, (es[0], es[-1], ns[0], ns[-1])
 
 
+def campaign_page(out_dir):
+    """campaign.html: the Monte Carlo summary of campaign.json with box plots of the per-run figures."""
+    with open(os.path.join(out_dir, "campaign.json")) as f:
+        c = json.load(f)
+    navs = c.get("navigators", {})
+    images = []
+    if navs:
+        names = sorted(navs)
+        per_run = c.get("per_run", [])
+        for key, title in (("rms_horizontal_error_m", "RMS horizontal error per run [m]"),
+                           ("final_horizontal_error_m", "Final horizontal error per run [m]")):
+            data = [[r[n][key] for r in per_run if n in r and r[n].get(key) is not None] for n in names]
+            fig, ax = plt.subplots(figsize=(max(4, 1.5 * len(names)), 3.5))
+            ax.boxplot(data, labels=names)
+            ax.set_title(title)
+            fig.tight_layout()
+            fname = "campaign_" + key + ".png"
+            fig.savefig(os.path.join(out_dir, fname), dpi=100)
+            plt.close(fig)
+            images.append((fname, title))
+
+    def ms(d):
+        if not d or d.get("mean") is None:
+            return "&ndash;"
+        return f"{d['mean']:.3g} &plusmn; {d['std']:.2g}"
+
+    rows = []
+    for name in sorted(navs):
+        n = navs[name]
+        rows.append(f"<tr><th>{html.escape(name)}</th><td>{n['runs']}</td><td>{ms(n.get('rms_horizontal_error_m'))}</td>"
+                    f"<td>{ms(n.get('cep50_m'))}</td><td>{ms(n.get('cep95_m'))}</td><td>{ms(n.get('nees_mean'))}</td>"
+                    f"<td>{ms(n.get('convergence_time_s'))}</td><td>{n.get('converged_runs', 0)}</td>"
+                    f"<td>{n['diverged_runs']}</td></tr>")
+    page = f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>TerrLab Monte Carlo campaign</title>
+<style>body{{font-family:sans-serif;margin:2em;max-width:1000px}} table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}} img{{max-width:100%;border:1px solid #ddd}}</style>
+</head><body><h1>Monte Carlo campaign</h1>
+<p>{c['runs']} runs, {c['ok_runs']} completed; divergence: final error above {c['divergence_threshold_m']} m
+or a diverged status. Mean &plusmn; standard deviation over runs.</p>
+<table><tr><th></th><th>runs</th><th>RMS [m]</th><th>CEP50 [m]</th><th>CEP95 [m]</th><th>NEES</th>
+<th>convergence [s]</th><th>converged</th><th>diverged</th></tr>{''.join(rows)}</table>
+{''.join(f'<h2>{html.escape(t)}</h2><img src="{f}" alt="{html.escape(t)}">' for f, t in images)}
+<p>Each run's own files are in run-&lt;seed&gt;/.</p></body></html>
+"""
+    with open(os.path.join(out_dir, "campaign.html"), "w") as f:
+        f.write(page)
+
+
 def main(run_dir):
+    if os.path.exists(os.path.join(run_dir, "campaign.json")):
+        campaign_page(run_dir)
+        return
     metrics = {}
     mpath = os.path.join(run_dir, "metrics.json")
     if os.path.exists(mpath):

@@ -1,0 +1,31 @@
+/// terrlab montecarlo: parallel runs on separate DDS domains, one folder per seed, a campaign summary.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/integration/command.h"
+
+namespace terrlab::testing {
+namespace {
+
+TEST(MonteCarlo, ThreeSeedsTwoAtATime) {
+  const auto out = fresh_dir();
+  const auto r = run({bin("terrlab"), "montecarlo", scenario("four_participants.yaml"), "--runs", "3", "--jobs", "2",
+                      "--first-seed", "5", "--out", out.string(), "--set", "duration_s=2"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int seed : {5, 6, 7}) EXPECT_TRUE(std::filesystem::exists(out / ("run-" + std::to_string(seed)) / "record.mcap"));
+  const auto c = nlohmann::json::parse(read_file(out / "campaign.json"));
+  EXPECT_EQ(c["runs"], 3);
+  EXPECT_EQ(c["ok_runs"], 3);
+  ASSERT_TRUE(c["navigators"].contains("ins"));
+  EXPECT_EQ(c["navigators"]["ins"]["runs"], 3);
+  EXPECT_EQ(c["navigators"]["ins"]["rms_horizontal_error_m"]["n"], 3);
+  EXPECT_EQ(c["per_run"].size(), 3u);
+  EXPECT_EQ(c["per_run"][0]["seed"], 5);
+  EXPECT_NE(read_file(out / "campaign.html").find("Monte Carlo campaign"), std::string::npos);
+  // Different seeds, same scenario: each run's resolved scenario names its own seed.
+  EXPECT_NE(read_file(out / "run-6" / "scenario.yaml").find("seed: 6"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace terrlab::testing
