@@ -11,6 +11,8 @@ terrlab_library(terrlab_vehicle
     lawnmower.cc
     los_guidance.cc
     cross_track.cc
+    vehicle_config.cc
+    vehicle_simulator.cc
   DEPS
     terrlab_core
     terrlab_config

@@ -1,3 +1,6 @@
 # tests/vehicle_sim: one GoogleTest executable per unit.
 terrlab_test(vehicle_dynamics_test SOURCES dynamics_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
 terrlab_test(vehicle_autopilot_test SOURCES autopilot_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
+terrlab_test(vehicle_params_test SOURCES vehicle_params_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
+terrlab_test(vehicle_config_test SOURCES vehicle_config_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
+terrlab_test(vehicle_simulator_test SOURCES vehicle_simulator_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)

@@ -1,0 +1,164 @@
+#include "vehicle_sim/vehicle_config.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+
+#include "common/core/rotations.h"
+
+namespace terrlab::vehicle {
+namespace {
+
+using config::Check;
+using config::Section;
+
+/// The folder of the YAML file a "file:line" location names ("" for --set or unnamed documents).
+std::filesystem::path folder_of(const std::string& where) {
+  const auto colon = where.rfind(':');
+  if (where.rfind("--set", 0) == 0 || colon == std::string::npos) return std::filesystem::current_path();
+  const std::filesystem::path file = where.substr(0, colon);
+  return std::filesystem::exists(file) ? std::filesystem::absolute(file).parent_path() : std::filesystem::current_path();
+}
+
+void read_point(Section s, double& north, double& east) {
+  s.require("north_m", north, Check::range(-1e5, 1e5));
+  s.require("east_m", east, Check::range(-1e5, 1e5));
+  s.finish();
+}
+
+}  // namespace
+
+std::int64_t VehicleConfig::period_ns() const { return std::llround(1e9 / rate_hz); }
+
+VehicleConfig read_vehicle_config(Section v) {
+  VehicleConfig c;
+  v.get("model", c.model);
+  static const std::regex kName("[A-Za-z0-9_.-]+");
+  c.model_where = v.where("model") + ": key '" + (v.path().empty() ? "" : v.path() + ".") + "model'";
+  if (!std::regex_match(c.model, kName)) v.fail("model", "must be a vehicle name (letters, digits, '_', '-', '.'), got '" + c.model + "'");
+  if (v.has("file")) {
+    std::string f;
+    v.get("file", f);
+    std::filesystem::path p(f);
+    if (p.is_relative()) p = folder_of(v.where("file")) / p;
+    if (!std::filesystem::exists(p)) v.fail("file", "no such vehicle file: " + p.string());
+    c.file = std::filesystem::absolute(p);
+  }
+  {
+    auto s = v.section("start");
+    StartConfig& st = c.start;
+    st.where = s.where();
+    const bool geo = s.has("lat_deg") || s.has("lon_deg");
+    const bool local = s.has("north_m") || s.has("east_m");
+    if (geo && local) s.fail(s.has("lat_deg") ? "lat_deg" : "lon_deg", "give lat_deg/lon_deg or north_m/east_m, not both");
+    if (geo) {
+      double lat = 0, lon = 0;
+      s.require("lat_deg", lat, Check::range(-89, 89));
+      s.require("lon_deg", lon, Check::range(-180, 180));
+      st.lat_deg = lat;
+      st.lon_deg = lon;
+    } else {
+      double n = 0, e = 0;
+      s.get("north_m", n, Check::range(-1e5, 1e5));
+      s.get("east_m", e, Check::range(-1e5, 1e5));
+      st.north_m = n;
+      st.east_m = e;
+    }
+    s.get("depth_m", st.depth_m, Check::range(0, 11000));
+    s.get("heading_deg", st.heading_deg, Check::range(-360, 360));
+    s.get("speed_mps", st.speed_mps, Check::range(0, 5));
+    s.finish();
+  }
+  {
+    auto s = v.section("guidance");
+    GuidanceConfig& g = c.guidance;
+    std::string steer = "nav";
+    s.get("steer_on", steer, Check::choices({"nav", "truth"}));
+    g.steer_on = steer == "truth" ? SteerOn::kTruth : SteerOn::kNav;
+    if (s.has("depth_m") && s.has("altitude_m")) s.fail("altitude_m", "give depth_m or altitude_m, not both");
+    if (s.has("depth_m")) {
+      double d = 0;
+      s.get("depth_m", d, Check::range(0, 11000));
+      g.depth_m = d;
+    }
+    if (s.has("altitude_m")) {
+      double a = 0;
+      s.get("altitude_m", a, Check::range(1, 1000));
+      g.altitude_m = a;
+    }
+    s.get("speed_mps", g.speed_mps, Check::range(0.2, 5));
+    for (auto w : s.list("waypoints")) {
+      Waypoint p;
+      read_point(w, p.north_m, p.east_m);
+      g.waypoints.push_back(p);
+    }
+    if (s.has("lawnmower")) {
+      if (!g.waypoints.empty()) s.fail("lawnmower", "give waypoints or lawnmower, not both");
+      auto l = s.section("lawnmower");
+      LawnmowerConfig lm;
+      l.get("north_m", lm.north_m, Check::range(-1e5, 1e5));
+      l.get("east_m", lm.east_m, Check::range(-1e5, 1e5));
+      l.get("heading_deg", lm.heading_deg, Check::range(-360, 360));
+      l.get("leg_length_m", lm.leg_length_m, Check::range(1, 1e5));
+      l.get("spacing_m", lm.spacing_m, Check::range(1, 1e4));
+      l.get("legs", lm.legs, Check::range(1, 10000));
+      std::string turn = "starboard";
+      l.get("turn", turn, Check::choices({"starboard", "port"}));
+      lm.to_starboard = turn == "starboard";
+      l.finish();
+      g.lawnmower = lm;
+    }
+    s.get("lookahead_m", g.lookahead_m, Check::range(1, 1000));
+    s.get("acceptance_radius_m", g.acceptance_radius_m, Check::range(0.5, 1000));
+    s.get("integral_gain", g.integral_gain, Check::range(0, 10));
+    s.get("altimeter_noise_std_m", g.altimeter_noise_std_m, Check::range(0, 100));
+    s.get("altitude_filter_s", g.altitude_filter_s, Check::range(0, 600));
+    s.finish();
+  }
+  {
+    auto s = v.section("current");
+    s.get("north_mps", c.current.north_mps, Check::range(-5, 5));
+    s.get("east_mps", c.current.east_mps, Check::range(-5, 5));
+    double last = -1;
+    for (auto n : s.list("profile")) {
+      CurrentNode node;
+      n.require("depth_m", node.depth_m, Check::range(0, 11000));
+      n.require("north_mps", node.north_mps, Check::range(-5, 5));
+      n.require("east_mps", node.east_mps, Check::range(-5, 5));
+      if (node.depth_m <= last) n.fail("depth_m", "profile depths must increase");
+      last = node.depth_m;
+      n.finish();
+      c.current.profile.push_back(node);
+    }
+    if (!c.current.profile.empty() && (s.has("north_mps") || s.has("east_mps"))) {
+      s.fail("profile", "give a constant current (north_mps/east_mps) or a profile, not both");
+    }
+    s.finish();
+  }
+  {
+    auto s = v.section("dynamics");
+    s.get("rate_hz", c.rate_hz, Check::range(1, 10000));
+    const double period = 1e9 / c.rate_hz;
+    if (std::abs(period - std::round(period)) > 1e-6) {
+      s.fail("rate_hz", "must give a whole number of nanoseconds a step (1e9 / rate_hz), got " + std::to_string(c.rate_hz));
+    }
+    s.finish();
+  }
+  v.finish();
+  return c;
+}
+
+std::filesystem::path vehicle_file(const VehicleConfig& config, const std::filesystem::path& beside_dir) {
+  if (config.file) return *config.file;
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("TERRLAB_VEHICLE_DIR")) dirs.emplace_back(env);
+  if (!beside_dir.empty()) dirs.push_back(beside_dir / "vehicles");
+  dirs.emplace_back(TERRLAB_VEHICLE_SOURCE_DIR);
+  for (const auto& d : dirs) {
+    const auto f = d / (config.model + ".yaml");
+    if (std::filesystem::exists(f)) return f;
+  }
+  throw config::Error(config.model_where + ": no vehicle file " + config.model + ".yaml in " + dirs.back().string());
+}
+
+}  // namespace terrlab::vehicle

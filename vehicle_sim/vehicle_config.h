@@ -1,0 +1,98 @@
+#pragma once
+
+/// The scenario's `vehicle:` section (DESIGN.md §7):
+///
+///   vehicle:
+///     model: remus100                 # a vehicle file vehicles/<model>.yaml, or
+///     file: my_auv.yaml               # an explicit vehicle file (relative to the YAML file it is read from)
+///     start: {north_m: 0, east_m: 0,  # from the terrain centre, or lat_deg/lon_deg (default: the centre)
+///             depth_m: 20, heading_deg: 0, speed_mps: 1.5}
+///     guidance:
+///       steer_on: nav                 # nav (NavSolution, what the vehicle believes) | truth
+///       depth_m: 20                   # constant depth, or
+///       altitude_m: 20                # constant altitude above the seabed (the vehicle's altimeter)
+///       speed_mps: 1.5
+///       waypoints: [{north_m: .., east_m: ..}, ...]   # from the terrain centre, or
+///       lawnmower: {north_m, east_m, heading_deg, leg_length_m, spacing_m, legs, turn: starboard | port}
+///       lookahead_m: 10, acceptance_radius_m: 10, integral_gain: 0.0
+///       altimeter_noise_std_m: 0.0    # noise of the altitude the vehicle measures (RandomStream)
+///       altitude_filter_s: 2.0        # time constant of the seabed-depth filter in altitude mode
+///     current: {north_mps: 0, east_mps: 0, profile: [{depth_m, north_mps, east_mps}, ...]}
+///     dynamics: {rate_hz: 100}
+///
+/// Without waypoints or lawnmower the vehicle holds its start heading.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/config/config.h"
+#include "vehicle_sim/lawnmower.h"
+#include "vehicle_sim/ocean_current.h"
+
+namespace terrlab::vehicle {
+
+enum class SteerOn { kNav, kTruth };
+
+struct StartConfig {
+  std::optional<double> lat_deg, lon_deg;    ///< geodetic start, or
+  std::optional<double> north_m, east_m;     ///< offset from the terrain centre (default 0, 0)
+  double depth_m = 10;
+  double heading_deg = 0;
+  double speed_mps = 1.5;
+  std::string where;  ///< "file:line" of the section, for errors found against the terrain
+};
+
+struct LawnmowerConfig {
+  double north_m = 0, east_m = 0;  ///< first corner from the terrain centre
+  double heading_deg = 0;
+  double leg_length_m = 400;
+  double spacing_m = 50;
+  int legs = 4;
+  bool to_starboard = true;
+};
+
+struct GuidanceConfig {
+  SteerOn steer_on = SteerOn::kNav;
+  std::optional<double> depth_m;
+  std::optional<double> altitude_m;
+  double speed_mps = 1.5;
+  std::vector<Waypoint> waypoints;  ///< from the terrain centre
+  std::optional<LawnmowerConfig> lawnmower;
+  double lookahead_m = 10;
+  double acceptance_radius_m = 10;
+  double integral_gain = 0.0;
+  double altimeter_noise_std_m = 0.0;
+  double altitude_filter_s = 2.0;
+};
+
+struct CurrentConfig {
+  double north_mps = 0, east_mps = 0;
+  std::vector<CurrentNode> profile;  ///< when given, replaces the constant
+  OceanCurrent make() const { return profile.empty() ? OceanCurrent(north_mps, east_mps) : OceanCurrent(profile); }
+};
+
+struct VehicleConfig {
+  std::string model = "remus100";
+  std::string model_where;  ///< "file:line: key 'vehicle.model'", for vehicle_file() errors
+  std::optional<std::filesystem::path> file;  ///< absolute
+  StartConfig start;
+  GuidanceConfig guidance;
+  CurrentConfig current;
+  double rate_hz = 100;
+
+  /// Dynamics period [ns] (1e9 / rate_hz, validated to be whole).
+  std::int64_t period_ns() const;
+};
+
+/// Reads and validates `vehicle:` (unknown keys, wrong types, bad values: config::Error naming the
+/// key and FILE:LINE). The vehicle file itself is read by the caller (vehicle_file()).
+VehicleConfig read_vehicle_config(terrlab::config::Section vehicle);
+
+/// The vehicle file of the config: `file` when given, else <dir>/<model>.yaml in the first of
+/// $TERRLAB_VEHICLE_DIR, `beside_dir`/vehicles (the executable's folder) and the source tree that has it.
+/// Throws config::Error (naming `model`) when none does.
+std::filesystem::path vehicle_file(const VehicleConfig& config, const std::filesystem::path& beside_dir = {});
+
+}  // namespace terrlab::vehicle
