@@ -12,8 +12,12 @@ terrlab_library(terrlab_runner
     run_outputs.cc
     report_command.cc
     montecarlo_command.cc
-  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
+    components.cc
+  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+       terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav)
 
-terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command CLI11::CLI11)
+terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command CLI11::CLI11)
+# `terrlab run` starts the component nodes: build them with it.
+add_dependencies(terrlab vehicle_sim sensor_sim ins_bridge terrain_nav)
 target_compile_definitions(terrlab_runner PRIVATE TERRLAB_REPORT_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/report.py")
 configure_file(report.py ${CMAKE_BINARY_DIR}/bin/report.py COPYONLY)

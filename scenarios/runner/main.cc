@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "ins_bridge/depth_command.h"
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/montecarlo_command.h"
 #include "scenarios/runner/replay_command.h"
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
   mc_cmd->callback([&] { exit_code = run_montecarlo(mc); });
 
   add_map_command(app, exit_code);
+  add_depth_command(app, exit_code);
 
   app.parse_complete_callback([&] {
     spdlog::set_level(spdlog::level::from_str(log_level));

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/config/config.h"
+#include "scenarios/runner/components.h"
 
 namespace terrlab::runner {
 
@@ -57,8 +58,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     p.finish();
     sc.participants.push_back(std::move(spec));
   }
+  const auto scenario_dir = std::filesystem::absolute(file).parent_path();
+  read_component_sections(root, scenario_dir);
   root.finish();
   sc.resolved = doc.resolved();
+  for (auto& p : component_participants(sc.resolved, scenario_dir)) {
+    if (!names.insert(p.name).second) {
+      throw config::Error(file.string() + ": participant name '" + p.name + "' is taken by a component of the scenario");
+    }
+    sc.participants.push_back(std::move(p));
+  }
   return sc;
 }
 

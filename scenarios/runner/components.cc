@@ -1,0 +1,94 @@
+#include "scenarios/runner/components.h"
+
+#include <set>
+
+#include "common/terrain/terrain_config.h"
+#include "ins_bridge/ins_config.h"
+#include "sensor_sim/sensor_config.h"
+#include "terrain_nav/estimator_config.h"
+#include "vehicle_sim/vehicle_config.h"
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Makes a relative path (or list of paths) at node[keys...] absolute against dir.
+void absolutize(YAML::Node node, const std::vector<std::string>& keys, const fs::path& dir) {
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (!node.IsMap() || !node[keys[i]]) return;
+    node = node[keys[i]];
+  }
+  if (!node.IsMap() || !node[keys.back()]) return;
+  YAML::Node leaf = node[keys.back()];
+  auto fix = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string(); };
+  if (leaf.IsScalar()) {
+    const auto v = leaf.as<std::string>();
+    if (!v.empty()) node[keys.back()] = fix(v);
+  } else if (leaf.IsSequence()) {
+    for (std::size_t i = 0; i < leaf.size(); ++i) leaf[i] = fix(leaf[i].as<std::string>());
+  }
+}
+
+YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::path& dir) {
+  YAML::Node copy = resolved[key] ? YAML::Clone(resolved[key]) : YAML::Node(YAML::NodeType::Map);
+  YAML::Node holder;
+  holder[key] = copy;
+  absolutize(holder, {key, "truth", "path"}, dir);
+  absolutize(holder, {key, "dtm", "path"}, dir);
+  absolutize(holder, {key, "file"}, dir);
+  absolutize(holder, {key, "external", "csv"}, dir);
+  return holder[key];
+}
+
+}  // namespace
+
+void read_component_sections(config::Section root, const fs::path& scenario_dir) {
+  if (root.has("terrain")) terrain::read_terrain_config(root.section("terrain"), scenario_dir);
+  if (root.has("vehicle")) vehicle::read_vehicle_config(root.section("vehicle"));
+  if (root.has("ins")) ins::read_ins_config(root.section("ins"));
+  if (root.has("sensors")) sensor::read_sensors_config(root);
+  std::set<std::string> names;
+  for (auto entry : root.list("navigation")) {
+    const auto est = nav::read_estimator_config(entry);
+    if (!names.insert(est.name).second) entry.fail("name", "estimator '" + est.name + "' is defined twice");
+  }
+  if (root.has("navigation") && !root.has("terrain")) root.fail("navigation", "needs a terrain: section (the DTM)");
+  if (root.has("vehicle") && !root.has("terrain")) root.fail("vehicle", "needs a terrain: section (the seabed)");
+}
+
+std::vector<ParticipantSpec> component_participants(const YAML::Node& resolved, const fs::path& scenario_dir) {
+  std::vector<ParticipantSpec> out;
+  auto spec = [&](const std::string& name, const std::string& role, std::initializer_list<const char*> sections) {
+    ParticipantSpec p;
+    p.name = name;
+    p.role = role;
+    p.executable = role;
+    p.config = YAML::Node(YAML::NodeType::Map);
+    for (const char* s : sections) {
+      if (resolved[s]) p.config[s] = section_copy(resolved, s, scenario_dir);
+    }
+    return p;
+  };
+  if (resolved["vehicle"]) out.push_back(spec("vehicle_sim", "vehicle_sim", {"terrain", "vehicle"}));
+  bool simulated = false;
+  if (resolved["sensors"]) {
+    for (const auto& s : resolved["sensors"]) {
+      if (!s["source"] || s["source"].as<std::string>() == "simulated") simulated = true;
+    }
+  }
+  if (simulated) out.push_back(spec("sensor_sim", "sensor_sim", {"terrain", "sensors"}));
+  if (resolved["ins"]) out.push_back(spec("ins_bridge", "ins_bridge", {"ins", "vehicle"}));
+  if (resolved["navigation"]) {
+    for (const auto& entry : resolved["navigation"]) {
+      const auto name = entry["name"].as<std::string>();
+      auto p = spec("nav_" + name, "terrain_nav", {"terrain", "sensors", "ins"});
+      p.config["estimator"] = YAML::Clone(entry);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace terrlab::runner
