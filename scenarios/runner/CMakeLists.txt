@@ -18,6 +18,10 @@ terrlab_library(terrlab_runner
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command CLI11::CLI11)
 # `terrlab run` starts the component nodes: build them with it.
-add_dependencies(terrlab vehicle_sim sensor_sim ins_bridge terrain_nav)
+foreach(node vehicle_sim sensor_sim ins_bridge terrain_nav)
+  if(TARGET ${node})
+    add_dependencies(terrlab ${node})
+  endif()
+endforeach()
 target_compile_definitions(terrlab_runner PRIVATE TERRLAB_REPORT_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/report.py")
 configure_file(report.py ${CMAKE_BINARY_DIR}/bin/report.py COPYONLY)
