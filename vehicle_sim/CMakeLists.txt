@@ -24,3 +24,4 @@ terrlab_library(terrlab_vehicle
 # Vehicle files travel with the executables (the node looks beside itself first, then here).
 target_compile_definitions(terrlab_vehicle PRIVATE TERRLAB_VEHICLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
 configure_file(vehicles/remus100.yaml ${CMAKE_BINARY_DIR}/bin/vehicles/remus100.yaml COPYONLY)
+add_subdirectory(node)

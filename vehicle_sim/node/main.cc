@@ -1,0 +1,144 @@
+/// vehicle_sim: the lockstep participant that owns the true motion of the vehicle. It publishes
+/// VehicleTruth at the dynamics rate (every sample exactly stamped, a macro step's samples in one batch)
+/// and steers on NavSolution (or on truth with `vehicle.guidance.steer_on: truth`).
+///   vehicle_sim --name N --domain D --config FILE.yaml [--transport shm|udp] [--qos FILE.xml]
+/// FILE.yaml holds `vehicle:` (vehicle_config.h), `terrain:` (common/terrain/terrain_config.h) and
+/// `scenario: {name, seed, duration_s, step_s}`. At the end it logs the cross-track statistics of the
+/// true track against the planned path and writes them to FILE.metrics.json beside FILE.yaml.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "common/config/config.h"
+#include "common/dds/lockstep_participant.h"
+#include "common/dds/node_options.h"
+#include "common/terrain/terrain_config.h"
+#include "vehicle_sim/node/truth_messages.h"
+#include "vehicle_sim/vehicle_config.h"
+#include "vehicle_sim/vehicle_simulator.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace terrlab;
+
+fs::path executable_dir() {
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+void write_metrics(const fs::path& file, const std::optional<vehicle::CrossTrackSummary>& ct, int contacts,
+                   bool finished) {
+  std::ofstream out(file);
+  out.precision(10);
+  out << "{\n  \"vehicle\": {\n    \"seabed_contacts\": " << contacts << ",\n    \"path_finished\": "
+      << (finished ? "true" : "false");
+  if (ct) {
+    out << ",\n    \"cross_track\": {\"samples\": " << ct->samples << ", \"rms_m\": " << ct->rms_m
+        << ", \"mean_m\": " << ct->mean_m << ", \"p95_m\": " << ct->p95_m << ", \"max_m\": " << ct->max_m << "}";
+  }
+  out << "\n  }\n}\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"TerrLab vehicle_sim: AUV dynamics, autopilot and guidance"};
+  terrlab::dds::NodeOptions node;
+  terrlab::dds::add_node_options(app, node);
+  CLI11_PARSE(app, argc, argv);
+  terrlab::dds::start_node(node);
+
+  vehicle::VehicleConfig config;
+  terrain::TerrainConfig terrain_config;
+  std::uint64_t seed = 1;
+  double step_s = 0.1;
+  std::unique_ptr<vehicle::VehicleSimulator> sim;
+  try {
+    if (node.config_file.empty()) throw config::Error("vehicle_sim: --config FILE is required");
+    auto doc = config::Document::from_file(node.config_file);
+    auto root = doc.root();
+    auto scenario = root.section("scenario");
+    std::string name;
+    double duration_s = 0;
+    scenario.get("name", name);
+    scenario.get("seed", seed);
+    scenario.get("duration_s", duration_s);
+    scenario.get("step_s", step_s, config::Check::positive());
+    scenario.finish();
+    config = vehicle::read_vehicle_config(root.section("vehicle"));
+    terrain_config = terrain::read_terrain_config(root.section("terrain"));
+    root.finish();
+    const std::int64_t step_ns = from_seconds(step_s).count();
+    if (step_ns % config.period_ns() != 0) {
+      throw config::Error("key 'vehicle.dynamics.rate_hz': the dynamics period (" +
+                          std::to_string(config.period_ns()) + " ns) must divide the macro step (" +
+                          std::to_string(step_ns) + " ns)");
+    }
+    const auto params = vehicle::load_vehicle_params(vehicle::vehicle_file(config, executable_dir()));
+    auto truth = terrain::build_truth(terrain_config, seed);
+    sim = std::make_unique<vehicle::VehicleSimulator>(config, params, truth, seed);
+    spdlog::info("{}: {} ({}), dynamics at {} Hz, steering on {}, {} waypoints, terrain {}", node.participant.name,
+                 params.name, vehicle::vehicle_file(config, executable_dir()).string(), config.rate_hz,
+                 sim->steers_on_nav() ? "nav" : "truth", sim->path().size(), truth->source());
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    terrlab::dds::Participant participant(node.participant);
+    terrlab::dds::LockstepParticipant lockstep(participant, {"vehicle_sim", std::chrono::milliseconds(10000),
+                                                    std::chrono::milliseconds(600000), &terrlab::dds::stop_requested()});
+    auto& truth_out = lockstep.publish<msg::VehicleTruth>();
+    terrlab::dds::LockstepInput<msg::NavSolution>* nav_in =
+        sim->steers_on_nav() ? &lockstep.subscribe<msg::NavSolution>() : nullptr;
+    bool warned_no_nav = false;
+    int contacts_logged = 0;
+    lockstep.run([&](const terrlab::dds::StepContext& step) {
+      if (step.step == 0) {
+        auto m = vehicle::to_message(sim->truth());
+        truth_out.write(m);
+        return;
+      }
+      if (nav_in) {
+        for (const auto& s : nav_in->samples()) sim->add_nav(vehicle::from_message(s));
+        if (!sim->has_nav() && !warned_no_nav && step.t_prev >= std::chrono::seconds(1)) {
+          spdlog::warn("{}: no NavSolution after {} s: steering on truth until one arrives", node.participant.name,
+                       to_seconds(step.t_prev));
+          warned_no_nav = true;
+        }
+      }
+      while (sim->time() < step.t) {
+        const vehicle::TruthSample& t = sim->step();
+        auto m = vehicle::to_message(t);
+        truth_out.write(m);
+        if (sim->contact_onsets() > contacts_logged) {
+          contacts_logged = sim->contact_onsets();
+          spdlog::warn("{}: seabed contact at t = {:.2f} s (north {:.1f} m, east {:.1f} m, depth {:.2f} m)",
+                       node.participant.name, to_seconds(t.stamp), t.p_N_m.x(), t.p_N_m.y(), t.p_N_m.z());
+        }
+      }
+    });
+    const auto ct = sim->cross_track();
+    if (ct) {
+      spdlog::info("{}: cross-track error of the true track: rms {:.2f} m, mean {:.2f} m, p95 {:.2f} m, max {:.2f} m "
+                   "({} samples, path {})",
+                   node.participant.name, ct->rms_m, ct->mean_m, ct->p95_m, ct->max_m, ct->samples,
+                   sim->path_finished() ? "finished" : "not finished");
+    }
+    fs::path metrics = node.config_file;
+    metrics.replace_extension(".metrics.json");
+    write_metrics(metrics, ct, sim->contact_onsets(), sim->path_finished());
+    spdlog::info("{}: finished, {} seabed contacts", node.participant.name, sim->contact_onsets());
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", node.participant.name, e.what());
+    return 1;
+  }
+}
