@@ -1,0 +1,28 @@
+# terrain_nav: the TerrLab algorithms behind one interface (pure core, no DDS) and the node.
+terrlab_library(terrlab_nav
+  SOURCES
+    meas.cc
+    estimator_config.cc
+    estimator.cc
+    make_estimator.cc
+    pmf_likelihood.cc
+    drift_convolution.cc
+    point_mass_grid.cc
+    pmf_2d.cc
+    pmf_2d_adaptive.cc
+    pmf_3d.cc
+    tercom.cc
+    particle_filter.cc
+    decimation.cc
+    batch_processor.cc
+    terrain_navigator.cc
+  DEPS
+    Eigen3::Eigen
+    terrlab_core
+    terrlab_config
+    terrlab_terrain
+)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node/CMakeLists.txt)
+  add_subdirectory(node)
+endif()

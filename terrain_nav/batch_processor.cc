@@ -1,0 +1,37 @@
+#include "terrain_nav/batch_processor.h"
+
+#include "common/core/wgs84.h"
+
+namespace terrlab::nav {
+
+Meas translate_to(const Meas& old, const Meas& now) {
+  const geo::NorthEast d = geo::displacement({now.lat_rad, now.lon_rad}, {old.lat_rad, old.lon_rad}, -now.depth_m);
+  const Eigen::Vector3d shift(d.north, d.east, old.depth_m - now.depth_m);
+  Meas m = old;
+  m.stamp_ns = now.stamp_ns;
+  m.lat_rad = now.lat_rad;
+  m.lon_rad = now.lon_rad;
+  m.depth_m = now.depth_m;
+  for (MeasBeam& b : m.beams) b.d_N_m += shift;
+  return m;
+}
+
+std::optional<Meas> BatchProcessor::add(const Meas& ping) {
+  pending_.push_back(ping);
+  if (static_cast<int>(pending_.size()) < pings_) return std::nullopt;
+  const Meas& now = pending_.back();
+  Meas batch = now;
+  batch.beams.clear();
+  batch.pings = 0;
+  batch.invalid_beams = 0;
+  for (const Meas& p : pending_) {
+    const Meas t = translate_to(p, now);
+    batch.beams.insert(batch.beams.end(), t.beams.begin(), t.beams.end());
+    batch.pings += p.pings;
+    batch.invalid_beams += p.invalid_beams;
+  }
+  pending_.clear();
+  return batch;
+}
+
+}  // namespace terrlab::nav

@@ -1,0 +1,25 @@
+#pragma once
+/// Navigation drift between updates applied to a point-mass PDF by convolution (paper §V.A):
+/// x_k+1 = x_k + v, v ~ N(0, Q), so p_k+1|k = p_k|k * N(0, Q). Zero padding at the edges (mass
+/// that leaves the window is lost; callers renormalise).
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace terrlab::nav {
+
+/// Separable Gaussian (Q diagonal): one 1D pass along each axis. Kernels: sampled Gaussian for
+/// sigma >= 1 cell; for smaller sigma the 3-tap kernel [a, 1-2a, a], a = sigma^2 / 2, whose
+/// variance is exactly sigma^2 (a sampled Gaussian would have the wrong variance there).
+/// sigma in cells; p row-major rows x cols.
+void convolve_separable(std::vector<double>& p, int rows, int cols, double sigma_rows, double sigma_cols);
+
+/// 1D pass along a strided axis, exposed for the 3D filter's depth axis.
+void convolve_axis(std::vector<double>& p, int count, int stride, int lines, int line_stride, double sigma);
+
+/// General Gaussian (any 2x2 Q in cells^2, correlated axes) by FFT (Eigen's kissfft): linear
+/// convolution with a sampled kernel out to 4 sigma. Accurate for sigma_min >= 1 cell (callers
+/// accumulate smaller drifts first).
+void convolve_fft(std::vector<double>& p, int rows, int cols, const Eigen::Matrix2d& Q_cells2);
+
+}  // namespace terrlab::nav

@@ -1,0 +1,145 @@
+#include "terrain_nav/estimator_config.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace terrlab::nav {
+namespace {
+
+template <class E>
+struct Names {
+  E value;
+  const char* name;
+};
+
+constexpr Names<Algorithm> kAlgorithms[] = {{Algorithm::kPmf2d, "pmf2d"}, {Algorithm::kPmf2dAdaptive, "pmf2d_adaptive"},
+                                            {Algorithm::kPmf3d, "pmf3d"}, {Algorithm::kTercom, "tercom"},
+                                            {Algorithm::kPf2d, "pf2d"},   {Algorithm::kPf3d, "pf3d"}};
+constexpr Names<ProfileMode> kProfiles[] = {{ProfileMode::kAbsolute, "absolute"},
+                                            {ProfileMode::kRelativeMean, "relative_mean"},
+                                            {ProfileMode::kRelativeMedian, "relative_median"}};
+constexpr Names<MeasurementPdf> kPdfs[] = {{MeasurementPdf::kGaussian, "gaussian"}, {MeasurementPdf::kStudentT, "student_t"}};
+constexpr Names<PointEstimate> kEstimates[] = {{PointEstimate::kMmse, "mmse"}, {PointEstimate::kMl, "ml"}};
+constexpr Names<DriftConvolution> kConvolutions[] = {
+    {DriftConvolution::kAuto, "auto"}, {DriftConvolution::kSeparable, "separable"}, {DriftConvolution::kFft, "fft"}};
+constexpr Names<MapLookup> kLookups[] = {{MapLookup::kAuto, "auto"}, {MapLookup::kExact, "exact"}, {MapLookup::kLattice, "lattice"}};
+constexpr Names<TercomMetric> kMetrics[] = {{TercomMetric::kMad, "mad"}, {TercomMetric::kMsd, "msd"}};
+constexpr Names<TercomCovariance> kTercomCovs[] = {{TercomCovariance::kPdf, "pdf"}, {TercomCovariance::kMlTheory, "ml_theory"}};
+
+template <class E, std::size_t N>
+void get_enum(config::Section& s, std::string_view key, E& value, const Names<E> (&names)[N]) {
+  std::vector<std::string> allowed;
+  std::string text;
+  for (const auto& n : names) {
+    allowed.emplace_back(n.name);
+    if (n.value == value) text = n.name;
+  }
+  s.get(key, text, config::Check::choices(allowed));
+  for (const auto& n : names) {
+    if (text == n.name) value = n.value;
+  }
+}
+
+template <class E, std::size_t N>
+const char* name_of(E v, const Names<E> (&names)[N]) {
+  for (const auto& n : names) {
+    if (n.value == v) return n.name;
+  }
+  return "?";
+}
+
+}  // namespace
+
+const char* to_string(Algorithm a) { return name_of(a, kAlgorithms); }
+const char* to_string(ProfileMode m) { return name_of(m, kProfiles); }
+
+void EstimatorConfig::validate() const {
+  auto fail = [&](const std::string& what) { throw std::invalid_argument("estimator '" + name + "': " + what); };
+  if (name.empty()) fail("empty name");
+  const bool windowed = algorithm != Algorithm::kPf2d && algorithm != Algorithm::kPf3d;
+  if (windowed && half_width_m < 3.0 * prior_std_m && !prior_from_nav) {
+    fail("grid.half_width_m " + std::to_string(half_width_m) + " is smaller than 3 sigma of the prior (" +
+         std::to_string(3.0 * prior_std_m) + " m)");
+  }
+  if (algorithm == Algorithm::kPmf3d && depth_half_width_m < 3.0 * prior_depth_std_m) {
+    fail("grid.depth_half_width_m " + std::to_string(depth_half_width_m) + " is smaller than 3 sigma of the depth prior (" +
+         std::to_string(3.0 * prior_depth_std_m) + " m)");
+  }
+  if (cells < 3 || depth_cells < 3 || adaptive_cells < 3) fail("cells must be >= 3");
+  if (prior_std_m <= 0 || half_width_m <= 0) fail("prior std and window must be positive");
+  if (particles < 1) fail("particles.count must be >= 1");
+  if (batch_pings < 1) fail("batch_pings must be >= 1");
+}
+
+EstimatorConfig read_estimator_config(config::Section entry) {
+  EstimatorConfig c;
+  entry.require("name", c.name);
+  get_enum(entry, "algorithm", c.algorithm, kAlgorithms);
+  entry.get("sensors", c.sensors);
+  config::Section prior = entry.section("prior");
+  prior.get("std_m", c.prior_std_m, config::Check::positive());
+  prior.get("depth_std_m", c.prior_depth_std_m, config::Check::positive());
+  prior.get("from_nav", c.prior_from_nav);
+  config::Section grid = entry.section("grid");
+  grid.get("half_width_m", c.half_width_m, config::Check::positive());
+  grid.get("cells", c.cells, config::Check::range(3, 2001));
+  grid.get("depth_half_width_m", c.depth_half_width_m, config::Check::positive());
+  grid.get("depth_cells", c.depth_cells, config::Check::range(3, 401));
+  get_enum(entry, "profile", c.profile, kProfiles);
+  config::Section meas = entry.section("measurement");
+  get_enum(meas, "pdf", c.pdf, kPdfs);
+  meas.get("student_nu", c.student_nu, config::Check::positive());
+  meas.get("extra_std_m", c.extra_std_m, config::Check::non_negative());
+  get_enum(entry, "estimate", c.estimate, kEstimates);
+  config::Section drift = entry.section("drift");
+  drift.get("std_m_per_sqrt_s", c.drift_std_m_per_sqrt_s, config::Check::non_negative());
+  drift.get("pct_of_distance", c.drift_pct_of_distance, config::Check::non_negative());
+  get_enum(drift, "convolution", c.convolution, kConvolutions);
+  get_enum(entry, "map_lookup", c.map_lookup, kLookups);
+  entry.get("lattice_max_spacing_m", c.lattice_max_spacing_m, config::Check::positive());
+  entry.get("batch_pings", c.batch_pings, config::Check::range(1, 100000));
+  config::Section dec = entry.section("decimation");
+  dec.get("min_interval_s", c.decimation.min_interval_s, config::Check::non_negative());
+  dec.get("min_spacing_m", c.decimation.min_spacing_m, config::Check::non_negative());
+  dec.get("memory_s", c.decimation.memory_s, config::Check::non_negative());
+  config::Section wp = entry.section("wild_point");
+  wp.get("enabled", c.wild_point.enabled);
+  wp.get("k_sigma", c.wild_point.k_sigma, config::Check::positive());
+  config::Section ad = entry.section("adaptive");
+  ad.get("cells", c.adaptive_cells, config::Check::range(3, 2001));
+  ad.get("sigma_span", c.adaptive_sigma_span, config::Check::positive());
+  ad.get("min_cell_m", c.adaptive_min_cell_m, config::Check::positive());
+  config::Section pf = entry.section("particles");
+  pf.get("count", c.particles, config::Check::range(1, 10000000));
+  pf.get("resample_ess", c.resample_ess, config::Check::range(0, 1));
+  pf.get("noise_floor_m", c.noise_floor_m, config::Check::non_negative());
+  pf.get("roughening_k", c.roughening_k, config::Check::non_negative());
+  config::Section tc = entry.section("tercom");
+  get_enum(tc, "metric", c.tercom_metric, kMetrics);
+  get_enum(tc, "covariance", c.tercom_covariance, kTercomCovs);
+  config::Section st = entry.section("status");
+  st.get("converged_std_m", c.converged_std_m, config::Check::positive());
+  st.get("diverged_chi2", c.diverged_chi2, config::Check::positive());
+  entry.get("snapshot_interval_s", c.snapshot_interval_s, config::Check::positive());
+  for (auto* s : {&prior, &grid, &meas, &drift, &dec, &wp, &ad, &pf, &tc, &st}) s->finish();
+  entry.finish();
+  const bool windowed = c.algorithm != Algorithm::kPf2d && c.algorithm != Algorithm::kPf3d;
+  if (windowed && !c.prior_from_nav && c.half_width_m < 3.0 * c.prior_std_m) {
+    grid.fail("half_width_m", "window half width " + std::to_string(c.half_width_m) +
+                                  " m is smaller than 3 sigma of the prior (prior.std_m " + std::to_string(c.prior_std_m) +
+                                  " -> " + std::to_string(3.0 * c.prior_std_m) + " m)");
+  }
+  if (c.algorithm == Algorithm::kPmf3d && c.depth_half_width_m < 3.0 * c.prior_depth_std_m) {
+    grid.fail("depth_half_width_m", "depth window " + std::to_string(c.depth_half_width_m) +
+                                        " m is smaller than 3 sigma of the depth prior (" +
+                                        std::to_string(3.0 * c.prior_depth_std_m) + " m)");
+  }
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    entry.fail("name", e.what());
+  }
+  return c;
+}
+
+}  // namespace terrlab::nav

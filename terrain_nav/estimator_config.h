@@ -1,0 +1,116 @@
+#pragma once
+/// One entry of the scenario's `navigation:` list (DESIGN.md §7) as a plain struct, defaults in the
+/// members, read and validated in one place (read_estimator_config).
+///
+///   navigation:
+///     - name: pmf                      # unique; the PositionFix estimator name
+///       algorithm: pmf2d               # pmf2d | pmf2d_adaptive | pmf3d | tercom | pf2d | pf3d
+///       sensors: [dvl]                 # BathyPing sensors used (empty: all)
+///       prior: {std_m: 100, depth_std_m: 2, from_nav: false}
+///       grid: {half_width_m: 400, cells: 201, depth_half_width_m: 8, depth_cells: 17}
+///       profile: absolute              # absolute | relative_mean | relative_median (paper §V.D)
+///       measurement: {pdf: gaussian, student_nu: 4, extra_std_m: 0}   # gaussian | student_t
+///       estimate: mmse                 # mmse | ml
+///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, convolution: auto}  # auto|separable|fft
+///       map_lookup: auto               # auto | exact | lattice
+///       lattice_max_spacing_m: 5
+///       batch_pings: 1                 # 1 = recursive; n: a batch of n pings (paper §III.D)
+///       decimation: {min_interval_s: 0, min_spacing_m: 0, memory_s: 30}
+///       wild_point: {enabled: false, k_sigma: 4}
+///       adaptive: {cells: 81, sigma_span: 5, min_cell_m: 0.25}
+///       particles: {count: 10000, resample_ess: 0.5, noise_floor_m: 0.3, roughening_k: 0.2}
+///       tercom: {metric: mad, covariance: pdf}   # mad | msd ; pdf | ml_theory
+///       status: {converged_std_m: 15, diverged_chi2: 9}
+///       snapshot_interval_s: 10
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/config/config.h"
+
+namespace terrlab::nav {
+
+enum class Algorithm { kPmf2d, kPmf2dAdaptive, kPmf3d, kTercom, kPf2d, kPf3d };
+/// Absolute depths or relative profiles (paper §V.D): the representative level removed.
+enum class ProfileMode { kAbsolute, kRelativeMean, kRelativeMedian };
+enum class MeasurementPdf { kGaussian, kStudentT };
+enum class PointEstimate { kMmse, kMl };
+enum class DriftConvolution { kAuto, kSeparable, kFft };
+/// How grid filters ask the Map: one query_offsets lattice per beam (exact), or one shared lattice
+/// interpolated per beam (streams; see pmf_likelihood.h), or chosen by cost.
+enum class MapLookup { kAuto, kExact, kLattice };
+enum class TercomMetric { kMad, kMsd };
+enum class TercomCovariance { kPdf, kMlTheory };
+
+const char* to_string(Algorithm a);
+const char* to_string(ProfileMode m);
+
+struct DecimationConfig {
+  double min_interval_s = 0.0;  ///< time: a ping closer than this to the last used one is dropped
+  double min_spacing_m = 0.0;   ///< space: a footprint closer than this to a kept one is dropped
+  double memory_s = 30.0;       ///< how long kept footprints block new ones
+  bool enabled() const { return min_interval_s > 0 || min_spacing_m > 0; }
+};
+
+struct WildPointConfig {
+  bool enabled = false;
+  double k_sigma = 4.0;  ///< reject |residual - robust level| > k sigma
+};
+
+struct EstimatorConfig {
+  std::string name = "pmf";
+  Algorithm algorithm = Algorithm::kPmf2d;
+  std::vector<std::string> sensors;
+  std::uint64_t seed = 0;  ///< scenario seed (random streams "nav/<name>/...")
+
+  double prior_std_m = 100.0;      ///< horizontal 1-sigma of the a priori position error
+  double prior_depth_std_m = 2.0;  ///< depth error prior (3D filters)
+  bool prior_from_nav = false;     ///< use the NavSolution's cov_NE instead of prior_std_m
+
+  double half_width_m = 400.0;     ///< grid / search window half width (must be >= 3 prior sigma)
+  int cells = 201;                 ///< cells per axis (pmf2d, pmf3d, tercom)
+  double depth_half_width_m = 8.0; ///< pmf3d depth window (must be >= 3 prior depth sigma)
+  int depth_cells = 17;
+
+  ProfileMode profile = ProfileMode::kAbsolute;
+  MeasurementPdf pdf = MeasurementPdf::kGaussian;
+  double student_nu = 4.0;
+  double extra_std_m = 0.0;  ///< added in quadrature to every beam (unmodelled errors)
+  PointEstimate estimate = PointEstimate::kMmse;
+
+  double drift_std_m_per_sqrt_s = 0.05;  ///< navigation error random walk, per axis
+  double drift_pct_of_distance = 0.0;    ///< plus this percent of the distance run, per axis
+  DriftConvolution convolution = DriftConvolution::kAuto;
+  MapLookup map_lookup = MapLookup::kAuto;
+  double lattice_max_spacing_m = 5.0;
+
+  int batch_pings = 1;
+  DecimationConfig decimation;
+  WildPointConfig wild_point;
+
+  int adaptive_cells = 81;
+  double adaptive_sigma_span = 5.0;
+  double adaptive_min_cell_m = 0.25;
+
+  int particles = 10000;
+  double resample_ess = 0.5;      ///< resample when ESS < this fraction of the particles
+  double noise_floor_m = 0.3;     ///< process-noise floor per update, per axis
+  double roughening_k = 0.2;      ///< jitter after resampling, K of Gordon et al. 1993 (0 = none)
+
+  TercomMetric tercom_metric = TercomMetric::kMad;
+  TercomCovariance tercom_covariance = TercomCovariance::kPdf;
+
+  double converged_std_m = 15.0;  ///< CONVERGED when the largest 1-sigma is below this
+  double diverged_chi2 = 9.0;     ///< DIVERGED when the mean chi2 per beam stays above this
+  double snapshot_interval_s = 10.0;
+
+  /// Throws std::invalid_argument naming the field (e.g. a window under 3 prior sigma).
+  void validate() const;
+};
+
+/// Reads one `navigation:` entry. Throws config::Error "FILE:LINE: key 'navigation.0.grid...': ..."
+/// for unknown keys, wrong types, bad values, and a window smaller than 3 sigma of the prior.
+EstimatorConfig read_estimator_config(terrlab::config::Section entry);
+
+}  // namespace terrlab::nav

@@ -1,0 +1,52 @@
+#pragma once
+/// Bootstrap particle filters (paper §V.C, Figure 4; Gordon et al. 1993, Bergman 1999): 2D
+/// (horizontal navigation error) and 3D (plus the vehicle depth error, [14]). Particles drawn from
+/// the prior; each update first diffuses them by the drift accumulated since the last update plus
+/// a process-noise floor (so a hovering vehicle keeps exploring), weights them by the beams'
+/// likelihood (Gaussian or Student-t, absolute or relative profile), and resamples systematically
+/// when the effective sample size falls below resample_ess * N.
+/// 3D with Gaussian beams: the depth error is linear-Gaussian given a particle's position, so each
+/// particle carries it as a mean and variance updated by a scalar Kalman filter and weighted by the
+/// marginal likelihood (Rao-Blackwellised; far fewer particles than a sampled third axis needs).
+/// With the Student-t PDF the depth error is sampled per particle (plain bootstrap).
+/// Random draws: RandomStream(seed, "nav/<name>/prior" | ".../process" | ".../resample").
+#include <vector>
+
+#include "common/core/random_stream.h"
+#include "terrain_nav/estimator.h"
+
+namespace terrlab::nav {
+
+class ParticleFilter final : public Estimator {
+ public:
+  /// config.algorithm kPf2d or kPf3d.
+  explicit ParticleFilter(EstimatorConfig config);
+  Snapshot snapshot() const override;
+  std::size_t size() const { return w_.size(); }
+  const std::vector<double>& weights() const { return w_; }
+  double effective_sample_size() const;
+
+ protected:
+  void do_reset(const Prior& prior) override;
+  void do_predict(const Eigen::Matrix3d& Q) override { pending_Q_ += Q; }
+  UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
+  Estimate do_estimate() const override;
+
+ private:
+  void resample();
+  bool three_d_;
+  RandomStream prior_rng_, process_rng_, resample_rng_;
+  std::vector<double> n_, e_, b_, w_;  ///< north, east, depth bias (3D) per particle; weights
+  std::vector<double> level_;          ///< 2D: per-particle bias level (weighted mean residual)
+  std::vector<double> level_var_;
+  std::vector<double> bias_var_;       ///< 3D Rao-Blackwellised: variance of b_ per particle
+  Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
+  std::vector<terrain::NorthEast> pts_;
+  terrain::MapSamples samples_;
+  std::size_t beams_used_ = 0;
+};
+
+/// Systematic resampling (one uniform draw u0 in [0, 1/N)): indices of the survivors.
+std::vector<std::size_t> systematic_resample(const std::vector<double>& w, double u0);
+
+}  // namespace terrlab::nav

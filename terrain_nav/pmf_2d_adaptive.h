@@ -1,0 +1,34 @@
+#pragma once
+/// Point mass filter on an adaptive 2D grid (paper §V.A, [13]; Bergman 1999, ch. 6): a fixed
+/// number of cells whose spacing and centre follow the PDF: after each update and prediction the
+/// grid is laid out over the mean +- sigma_span sigma per axis (refined around the mass when it
+/// contracts, widened when it spreads or touches the border), never finer than min_cell_m nor
+/// wider than the prior window, and the density is resampled onto it (bilinear).
+#include "terrain_nav/estimator.h"
+#include "terrain_nav/pmf_likelihood.h"
+#include "terrain_nav/point_mass_grid.h"
+
+namespace terrlab::nav {
+
+class Pmf2dAdaptive final : public Estimator {
+ public:
+  explicit Pmf2dAdaptive(EstimatorConfig config) : Estimator(std::move(config)) {}
+  Snapshot snapshot() const override { return grid_.snapshot(); }
+  const PointMassGrid& grid() const { return grid_; }
+
+ protected:
+  void do_reset(const Prior& prior) override;
+  void do_predict(const Eigen::Matrix3d& Q) override;
+  UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
+  Estimate do_estimate() const override;
+
+ private:
+  void adapt();
+  PointMassGrid grid_;
+  GridLikelihood lik_;
+  GridMeasurement gm_;
+  double bias_m_ = 0.0, bias_var_m2_ = 0.0;
+  std::size_t beams_used_ = 0;
+};
+
+}  // namespace terrlab::nav

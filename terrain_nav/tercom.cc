@@ -1,0 +1,155 @@
+#include "terrain_nav/tercom.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+namespace terrlab::nav {
+
+void Tercom::do_reset(const Prior& prior) {
+  centre_ = prior.mean_NE_m;
+  prior_cov_ = prior.cov_NE_m2;
+  fix_ = prior.mean_NE_m;
+  cov_ = prior.cov_NE_m2;
+  have_fix_ = false;
+  surface_.layout(centre_, config_.half_width_m, config_.cells);
+  surface_.set_uniform();
+}
+
+void Tercom::do_predict(const Eigen::Matrix3d& Q) { cov_ += Q.topLeftCorner<2, 2>(); }
+
+UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
+  UpdateReport rep;
+  const terrain::NorthEast centre = map.frame().to_local({meas.lat_rad, meas.lon_rad});
+  // Search about the last fix when it is trusted, otherwise about the prior.
+  const double sigma = std::sqrt(std::max(cov_(0, 0), cov_(1, 1)));
+  const Eigen::Vector2d c = have_fix_ && 3 * sigma < config_.half_width_m ? fix_ : centre_;
+  surface_.layout(c, config_.half_width_m, config_.cells);
+  BeamSoA beams = make_beams(meas, config_.extra_std_m);
+  add_cell_extent_variance(map, centre, surface_.cells, beams);
+  CellResiduals r;
+  lik_.residuals(map, centre, surface_.cells, beams, config_.map_lookup, config_.lattice_max_spacing_m, r);
+  const std::size_t nc = r.cells, nb = r.beams;
+  correlation_.assign(nc, std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> level(nc, 0.0);
+  std::vector<std::size_t> count(nc, 0);
+  std::size_t max_count = 0;
+  std::vector<double> e;
+  for (std::size_t k = 0; k < nc; ++k) {
+    e.clear();
+    double sw = 0, swe = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const float v = r.e[b * nc + k];
+      if (v == v) {
+        e.push_back(v);
+        sw += 1.0 / r.var[b * nc + k];
+        swe += v / r.var[b * nc + k];
+      }
+    }
+    count[k] = e.size();
+    max_count = std::max(max_count, e.size());
+    if (e.empty()) continue;
+    double lv = 0.0;
+    if (config_.profile == ProfileMode::kRelativeMean) {
+      lv = swe / sw;
+    } else if (config_.profile == ProfileMode::kRelativeMedian) {
+      auto mid = e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2);
+      std::nth_element(e.begin(), mid, e.end());
+      lv = *mid;
+    }
+    level[k] = config_.profile == ProfileMode::kAbsolute ? swe / sw : lv;
+    double acc = 0;
+    for (double x : e) acc += config_.tercom_metric == TercomMetric::kMad ? std::abs(x - lv) : (x - lv) * (x - lv);
+    correlation_[k] = acc / static_cast<double>(e.size());
+  }
+  if (max_count == 0) return rep;
+  // The fix: minimum over the cells that saw (nearly) every beam.
+  std::size_t best = 0;
+  double best_v = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < nc; ++k) {
+    if (count[k] * 10 < max_count * 9 || !(correlation_[k] < best_v)) continue;
+    best_v = correlation_[k];
+    best = k;
+  }
+  fix_ = surface_.position(best);
+  bias_m_ = level[best];
+  // Matching-strength surface as a PDF (uniform prior, Gaussian uncorrelated beams, ML).
+  std::vector<double> ll;
+  residual_loglik(r, config_.profile, MeasurementPdf::kGaussian, 0.0, 0.0, ll);
+  surface_.set_uniform();
+  surface_.multiply(ll);
+  double sw = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const float v = r.var[b * nc + best];
+    if (v == v) sw += 1.0 / v;
+  }
+  bias_std_m_ = sw > 0 ? std::sqrt(1.0 / sw) : 0.0;
+  Eigen::Matrix2d cov_pdf = surface_.covariance(fix_);
+  cov_pdf(0, 0) += surface_.cells.dnorth_m * surface_.cells.dnorth_m / 12.0;
+  cov_pdf(1, 1) += surface_.cells.deast_m * surface_.cells.deast_m / 12.0;
+  if (config_.tercom_covariance == TercomCovariance::kPdf) {
+    cov_ = cov_pdf;
+  } else {
+    std::vector<terrain::NorthEast> pts(beams.size());
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      pts[b] = {centre.north_m + fix_.x() + beams.north_m[b], centre.east_m + fix_.y() + beams.east_m[b]};
+    }
+    terrain::MapSamples s;
+    map.query_batch(pts, terrain::MapFields::kAll, s);
+    Eigen::Vector2d gbar = Eigen::Vector2d::Zero();
+    double wsum = 0;
+    std::vector<double> w(beams.size(), 0.0);
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      if (s.status[b] != terrain::MapStatus::kOk) continue;
+      w[b] = 1.0 / (beams.var_m2[b] + s.std_m[b] * s.std_m[b]);
+      gbar += w[b] * Eigen::Vector2d(s.ddepth_dnorth[b], s.ddepth_deast[b]);
+      wsum += w[b];
+    }
+    if (config_.profile == ProfileMode::kAbsolute || wsum == 0) gbar.setZero(); else gbar /= wsum;
+    Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      if (w[b] == 0) continue;
+      const Eigen::Vector2d g = Eigen::Vector2d(s.ddepth_dnorth[b], s.ddepth_deast[b]) - gbar;
+      info += w[b] * g * g.transpose();
+    }
+    // Information no better than the window allows (uniform prior over the search area).
+    const double hw = config_.half_width_m;
+    info += Eigen::Matrix2d::Identity() * 3.0 / (hw * hw);
+    cov_ = info.inverse();
+    // The large-batch assumption fails when the surface has other minima or a long valley (flat or
+    // self-similar terrain): then the surface spreads far wider than the ML theory says. Where the
+    // surface's covariance exceeds 4x the theoretical one in some direction, report the surface's.
+    const Eigen::Matrix2d excess = cov_pdf - 4.0 * cov_;
+    if (excess.eigenvalues().real().maxCoeff() > 0.0) cov_ = cov_pdf;
+  }
+  have_fix_ = true;
+  rep.applied = true;
+  rep.beams_used = beams_used_ = nb;
+  double chi2 = 0;
+  std::size_t n = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const float v = r.e[b * nc + best];
+    if (v == v) {
+      const double d = v - (config_.profile == ProfileMode::kAbsolute ? 0.0 : level[best]);
+      chi2 += d * d / r.var[b * nc + best];
+      ++n;
+    }
+  }
+  rep.chi2_per_beam = n ? chi2 / static_cast<double>(n) : 0.0;
+  return rep;
+}
+
+Estimate Tercom::do_estimate() const {
+  Estimate e;
+  e.delta_NE_m = fix_;
+  e.cov_NE_m2 = cov_;
+  e.depth_bias_m = bias_m_;
+  e.depth_bias_std_m = bias_std_m_;
+  e.beams_used = beams_used_;
+  return e;
+}
+
+}  // namespace terrlab::nav

@@ -1,0 +1,43 @@
+#pragma once
+/// TERCOM (paper §V.B): the MAD (mean absolute difference) or MSD (mean squared difference)
+/// correlation surface of the (batched) profile against the DTM over a grid about the position;
+/// the surface minimum is the fix. Memoryless: each update searches the window about the last
+/// converged fix (or the navigation solution). Covariance, two variants (paper §V.B):
+/// - kPdf: the matching-strength surface as the position PDF in the PMF framework ([9]): uniform
+///   prior over the search area, uncorrelated Gaussian errors, no drift, ML; covariance of that
+///   PDF about the fix.
+/// - kMlTheory: the theoretical accuracy of an ML estimator for large batches ([16]): the inverse
+///   Fisher information sum_b g_b g_b^T / var_b with the DTM gradients g_b at the fix's footprints
+///   (gradients about their weighted mean in a relative profile mode).
+#include "terrain_nav/estimator.h"
+#include "terrain_nav/pmf_likelihood.h"
+#include "terrain_nav/point_mass_grid.h"
+
+namespace terrlab::nav {
+
+class Tercom final : public Estimator {
+ public:
+  explicit Tercom(EstimatorConfig config) : Estimator(std::move(config)) {}
+  Snapshot snapshot() const override { return surface_.snapshot(); }
+  /// The last correlation surface (MAD or MSD per cell, NaN without beams) over surface_cells().
+  const std::vector<double>& correlation() const { return correlation_; }
+  const terrain::OffsetGrid& surface_cells() const { return surface_.cells; }
+
+ protected:
+  void do_reset(const Prior& prior) override;
+  void do_predict(const Eigen::Matrix3d& Q) override;
+  UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
+  Estimate do_estimate() const override;
+
+ private:
+  PointMassGrid surface_;  ///< the matching-strength PDF of the last update
+  GridLikelihood lik_;
+  std::vector<double> correlation_;
+  Eigen::Vector2d fix_ = Eigen::Vector2d::Zero(), centre_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov_ = Eigen::Matrix2d::Zero(), prior_cov_ = Eigen::Matrix2d::Zero();
+  double bias_m_ = 0.0, bias_std_m_ = 0.0;
+  bool have_fix_ = false;
+  std::size_t beams_used_ = 0;
+};
+
+}  // namespace terrlab::nav

@@ -1,0 +1,94 @@
+#include "terrain_nav/terrain_navigator.h"
+
+#include <cmath>
+
+#include "common/core/wgs84.h"
+
+namespace terrlab::nav {
+
+TerrainNavigator::TerrainNavigator(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map)
+    : config_(config),
+      map_(std::move(map)),
+      estimator_(make_estimator(config)),
+      batch_(config.batch_pings),
+      decimator_(config.decimation) {}
+
+Counters TerrainNavigator::counters() const {
+  Counters c = estimator_->counters();
+  c.skipped_bad_nav += own_.skipped_bad_nav;
+  c.skipped_out_of_order += own_.skipped_out_of_order;
+  c.skipped_no_valid_beams += own_.skipped_no_valid_beams;
+  return c;
+}
+
+std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, const SensorModel& sensor) {
+  if (!nav.finite()) {
+    ++own_.skipped_bad_nav;
+    return std::nullopt;
+  }
+  if (has_last_ping_ && bat.stamp_ns <= last_ping_ns_) {
+    ++own_.skipped_out_of_order;
+    return std::nullopt;
+  }
+  has_last_ping_ = true;
+  last_ping_ns_ = bat.stamp_ns;
+  if (!initialised_) {
+    Prior prior;
+    prior.cov_NE_m2 = config_.prior_from_nav ? nav.cov_NE_m2 : Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
+    prior.depth_std_m = config_.prior_depth_std_m;
+    estimator_->reset(prior);
+    initialised_ = true;
+    last_nav_ = nav;
+  }
+  // Drift of the navigation error since the last ping: random walk in time plus a share of the
+  // distance run, per horizontal axis; the depth bias drifts slowly.
+  const double dt = std::max(0.0, static_cast<double>(nav.stamp_ns - last_nav_.stamp_ns) * 1e-9);
+  const geo::NorthEast d = geo::displacement({last_nav_.lat_rad, last_nav_.lon_rad}, {nav.lat_rad, nav.lon_rad});
+  const double dist = std::hypot(d.north, d.east);
+  const double q = config_.drift_std_m_per_sqrt_s * config_.drift_std_m_per_sqrt_s * dt +
+                   std::pow(config_.drift_pct_of_distance / 100.0 * dist, 2);
+  pending_Q_ += Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
+  last_nav_ = nav;
+  if (!decimator_.accept_ping(bat.stamp_ns)) return std::nullopt;
+  Meas ping = fuse_meas(nav, bat, sensor);
+  if (ping.beams.empty()) {
+    ++own_.skipped_no_valid_beams;
+    return std::nullopt;
+  }
+  std::optional<Meas> meas = batch_.add(ping);
+  if (!meas) return std::nullopt;
+  if (config_.wild_point.enabled || config_.decimation.min_spacing_m > 0) {
+    wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
+                                                    config_.decimation.min_spacing_m > 0 ? &decimator_ : nullptr);
+  }
+  estimator_->predict(pending_Q_);
+  pending_Q_.setZero();
+  const UpdateReport rep = estimator_->update(*meas, *map_);
+  return make_fix(*meas, rep.applied);
+}
+
+Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
+  Fix f;
+  f.stamp_ns = meas.stamp_ns;
+  f.updated = updated;
+  f.estimate = estimator_->estimate();
+  const Estimate& e = f.estimate;
+  const terrain::NorthEast p = map_->frame().to_local({meas.lat_rad, meas.lon_rad});
+  const terrain::GeoPoint g = map_->frame().to_geodetic({p.north_m + e.delta_NE_m.x(), p.east_m + e.delta_NE_m.y()});
+  f.lat_rad = g.lat_rad;
+  f.lon_rad = g.lon_rad;
+  f.cov_NED_m2.topLeftCorner<2, 2>() = e.cov_NE_m2;
+  if (e.depth_is_state) {
+    // The depth bias is the vehicle depth error: true depth = navigated depth - bias.
+    f.depth_m = meas.depth_m - e.depth_bias_m;
+    f.cov_NED_m2(2, 2) = e.depth_bias_std_m * e.depth_bias_std_m;
+    f.cov_NED_m2.block<2, 1>(0, 2) = -e.cov_NE_bias;
+    f.cov_NED_m2.block<1, 2>(2, 0) = -e.cov_NE_bias.transpose();
+  } else {
+    f.depth_m = meas.depth_m;
+    f.cov_NED_m2(2, 2) = last_nav_.depth_std_m * last_nav_.depth_std_m;
+  }
+  return f;
+}
+
+}  // namespace terrlab::nav

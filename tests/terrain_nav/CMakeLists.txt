@@ -1,0 +1,6 @@
+# tests/terrain_nav: one GoogleTest executable per unit; nav_sim simulates pings from a truth Grid
+# (ray-traced against the truth, noise from RandomStream) so the tests need no sensor_sim.
+terrlab_library(terrlab_nav_test_sim SOURCES nav_sim.cc DEPS terrlab_nav terrlab_terrain)
+terrlab_test(terrain_nav_meas_test SOURCES meas_test.cc DEPS terrlab_nav LABELS terrain_nav)
+terrlab_test(terrain_nav_drift_convolution_test SOURCES drift_convolution_test.cc DEPS terrlab_nav LABELS terrain_nav)
+terrlab_test(terrain_nav_estimator_contract_test SOURCES estimator_contract_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
