@@ -1,0 +1,22 @@
+# sensor_sim: bathymetric sensors by Embree beam-cone ray tracing against the true terrain.
+# Core library terrlab_sensor (no DDS); the node in node/.
+terrlab_library(terrlab_sensor
+  SOURCES
+    sensor_config.cc
+    beam_pattern.cc
+    beam_cone.cc
+    terrain_tracer.cc
+    sound_velocity_profile.cc
+    error_model.cc
+    sensor_simulator.cc
+    truth_track.cc
+  DEPS
+    terrlab_core
+    terrlab_config
+    terrlab_terrain
+    Eigen3::Eigen
+  PRIVATE_DEPS
+    embree
+)
+
+add_subdirectory(node)

@@ -1,0 +1,16 @@
+# tests/sensor_sim: one GoogleTest executable per unit, plus the run through the real terrlab command.
+terrlab_test(sensor_config_test SOURCES sensor_config_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+terrlab_test(sensor_beam_geometry_test SOURCES beam_geometry_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+terrlab_test(sensor_simulator_test SOURCES sensor_simulator_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+terrlab_test(sensor_svp_test SOURCES svp_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+terrlab_test(sensor_truth_track_test SOURCES truth_track_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+
+# A test-only truth source: VehicleTruth along a straight line at constant depth and heading.
+terrlab_executable(sensor_test_truth SOURCES test_truth_main.cc DEPS terrlab_dds terrlab_core)
+if(TARGET terrlab_test_command)
+  terrlab_test(sensor_sim_run_test SOURCES sensor_sim_run_test.cc
+    DEPS terrlab_test_command terrlab_dds terrlab_mcap LABELS sensor_sim TIMEOUT 300)
+  target_compile_definitions(sensor_sim_run_test PRIVATE
+    TERRLAB_SENSOR_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  add_dependencies(sensor_sim_run_test terrlab sensor_sim sensor_test_truth)
+endif()
