@@ -121,8 +121,10 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     cov_ = info.inverse();
     // The large-batch assumption fails when the surface has other minima or a long valley (flat or
     // self-similar terrain): then the surface spreads far wider than the ML theory says. Where the
-    // surface's covariance exceeds 4x the theoretical one in some direction, report the surface's.
-    const Eigen::Matrix2d excess = cov_pdf - 4.0 * cov_;
+    // surface's covariance exceeds 9x (3x in sigma) the theoretical one in some direction, report
+    // the surface's. (The theory also counts the DTM node-noise gradients as information, so even
+    // where it holds it is somewhat optimistic.)
+    const Eigen::Matrix2d excess = cov_pdf - 9.0 * cov_;
     if (excess.eigenvalues().real().maxCoeff() > 0.0) cov_ = cov_pdf;
   }
   have_fix_ = true;

@@ -8,7 +8,9 @@
 ///   PDF about the fix.
 /// - kMlTheory: the theoretical accuracy of an ML estimator for large batches ([16]): the inverse
 ///   Fisher information sum_b g_b g_b^T / var_b with the DTM gradients g_b at the fix's footprints
-///   (gradients about their weighted mean in a relative profile mode).
+///   (gradients about their weighted mean in a relative profile mode). Where the surface is 3x
+///   wider (in sigma) than that in some direction, the assumption has failed (flat or self-similar
+///   terrain, several minima) and the surface's covariance is reported instead.
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/pmf_likelihood.h"
 #include "terrain_nav/point_mass_grid.h"

@@ -4,3 +4,7 @@ terrlab_library(terrlab_nav_test_sim SOURCES nav_sim.cc DEPS terrlab_nav terrlab
 terrlab_test(terrain_nav_meas_test SOURCES meas_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_drift_convolution_test SOURCES drift_convolution_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_estimator_contract_test SOURCES estimator_contract_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
+terrlab_test(terrain_nav_pmf_likelihood_test SOURCES pmf_likelihood_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
+terrlab_test(terrain_nav_tercom_test SOURCES tercom_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
+terrlab_test(terrain_nav_decimation_test SOURCES decimation_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
+terrlab_test(terrain_nav_estimator_config_test SOURCES estimator_config_test.cc DEPS terrlab_nav LABELS terrain_nav)

@@ -1,0 +1,126 @@
+/// The grid likelihood: the streaming lattice lookup against the Map's own answers (exact), the
+/// relative/absolute/bias forms from the stats against the per-beam residual path, off-map beams.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/core/random_stream.h"
+#include "terrain_nav/pmf_likelihood.h"
+#include "tests/terrain_nav/nav_sim.h"
+
+namespace terrlab::nav {
+namespace {
+
+BeamSoA some_beams(int n, std::uint64_t seed) {
+  RandomStream rng(seed, "test/likelihood/beams");
+  BeamSoA b;
+  for (int i = 0; i < n; ++i) {
+    b.north_m.push_back(rng.uniform(-40, 40));
+    b.east_m.push_back(rng.uniform(-40, 40));
+    b.z_m.push_back(100.0 + rng.uniform(-10, 10));
+    b.var_m2.push_back(rng.uniform(0.05, 0.5));
+  }
+  return b;
+}
+
+class Likelihood : public ::testing::Test {
+ protected:
+  static const test::World& world() {
+    static const test::World w = test::make_world(test::Seabed::kRough, 3, 10.0, 0.4, 0.2);
+    return w;
+  }
+};
+
+TEST_F(Likelihood, LatticeAgreesWithExactLookups) {
+  const terrain::NorthEast centre{100.0, -50.0};
+  // Cells at the DTM spacing divided by 4 (lattice = cells) and coarser (strided lattice).
+  for (double cell : {2.5, 7.5}) {
+    const terrain::OffsetGrid cells{-60 * cell / 2.5, -60 * cell / 2.5, cell, cell, 49, 49};
+    const BeamSoA beams = some_beams(16, 1);
+    GridLikelihood lik;
+    CellStats exact, lattice;
+    lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2.5, exact);
+    lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kLattice, 2.5, lattice);
+    std::vector<double> le, ll;
+    gaussian_loglik(exact, ProfileMode::kAbsolute, 0.0, le);
+    gaussian_loglik(lattice, ProfileMode::kAbsolute, 0.0, ll);
+    // Compare normalised posteriors: total variation distance.
+    auto normalised = [](std::vector<double> v) {
+      const double m = *std::max_element(v.begin(), v.end());
+      double s = 0;
+      for (double& x : v) s += x = std::exp(x - m);
+      for (double& x : v) x /= s;
+      return v;
+    };
+    const auto pe = normalised(le), pl = normalised(ll);
+    double tv = 0;
+    for (std::size_t k = 0; k < pe.size(); ++k) tv += 0.5 * std::abs(pe[k] - pl[k]);
+    EXPECT_LT(tv, 0.1) << "cell " << cell;
+    // Depth residual sums agree to the double interpolation error.
+    double max_ds1 = 0;
+    for (std::size_t k = 0; k < exact.size(); ++k) max_ds1 = std::max(max_ds1, static_cast<double>(std::abs(exact.s1[k] / exact.s0[k] - lattice.s1[k] / lattice.s0[k])));
+    EXPECT_LT(max_ds1, 0.3) << "cell " << cell;
+    EXPECT_EQ(*std::min_element(lattice.n.begin(), lattice.n.end()), 16.0F);
+  }
+}
+
+TEST_F(Likelihood, StatsAndResidualPathsAgreeForEveryGaussianForm) {
+  const terrain::NorthEast centre{-200.0, 300.0};
+  const terrain::OffsetGrid cells{-50, -50, 5, 5, 21, 21};
+  const BeamSoA beams = some_beams(12, 2);
+  GridLikelihood lik;
+  CellStats st;
+  CellResiduals r;
+  lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 5, st);
+  lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 5, r);
+  for (auto [mode, bias] : {std::pair{ProfileMode::kAbsolute, 0.0}, std::pair{ProfileMode::kAbsolute, 1.5},
+                            std::pair{ProfileMode::kRelativeMean, 0.0}}) {
+    std::vector<double> a, b;
+    gaussian_loglik(st, mode, bias, a);
+    residual_loglik(r, mode, MeasurementPdf::kGaussian, 0, bias, b);
+    for (std::size_t k = 0; k < a.size(); ++k) ASSERT_NEAR(a[k] - a[0], b[k] - b[0], 1e-2 * (1 + std::abs(b[k] - b[0])));
+  }
+}
+
+TEST_F(Likelihood, HeavyTailedPdfToleratesAWildBeam) {
+  const terrain::NorthEast centre{0.0, 0.0};
+  const terrain::OffsetGrid cells{-40, -40, 2, 2, 41, 41};
+  BeamSoA beams = some_beams(20, 3);
+  // Truth at delta = 0: measured = DTM at the footprint; one beam 25 m wild.
+  for (std::size_t b = 0; b < beams.size(); ++b) {
+    beams.z_m[b] = world().dtm_map->query(terrain::NorthEast{beams.north_m[b], beams.east_m[b]}).depth_m;
+  }
+  beams.z_m[7] += 25.0;
+  GridLikelihood lik;
+  CellResiduals r;
+  lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2, r);
+  std::vector<double> g, t;
+  residual_loglik(r, ProfileMode::kAbsolute, MeasurementPdf::kGaussian, 0, 0, g);
+  residual_loglik(r, ProfileMode::kAbsolute, MeasurementPdf::kStudentT, 3.0, 0, t);
+  const std::size_t centre_cell = 20 * 41 + 20;
+  const auto best_t = static_cast<std::size_t>(std::max_element(t.begin(), t.end()) - t.begin());
+  EXPECT_EQ(best_t, centre_cell);
+  // The Gaussian is pulled: its peak is far less pronounced at the truth than the Student-t's.
+  EXPECT_LT(g[centre_cell] - *std::max_element(g.begin(), g.end()), t[centre_cell] - *std::max_element(t.begin(), t.end()) + 1e-9);
+}
+
+TEST_F(Likelihood, BeamsOffTheMapAreMissingNotEvidence) {
+  const terrain::NorthEast edge{1480.0, 0.0};  // the map ends at 1500 m north
+  const terrain::OffsetGrid cells{-20, -20, 2, 2, 21, 21};
+  BeamSoA beams = some_beams(8, 4);
+  GridLikelihood lik;
+  for (MapLookup lookup : {MapLookup::kExact, MapLookup::kLattice}) {
+    CellStats st;
+    lik.stats(*world().dtm_map, edge, cells, beams, lookup, 2, st);
+    EXPECT_TRUE(st.any_valid());
+    EXPECT_LT(*std::min_element(st.n.begin(), st.n.end()), 8.0F);
+    EXPECT_EQ(*std::max_element(st.n.begin(), st.n.end()), 8.0F);
+    for (float v : st.logdet) ASSERT_TRUE(std::isfinite(v));
+  }
+  CellStats far;
+  lik.stats(*world().dtm_map, {9000.0, 0.0}, cells, beams, MapLookup::kAuto, 2, far);
+  EXPECT_FALSE(far.any_valid());
+}
+
+}  // namespace
+}  // namespace terrlab::nav
