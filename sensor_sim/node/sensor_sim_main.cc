@@ -2,7 +2,7 @@
 ///   sensor_sim --name N --domain D --config FILE.yaml [--transport shm|udp] [--qos FILE.xml]
 /// The config file holds `scenario: {seed, ...}`, `terrain:` (terrain_config.h) and `sensors:`
 /// (sensor_config.h); other top-level sections are left to their owners. Relative terrain paths are
-/// relative to the config file's folder, so a runner that writes the file elsewhere must make them absolute.
+/// relative to `scenario.dir` when present (the scenario file's folder), else to the config file's folder.
 ///
 /// Each step it appends the VehicleTruth samples released to it (stamped <= t_{k-1}) to the truth track,
 /// then for every simulated sensor publishes the pings stamped j / rate_hz in (previous latest truth stamp,
@@ -40,7 +40,14 @@ int run(int argc, char** argv) {
     std::uint64_t seed = 0;
     auto scenario = root.section("scenario");
     scenario.get("seed", seed);
-    const terrain::TerrainConfig terrain_config = terrain::read_terrain_config(root.section("terrain"));
+    // Relative terrain paths: against scenario.dir when the runner gives it, else the config file's folder.
+    const terrain::TerrainConfig terrain_config =
+        scenario.has("dir") ? [&] {
+          std::string dir;
+          scenario.get("dir", dir);
+          return terrain::read_terrain_config(root.section("terrain"), dir);
+        }()
+                            : terrain::read_terrain_config(root.section("terrain"));
     const std::vector<sensor::SensorConfig> sensors = sensor::read_sensors_config(root);
 
     const auto truth = terrain::build_truth(terrain_config, seed);
