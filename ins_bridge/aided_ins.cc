@@ -226,6 +226,27 @@ std::optional<NavOutput> AidedIns::nav_at(SimTime t) const {
   return output(*it);
 }
 
+std::optional<NavOutput> AidedIns::predict(SimTime t) const {
+  if (history_.empty() || t < history_.back().t) return std::nullopt;
+  const Epoch& e = history_.back();
+  if (t == e.t) return output(e);
+  Epoch p;
+  p.t = t;
+  p.x = e.x;
+  p.P = e.P;
+  const double dt = to_seconds(t - e.t);
+  if (history_.size() >= 2 && e.imu.dt_s > 0) {
+    const double scale = dt / e.imu.dt_s;
+    const Eigen::Vector3d dtheta = (e.imu.dtheta_B_rad - e.x.b_g_rps * e.imu.dt_s) * scale;
+    const Eigen::Vector3d dv = (e.imu.dv_B_mps - e.x.b_a_mps2 * e.imu.dt_s) * scale;
+    eskf_predict(e.x, dv / dt, dt, noise_, p.P);
+    strapdown_step(p.x, dtheta, dv, dt);
+  } else {
+    update_position(p.x.lat_rad, p.x.lon_rad, p.x.height_m, p.x.v_N_mps, p.x.v_N_mps, dt);
+  }
+  return output(p);
+}
+
 NavOutput AidedIns::output(const Epoch& e) const {
   NavOutput o = nav_output(e.t, e.x, e.P);
   o.fixes_accepted = accepted_;

@@ -56,6 +56,9 @@ class AidedIns final : public NavModel {
   void add_truth(const TruthSample& truth) override;
   FixOutcome add_fix(const PositionFixSample& fix) override;
   std::optional<NavOutput> nav_at(SimTime t) const override;
+  /// Holds the latest IMU increment's rates (bias-compensated) through the strapdown and the covariance
+  /// prediction; before the second epoch, constant velocity.
+  std::optional<NavOutput> predict(SimTime t) const override;
   bool is_epoch(SimTime t) const override;
   std::uint32_t fixes_accepted() const override { return accepted_; }
   std::uint32_t fixes_rejected() const override { return rejected_; }

@@ -152,6 +152,18 @@ std::optional<NavOutput> BiasModel::nav_at(SimTime t) const {
   return output(*it);
 }
 
+std::optional<NavOutput> BiasModel::predict(SimTime t) const {
+  if (history_.empty() || t < history_.back().t) return std::nullopt;
+  Epoch e = history_.back();
+  if (t == e.t) return output(e);
+  Epoch next;
+  next.t = t;
+  next.truth = e.truth;
+  next.truth.t = t;
+  propagate(e, next);
+  return output(next);
+}
+
 NavOutput BiasModel::latest() const {
   if (history_.empty()) throw std::logic_error("BiasModel: no truth yet");
   return output(history_.back());

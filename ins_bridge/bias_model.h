@@ -44,6 +44,8 @@ class BiasModel final : public NavModel {
   void add_truth(const TruthSample& truth) override;
   FixOutcome add_fix(const PositionFixSample& fix) override;
   std::optional<NavOutput> nav_at(SimTime t) const override;
+  /// Dead-reckons the latest velocity (and grows the covariance) up to t.
+  std::optional<NavOutput> predict(SimTime t) const override;
   bool is_epoch(SimTime t) const override;
   std::uint32_t fixes_accepted() const override { return accepted_; }
   std::uint32_t fixes_rejected() const override { return rejected_; }

@@ -21,3 +21,9 @@ int run_depth_command(double pressure_dbar, double lat_deg, const std::string& f
 void add_depth_command(CLI::App& app, int& exit_code);
 
 }  // namespace terrlab::ins
+
+namespace terrlab::runner {
+/// The terrlab command (scenarios/runner/main.cc, `using namespace terrlab::runner`) wires the
+/// subcommand by this name.
+using terrlab::ins::add_depth_command;
+}  // namespace terrlab::runner

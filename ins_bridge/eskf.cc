@@ -12,13 +12,22 @@
 namespace terrlab::ins {
 
 EskfNoise EskfNoise::from(const ImuErrorParams& p) {
+  /// One Gauss-Markov state per bias for the turn-on constant and the instability together: the
+  /// variances add, and the correlation time is their variance-weighted mean with the turn-on part as
+  /// a very slow process (kTurnOnTau_s), so a dominant turn-on bias stays nearly constant in the model
+  /// (otherwise the filter would expect it to wander off and heading would look better observed).
+  constexpr double kTurnOnTau_s = 3.6e5;
+  auto tau = [](double on, double gm, double tau_gm) {
+    const double v = on * on + gm * gm;
+    return v > 0 ? (on * on * kTurnOnTau_s + gm * gm * tau_gm) / v : tau_gm;
+  };
   EskfNoise n;
   n.vrw_mps_per_sqrt_s = p.vrw_mps_per_sqrt_s;
   n.arw_rad_per_sqrt_s = p.arw_rad_per_sqrt_s;
   n.accel_bias_sigma_mps2 = std::hypot(p.accel_bias_mps2, p.accel_bias_instability_mps2);
-  n.accel_bias_tau_s = p.accel_bias_tau_s;
+  n.accel_bias_tau_s = tau(p.accel_bias_mps2, p.accel_bias_instability_mps2, p.accel_bias_tau_s);
   n.gyro_bias_sigma_rps = std::hypot(p.gyro_bias_rps, p.gyro_bias_instability_rps);
-  n.gyro_bias_tau_s = p.gyro_bias_tau_s;
+  n.gyro_bias_tau_s = tau(p.gyro_bias_rps, p.gyro_bias_instability_rps, p.gyro_bias_tau_s);
   return n;
 }
 

@@ -38,7 +38,7 @@ struct EskfNoise {
   double accel_bias_tau_s = 300;
   double gyro_bias_sigma_rps = 0;
   double gyro_bias_tau_s = 300;
-  /// Turn-on bias and instability together (σ² summed), the instability's τ.
+  /// Turn-on bias and instability together (σ² summed, τ their variance-weighted mean, eskf.cc).
   static EskfNoise from(const ImuErrorParams& p);
 };
 

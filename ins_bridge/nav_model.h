@@ -6,7 +6,8 @@
 /// Call order: add_truth() with truth samples in increasing stamp order; add_fix() at any time with
 /// fixes stamped at or before the latest truth (a delayed fix is fused at its own stamp: the model
 /// rewinds to it and re-propagates); nav_at() for any epoch still in the history, which reflects every
-/// fix fused so far. Counts include every fix ever offered.
+/// fix fused so far; predict() for a time at or after the latest epoch (what a lockstep node publishes
+/// for the current macro step, whose truth it does not have yet). Counts include every fix ever offered.
 
 #include <cstdint>
 #include <optional>
@@ -24,6 +25,9 @@ class NavModel {
   virtual FixOutcome add_fix(const PositionFixSample& fix) = 0;
   /// The navigation solution at navigation epoch t (a truth stamp the model used), if still kept.
   virtual std::optional<NavOutput> nav_at(SimTime t) const = 0;
+  /// The solution extrapolated from the latest epoch to t >= that epoch (zero-order hold of the latest
+  /// inputs, no measurements); nothing before the first truth sample or for t before the latest epoch.
+  virtual std::optional<NavOutput> predict(SimTime t) const = 0;
   /// Whether t is a navigation epoch (the model may decimate the truth).
   virtual bool is_epoch(SimTime t) const = 0;
   virtual std::uint32_t fixes_accepted() const = 0;

@@ -1,6 +1,7 @@
 #include "ins_bridge/node/ins_node.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ins_bridge/external_nav.h"
 #include "ins_bridge/make_nav_model.h"
@@ -62,7 +63,8 @@ msg::NavSolution to_nav_solution(const NavOutput& o) {
 }
 
 InsNode::InsNode(InsConfig config, std::uint64_t seed)
-    : config_(std::move(config)), model_(make_nav_model(config_, seed)), output_clock_(config_.rate_hz) {
+    : config_(std::move(config)), model_(make_nav_model(config_, seed)),
+      output_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / config_.rate_hz))) {
   if (config_.model == InsModelKind::kExternal) external_ = read_external_nav_csv(config_.external_csv);
 }
 
@@ -75,18 +77,16 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
     }
     return out;
   }
-  std::vector<SimTime> stamps;
-  for (const auto& s : truth) {
-    const TruthSample t = to_truth_sample(s);
-    model_->add_truth(t);
-    if (model_->is_epoch(t.t) && output_clock_.due(t.t)) stamps.push_back(t.t);
-  }
+  for (const auto& s : truth) model_->add_truth(to_truth_sample(s));
   for (const auto& f : fixes) {
     if (std::find(config_.aiding.begin(), config_.aiding.end(), f.estimator()) == config_.aiding.end()) continue;
     model_->add_fix(to_fix_sample(f));
   }
-  for (const SimTime t : stamps) {
-    if (auto o = model_->nav_at(t)) {
+  if (ctx.step == 0) return out;
+  // The output ticks in (t_{k-1}, t_k].
+  for (std::int64_t tick = (ctx.t_prev.count() / output_period_ns_ + 1) * output_period_ns_; tick <= ctx.t.count();
+       tick += output_period_ns_) {
+    if (auto o = model_->predict(SimTime(tick))) {
       o->fixes_accepted = model_->fixes_accepted();
       o->fixes_rejected = model_->fixes_rejected();
       out.push_back(to_nav_solution(*o));

@@ -5,11 +5,14 @@
 ///
 /// Per lockstep step k (inputs stamped <= t_{k-1}):
 /// - simulated models: the released truth samples go to the model in stamp order, then the released
-///   fixes of the estimators in `ins.aiding` (others ignored), fused at their own stamps; then one
-///   NavSolution is written for each navigation epoch of this step that falls on the output clock
-///   (the first epoch at or after each multiple of 1/rate_hz), stamped with that epoch's truth stamp,
-///   so outputs lag the truth by the one macro step of the cross-process edge and reflect every fix
-///   fused so far. Step 0 has no truth and writes nothing.
+///   fixes of the estimators in `ins.aiding` (others ignored), fused at their own stamps (the model
+///   rewinds and re-propagates); then one NavSolution for each multiple of 1/rate_hz in
+///   (t_{k-1}, t_k], stamped exactly there. The truth of that interval is being computed in the same
+///   step by vehicle_sim, so those samples are the INS extrapolated from its latest epoch t_{k-1}
+///   (NavModel::predict: the latest IMU increment held over at most one macro step, no measurement;
+///   sub-millimetre at AUV dynamics) -- the one macro step of latency of a cross-process edge, with
+///   every sample inside its step's interval as the lockstep contract requires (DESIGN.md §4). Step 0
+///   has no truth yet and writes nothing.
 /// - model external: the log's rows stamped in (t_{k-1}, t_k] (<= 0 at step 0), as they are.
 
 #include <cstdint>
@@ -18,7 +21,6 @@
 #include <vector>
 
 #include "common/dds/lockstep_participant.h"
-#include "ins_bridge/aiding_sensors.h"
 #include "ins_bridge/ins_config.h"
 #include "ins_bridge/nav_model.h"
 #include "terrlab_msgs/nav_solution.h"
@@ -45,7 +47,7 @@ class InsNode {
  private:
   InsConfig config_;
   std::unique_ptr<NavModel> model_;
-  RateClock output_clock_;
+  std::int64_t output_period_ns_;
   std::vector<NavOutput> external_;
   std::size_t external_next_ = 0;
 };
