@@ -2,7 +2,7 @@
 
 /// The autopilot: speed (propeller rpm), heading (rudder) and depth (stern planes, through a pitch
 /// command) loops, PID with actuator saturation and conditional-integration anti-windup
-/// (Fossen 2011 §12.2; Åström & Hägglund 2006 §3.5). Fin loops are gain-scheduled with
+/// (Fossen 2011, autopilot design; Åström & Hägglund 2006, anti-windup). Fin loops are gain-scheduled with
 /// (reference speed / u)², since fin authority grows with u² (Prestero 2001: Y_uudr u² δr).
 ///
 /// Inputs: a command (heading, depth, speed) and what the vehicle measures (its belief of heading,

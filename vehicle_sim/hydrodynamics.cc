@@ -17,7 +17,7 @@ double sq_signed(double x) { return x * std::abs(x); }
 Matrix6d rigid_body_mass_matrix(const VehicleParams& p) {
   const double m = p.mass_kg;
   const Eigen::Matrix3d S = skew(p.r_B_G_m);
-  // Parallel axis: I_O = I_G - m S(r_g)² (Fossen 2011 eq. 3.37).
+  // Parallel axis: I_O = I_G - m S(r_g)² (Fossen 2011, rigid-body kinetics).
   const Eigen::Matrix3d I_O = Eigen::Matrix3d(p.inertia_G_kgm2.asDiagonal()) - m * S * S;
   Matrix6d M = Matrix6d::Zero();
   M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
@@ -80,7 +80,7 @@ Vector6d HydroModel::hydro_wrench(const Vector6d& nu_r, const Actuators& act) co
   const double u = nu_r[0], v = nu_r[1], w = nu_r[2], p = nu_r[3], q = nu_r[4], r = nu_r[5];
   const double uu = sq_signed(u);
   Vector6d tau;
-  // Prestero 2001 eqs. 4.x (combined nonlinear equations), fin terms with u|u| for reverse motion.
+  // Prestero 2001 (combined nonlinear equations), fin terms with u|u| for reverse motion.
   tau[0] = h.X_uu * uu + h.X_wq * w * q + h.X_qq * q * q + h.X_vr * v * r + h.X_rr * r * r +
            propeller_thrust_N(params_.propeller, act.rpm, u);
   tau[1] = h.Y_vv * sq_signed(v) + h.Y_rr * sq_signed(r) + h.Y_uv * u * v + h.Y_wp * w * p + h.Y_ur * u * r +

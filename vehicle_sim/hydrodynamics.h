@@ -1,11 +1,11 @@
 #pragma once
 
-/// The hydrodynamic model of the vehicle, in Fossen's vector form at CO (Fossen 2011 eq. 6.1,
-/// with relative velocity for the current, eq. 10.1):
+/// The hydrodynamic model of the vehicle, in Fossen's vector form at CO (Fossen 2011, 6-DOF
+/// equations of motion, with the relative velocity for an irrotational current):
 ///
 ///   (M_RB + M_A) ν̇ + C_RB(ν) ν = τ_hydro(ν_r, δ, n) + τ_restoring(R_N_B) + M_A [v̇_c; 0]
 ///
-/// where τ_hydro gathers Prestero's combined nonlinear terms (Prestero 2001 §4.10: cross-flow drag,
+/// where τ_hydro gathers Prestero's combined nonlinear terms (Prestero 2001, combined nonlinear equations: cross-flow drag,
 /// body lift and Munk moment, added-mass Coriolis, fin lift, propeller). Bullet integrates the rigid
 /// body; this class gives the forces Bullet lacks and the model-aided acceleration that turns added
 /// mass into a force (-M_A ν̇_r) without differentiating a velocity.
@@ -30,9 +30,9 @@ struct Actuators {
   double rpm = 0;
 };
 
-/// M_RB at CO (Fossen 2011 eq. 3.44) with the inertia about CG moved by the parallel-axis theorem.
+/// M_RB at CO (Fossen 2011, rigid-body kinetics) with the inertia about CG moved by the parallel-axis theorem.
 Matrix6d rigid_body_mass_matrix(const VehicleParams& p);
-/// M_A = -[X_udot ...] (Fossen 2011 eq. 6.7; Prestero 2001 §4.4), positive semi-definite.
+/// M_A = -[X_udot ...] (Fossen 2011; Prestero 2001, added mass), positive semi-definite.
 Matrix6d added_mass_matrix(const AddedMass& a);
 
 /// Propeller thrust [N] at `rpm` and surge speed through the water `u_mps` (Propeller's model).
@@ -40,7 +40,7 @@ double propeller_thrust_N(const Propeller& prop, double rpm, double u_mps);
 /// Propeller torque on the hull [N m].
 double propeller_torque_Nm(const Propeller& prop, double rpm);
 /// The analytic steady surge speed for a propeller command, straight and level, fins at zero:
-/// T(n, u) + X_uu u|u| = 0 solved for u (Prestero 2001 eq. 4.x with all other terms zero).
+/// T(n, u) + X_uu u|u| = 0 solved for u (Prestero 2001 surge equation with all other terms zero).
 double analytic_surge_speed_mps(const VehicleParams& p, double rpm);
 /// Its inverse: the rpm that holds `u_mps` (the autopilot's feed-forward).
 double rpm_for_surge_speed(const VehicleParams& p, double u_mps);
@@ -57,10 +57,11 @@ class HydroModel {
 
   /// τ_hydro: Prestero's combined terms at ν_r (no acceleration terms), fins and propeller.
   Vector6d hydro_wrench(const Vector6d& nu_r, const Actuators& act) const;
-  /// Weight at CG and buoyancy at CB in B for the attitude R_N_B (= -g(η), Fossen 2011 eq. 4.6).
+  /// Weight at CG and buoyancy at CB in B for the attitude R_N_B (= -g(η), Fossen 2011, hydrostatics).
   Vector6d weight_wrench(const Eigen::Matrix3d& R_N_B) const;
   Vector6d buoyancy_wrench(const Eigen::Matrix3d& R_N_B) const;
-  /// C_RB(ν) ν (Fossen 2011 eq. 3.60, Lagrangian parametrisation, CG at r_g).
+  /// C_RB(ν) ν (Fossen 2011, rigid-body kinetics, velocity-independent
+  /// parametrisation with CG at r_g).
   Vector6d rigid_body_coriolis(const Vector6d& nu) const;
 
   /// The model-aided acceleration ν̇ = M⁻¹ (τ - C_RB(ν) ν + M_A [v̇_c; 0]) for the sum τ of every

@@ -1,7 +1,7 @@
 #pragma once
 
 /// Waypoint following by line-of-sight guidance with an optional integral term for currents and
-/// sideslip (ILOS; Fossen 2011 §10.3.2 eq. 10.73 with lookahead Δ, Børhaug, Pavlov & Pettersen 2008):
+/// sideslip (ILOS; Fossen 2011, lookahead-based LOS steering; Børhaug, Pavlov & Pettersen 2008):
 ///
 ///   χ_d = α_k - atan((e + κ y_int) / Δ),   ẏ_int = Δ e / (Δ² + (e + κ y_int)²)
 ///

@@ -2,7 +2,7 @@
 
 /// Ocean current over ground in N: constant, or a depth profile interpolated linearly (held
 /// constant above the first and below the last node). It acts on the vehicle through the relative
-/// velocity ν_r = ν - [R_N_Bᵀ v_c; 0] (Fossen 2011 §10.3), irrotational and horizontal.
+/// velocity ν_r = ν - [R_N_Bᵀ v_c; 0] (Fossen 2011, ocean currents), irrotational and horizontal.
 
 #include <vector>
 

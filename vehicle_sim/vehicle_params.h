@@ -4,7 +4,7 @@
 /// mass properties, added mass, hydrodynamic coefficients in Prestero's combined form, propeller and
 /// fins, collision hull and autopilot gains. Read in one place and validated once.
 ///
-/// Frames and conventions (Fossen 2011, ch. 2 and 6; Prestero 2001, ch. 3-4): body frame B, x forward,
+/// Frames and conventions (Fossen 2011; Prestero 2001): body frame B, x forward,
 /// y starboard, z down, origin CO at the centre of buoyancy; coefficients are Prestero's dimensional
 /// derivatives (X_uu [kg/m] multiplies u|u|, X_udot [kg] multiplies u̇, ...), signs as published.
 
@@ -17,13 +17,13 @@
 
 namespace terrlab::vehicle {
 
-/// Added mass derivatives (Prestero 2001, table 4.x; negative as published).
+/// Added mass derivatives (Prestero 2001; negative as published).
 struct AddedMass {
   double X_udot = 0, Y_vdot = 0, Y_rdot = 0, Z_wdot = 0, Z_qdot = 0, K_pdot = 0;
   double M_wdot = 0, M_qdot = 0, N_vdot = 0, N_rdot = 0;
 };
 
-/// Prestero's combined nonlinear force and moment coefficients (Prestero 2001 eqs. 4.x, the sum of
+/// Prestero's combined nonlinear force and moment coefficients (Prestero 2001, combined nonlinear equations: the sum of
 /// cross-flow drag, body lift and Munk moment, added-mass Coriolis terms and fin lift).
 struct HydroCoefficients {
   double X_uu = 0, X_wq = 0, X_qq = 0, X_vr = 0, X_rr = 0;
@@ -35,8 +35,8 @@ struct HydroCoefficients {
 };
 
 /// Propeller: thrust T = kt n|n| - kt_u |n| u_a and torque on the hull Q = kq n|n| (n in rpm,
-/// u_a = (1 - w) u the advance speed), a quadratic open-water model (Fossen 2011 §9.1, eq. 9.3
-/// linearised in J; Blanke 1981).
+/// u_a = (1 - w) u the advance speed), a quadratic open-water model (Fossen 2011, propeller
+/// models, K_T linear in the advance ratio; Blanke 1981).
 struct Propeller {
   double thrust_per_rpm2 = 0;         ///< kt [N/rpm²]
   double thrust_speed_per_rpm = 0;    ///< kt_u [N s/(m rpm)]

@@ -2,7 +2,7 @@
 
 /// The vehicle as a whole: dynamics, autopilot and guidance stepping at the dynamics rate over the
 /// true terrain, steering on what the vehicle believes (the last NavSolution's error carried
-/// forward on the true motion; Fossen 2011 §11 dead reckoning between fixes) or on truth.
+/// forward on the true motion; dead reckoning between fixes) or on truth.
 ///
 /// Inputs: NavSample (what ins_bridge published, stamped <= time()). Outputs: TruthSample at
 /// time(), one per step(). Call order: construct (validates the start against the terrain), then

@@ -3,15 +3,15 @@
 name: remus100
 source: >-
   Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
-  autonomous underwater vehicle. MSc thesis, MIT/WHOI: table 2.x (mass properties), tables 4.x
-  (added mass and combined nonlinear coefficients), Xprop 3.86 N and Kprop -0.543 N m at 1500 rpm,
+  autonomous underwater vehicle. MSc thesis, MIT/WHOI: mass properties, added mass and combined
+  nonlinear coefficients, Xprop 3.86 N and Kprop -0.543 N m at 1500 rpm,
   fin limit 13.6 deg. Where values differ: Y_vv is printed as -1.31e3 kg/m in Prestero's table but
-  the body is axisymmetric and Z_ww is -131 kg/m (and the cross-flow integral gives the same), so
+  the body is axisymmetric, Z_ww is -131 kg/m and a cross-flow drag estimate gives that order, so
   Y_vv = -131 is used (a factor-10 typo). Inertia is taken about CG (Prestero gives it at the
   origin; with zg = 1.96 cm the difference m zg^2 = 0.012 kg m^2 is below the table's precision
   for Iyy, Izz and 7 % of Ixx). The propeller is reduced to thrust = kt n|n| with kt chosen so that
-  1500 rpm gives Prestero's 3.86 N (and torque likewise -0.543 N m); max_rpm 2000 is ours (about
-  2.0 m/s, inside the 2.3 m/s Hydroid quotes). Autopilot gains are ours (pole placement on the
+  1500 rpm gives Prestero's 3.86 N (and torque likewise -0.543 N m); max_rpm 2000 is ours (2.06 m/s
+  in this model). Autopilot gains are ours (pole placement on the
   linearised heading and pitch models at 1.5 m/s).
 mass_kg: 30.48            # W = m g = 299 N (Prestero)
 buoyancy_N: 306           # Prestero: 7 N positively buoyant
