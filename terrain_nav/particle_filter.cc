@@ -132,7 +132,13 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
   }
   if (nv == 0) return rep;  // no particle has any beam on the map
   vbar /= static_cast<double>(nv);
-  std::vector<double> ll(np), ee(nb), vv(nb), tmp;
+  std::vector<double> ll(np), ee(nb), vv(nb), tmp, logv(nb), wbar(nb);
+  lv_.resize(nb);
+  iv_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    logv[b] = std::log(vb[b] + vbar);
+    wbar[b] = 1.0 / (vb[b] + vbar);
+  }
   std::vector<double> chi2(np, 0.0);
   const double nu = config_.student_nu;
   for (std::size_t i = 0; i < np; ++i) {
@@ -145,9 +151,13 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
         continue;
       }
       ee[n] = z[b] - samples_.depth_m[k];
-      vv[n] = vb[b] + samples_.std_m[k] * samples_.std_m[k];
-      sw += 1.0 / vv[n];
-      swe += ee[n] / vv[n];
+      const double vm = samples_.std_m[k] * samples_.std_m[k];
+      vv[n] = vb[b] + vm;
+      iv_[n] = 1.0 / vv[n];
+      // log(var) to first order about the mean map variance (one log a beam, not a beam-particle).
+      lv_[n] = logv[b] + (vm - vbar) * wbar[b];
+      sw += iv_[n];
+      swe += ee[n] * iv_[n];
       ++n;
     }
     double lv = three_d_ && config_.profile == ProfileMode::kAbsolute ? b_[i] : 0.0;
@@ -169,9 +179,9 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
       double sr = 0;
       for (std::size_t j = 0; j < n; ++j) {
         const double r = ee[j] - b_[i];
-        sr += r / vv[j];
-        c2 += r * r / vv[j];
-        s += std::log(vv[j]);
+        sr += r * iv_[j];
+        c2 += r * r * iv_[j];
+        s += lv_[j];
       }
       const double Pn = 1.0 / (sw + 1.0 / P);
       s += c2 - sr * sr * Pn + std::log1p(P * sw);
@@ -183,21 +193,25 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
     }
     for (std::size_t j = 0; j < n; ++j) {
       const double r = ee[j] - lv;
-      const double q = r * r / vv[j];
+      const double q = r * r * iv_[j];
       c2 += q;
-      s += (config_.pdf == MeasurementPdf::kGaussian ? q : (nu + 1.0) * std::log1p(q / nu)) + std::log(vv[j]);
+      s += (config_.pdf == MeasurementPdf::kGaussian ? q : (nu + 1.0) * std::log1p(q / nu)) + lv_[j];
     }
     chi2[i] = n ? c2 / static_cast<double>(n) : 0.0;
     ll[i] = -0.5 * s;
   }
   double mx = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < np; ++i) {
-    if (w_[i] > 0) mx = std::max(mx, ll[i] + std::log(w_[i]));
+    if (w_[i] > 0) mx = std::max(mx, ll[i]);
   }
   double sum = 0;
   for (std::size_t i = 0; i < np; ++i) {
-    w_[i] = w_[i] > 0 ? std::exp(ll[i] + std::log(w_[i]) - mx) : 0.0;
+    w_[i] *= std::exp(ll[i] - mx);
     sum += w_[i];
+  }
+  if (!(sum > 0)) {  // every surviving weight underflowed: restart from the likelihood alone
+    sum = 0;
+    for (std::size_t i = 0; i < np; ++i) sum += w_[i] = std::exp(ll[i] - mx);
   }
   for (double& w : w_) w /= sum;
   rep.chi2_per_beam = chi2[static_cast<std::size_t>(std::max_element(w_.begin(), w_.end()) - w_.begin())];

@@ -42,6 +42,7 @@ class ParticleFilter final : public Estimator {
   std::vector<double> bias_var_;       ///< 3D Rao-Blackwellised: variance of b_ per particle
   Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
   std::vector<terrain::NorthEast> pts_;
+  std::vector<double> lv_, iv_;  ///< per valid beam of a particle: log var, 1 / var
   terrain::MapSamples samples_;
   std::size_t beams_used_ = 0;
 };

@@ -288,8 +288,8 @@ void GridLikelihood::residuals(const terrain::Map& map, const terrain::NorthEast
           if (!(vm < kValidVarMax)) continue;
           const float h = a0 * lat_depth_[o] + a1 * lat_depth_[o + 1] + b0 * lat_depth_[o + lc] +
                           b1 * lat_depth_[o + lc + 1];
-          const std::size_t k = b * nc + static_cast<std::size_t>(i) * static_cast<std::size_t>(cells.n_east) +
-                                static_cast<std::size_t>(j);
+          const std::size_t k = (static_cast<std::size_t>(i) * static_cast<std::size_t>(cells.n_east) +
+                                 static_cast<std::size_t>(j)) * nb + b;
           out.e[k] = static_cast<float>(beams.z_m[b] - h);
           out.var[k] = static_cast<float>(beams.var_m2[b] + vm);
         }
@@ -301,8 +301,8 @@ void GridLikelihood::residuals(const terrain::Map& map, const terrain::NorthEast
       map.query_offsets(c, cells, terrain::MapFields::kDepth | terrain::MapFields::kStd, samples_);
       for (std::size_t k = 0; k < nc; ++k) {
         if (samples_.status[k] != terrain::MapStatus::kOk) continue;
-        out.e[b * nc + k] = static_cast<float>(beams.z_m[b] - samples_.depth_m[k]);
-        out.var[b * nc + k] = static_cast<float>(beams.var_m2[b] + samples_.std_m[k] * samples_.std_m[k]);
+        out.e[k * nb + b] = static_cast<float>(beams.z_m[b] - samples_.depth_m[k]);
+        out.var[k * nb + b] = static_cast<float>(beams.var_m2[b] + samples_.std_m[k] * samples_.std_m[k]);
       }
     }
   }
@@ -335,7 +335,7 @@ void residual_loglik(const CellResiduals& r, ProfileMode mode, MeasurementPdf pd
     double s = 0;
     std::size_t n = 0;
     for (std::size_t k = 0; k < nc; ++k) {
-      const float v = r.var[b * nc + k];
+      const float v = r.var[k * nb + b];
       if (v == v) {
         s += std::log(static_cast<double>(v));
         ++n;
@@ -348,10 +348,10 @@ void residual_loglik(const CellResiduals& r, ProfileMode mode, MeasurementPdf pd
     std::size_t n = 0;
     double missing = 0.0;
     for (std::size_t b = 0; b < nb; ++b) {
-      const float ev = r.e[b * nc + k];
+      const float ev = r.e[k * nb + b];
       if (ev == ev) {
         e[n] = ev;
-        v[n] = r.var[b * nc + k];
+        v[n] = r.var[k * nb + b];
         ++n;
       } else {
         missing += pen[b];
@@ -436,7 +436,7 @@ void grid_measurement(GridLikelihood& lik, const terrain::Map& map, const terrai
   for (std::size_t k = 0; k < nc; ++k) {
     double sw = 0;
     for (std::size_t b = 0; b < r.beams; ++b) {
-      const float v = r.var[b * nc + k];
+      const float v = r.var[k * r.beams + b];
       if (v == v) sw += 1.0 / v;
     }
     out.var_level_m2[k] = sw > 0 ? 1.0 / sw : 0.0;

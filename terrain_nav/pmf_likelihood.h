@@ -53,8 +53,8 @@ struct CellStats {
   bool any_valid() const;
 };
 
-/// Per-beam residuals, beam-major: e[b * cells + c], var[b * cells + c] (var includes the map std);
-/// NaN where the map has no answer.
+/// Per-beam residuals, cell-major (a cell's beams are contiguous): e[c * beams + b],
+/// var[c * beams + b] (var includes the map std); NaN where the map has no answer.
 struct CellResiduals {
   std::size_t beams = 0, cells = 0;
   std::vector<float> e, var;

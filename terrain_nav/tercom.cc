@@ -42,11 +42,11 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     e.clear();
     double sw = 0, swe = 0;
     for (std::size_t b = 0; b < nb; ++b) {
-      const float v = r.e[b * nc + k];
+      const float v = r.e[k * nb + b];
       if (v == v) {
         e.push_back(v);
-        sw += 1.0 / r.var[b * nc + k];
-        swe += v / r.var[b * nc + k];
+        sw += 1.0 / r.var[k * nb + b];
+        swe += v / r.var[k * nb + b];
       }
     }
     count[k] = e.size();
@@ -83,7 +83,7 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
   surface_.multiply(ll);
   double sw = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const float v = r.var[b * nc + best];
+    const float v = r.var[best * nb + b];
     if (v == v) sw += 1.0 / v;
   }
   bias_std_m_ = sw > 0 ? std::sqrt(1.0 / sw) : 0.0;
@@ -133,10 +133,10 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
   double chi2 = 0;
   std::size_t n = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const float v = r.e[b * nc + best];
+    const float v = r.e[best * nb + b];
     if (v == v) {
       const double d = v - (config_.profile == ProfileMode::kAbsolute ? 0.0 : level[best]);
-      chi2 += d * d / r.var[b * nc + best];
+      chi2 += d * d / r.var[best * nb + b];
       ++n;
     }
   }

@@ -1,0 +1,82 @@
+/// Update times of the estimators on a rough synthetic seabed (bilinear DTM at 10 m, 0.3 m node std):
+/// PMF 2D 201 x 201 with 4 (DVL) and 128 (multibeam) beams (target <= 1 ns per cell-beam), PF 2D
+/// with 10,000 particles and 4 beams (target < 1 ms), the TERCOM correlation surface.
+#include <benchmark/benchmark.h>
+
+#include "terrain_nav/estimator.h"
+#include "terrain_nav/batch_processor.h"
+#include "tests/terrain_nav/nav_sim.h"
+
+namespace terrlab::nav {
+namespace {
+
+const test::World& world() {
+  static const test::World w = test::make_world(test::Seabed::kRough, 1);
+  return w;
+}
+
+Meas make_meas(int beams, int pings) {
+  const test::SensorSim s = beams == 4 ? test::dvl() : test::multibeam(beams);
+  test::RunSpec spec;
+  spec.pings = pings;
+  BatchProcessor batch(pings);
+  std::optional<Meas> m;
+  for (const test::Sample& smp : test::simulate_run(world(), s, spec, 1)) m = batch.add(fuse_meas(smp.nav, smp.bat, s.model));
+  return *m;
+}
+
+void run_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, double cells) {
+  std::unique_ptr<Estimator> e = make_estimator(c);
+  e->reset(Prior{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 1e4, 1.0});
+  Meas meas = meas0;
+  for (auto _ : state) {
+    meas.stamp_ns += 1;
+    benchmark::DoNotOptimize(e->update(meas, *world().dtm_map));
+  }
+  state.counters["beams"] = static_cast<double>(meas.beams.size());
+  state.counters["ns_per_cell_beam"] = benchmark::Counter(
+      cells * static_cast<double>(meas.beams.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+EstimatorConfig pmf(MapLookup lookup) {
+  EstimatorConfig c;
+  c.name = "bench";
+  c.algorithm = Algorithm::kPmf2d;
+  c.half_width_m = 300.0;  // 3 m cells
+  c.cells = 201;
+  c.map_lookup = lookup;
+  return c;
+}
+
+void BM_Pmf2dUpdate(benchmark::State& state) {
+  const int beams = static_cast<int>(state.range(0));
+  const MapLookup lookup = state.range(1) == 0 ? MapLookup::kAuto : MapLookup::kExact;
+  run_updates(state, pmf(lookup), make_meas(beams, 1), 201.0 * 201.0);
+  state.SetLabel(lookup == MapLookup::kAuto ? "auto (lattice)" : "exact");
+}
+BENCHMARK(BM_Pmf2dUpdate)->Args({4, 0})->Args({128, 0})->Args({4, 1})->Args({128, 1})->Unit(benchmark::kMillisecond);
+
+void BM_Pf2dUpdate(benchmark::State& state) {
+  EstimatorConfig c;
+  c.name = "bench";
+  c.algorithm = Algorithm::kPf2d;
+  c.particles = static_cast<int>(state.range(0));
+  c.resample_ess = 0.0;  // time the weighting; resampling is O(N) and cheap
+  run_updates(state, c, make_meas(4, 1), static_cast<double>(c.particles));
+}
+BENCHMARK(BM_Pf2dUpdate)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_TercomSurface(benchmark::State& state) {
+  EstimatorConfig c;
+  c.name = "bench";
+  c.algorithm = Algorithm::kTercom;
+  c.half_width_m = 300.0;
+  c.cells = 201;
+  const int pings = static_cast<int>(state.range(0));
+  run_updates(state, c, make_meas(4, pings), 201.0 * 201.0);
+  state.SetLabel("DVL batch of " + std::to_string(pings) + " pings");
+}
+BENCHMARK(BM_TercomSurface)->Arg(20)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace terrlab::nav
