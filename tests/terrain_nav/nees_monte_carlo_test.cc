@@ -1,0 +1,97 @@
+/// Consistency over a Monte Carlo of 20 seeds (DTM noise, navigation error drawn from the prior,
+/// sensor noise all vary with the seed): each estimator's NEES at the end of a DVL run over rough
+/// terrain is reported; the PMF and the PF with decimation must be inside the 95% band of the mean
+/// of 20 chi2(2) draws, chi2(40)/20 in [1.22, 2.97].
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/core/random_stream.h"
+#include "terrain_nav/terrain_navigator.h"
+#include "tests/terrain_nav/nav_sim.h"
+
+namespace terrlab::nav {
+namespace {
+
+constexpr int kSeeds = 20;
+constexpr double kBandLow = 24.433 / kSeeds, kBandHigh = 59.342 / kSeeds;  // chi2(40) 2.5% / 97.5%
+
+EstimatorConfig small(const std::string& name, Algorithm a) {
+  EstimatorConfig c;
+  c.name = name;
+  c.algorithm = a;
+  c.prior_std_m = 25.0;
+  c.half_width_m = 90.0;
+  c.cells = 73;  // 2.5 m
+  c.adaptive_cells = 41;
+  c.depth_cells = 9;
+  c.depth_half_width_m = 2.0;
+  c.prior_depth_std_m = 0.5;
+  c.particles = 2000;
+  c.extra_std_m = 0.2;  // representation error of a 10 m DTM of a rough 5 m truth (not in the Map's std)
+  c.decimation = {0.0, 10.0, 60.0};  // one footprint per DTM cell
+  return c;
+}
+
+struct Result {
+  double mean_nees = 0, rms_error_m = 0;
+};
+
+Result monte_carlo(const EstimatorConfig& cfg, int batch = 1) {
+  Result r;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const test::World w = test::make_world(test::Seabed::kRough, 1000 + seed);
+    const test::SensorSim s = test::dvl();
+    test::RunSpec spec;
+    spec.pings = 60;
+    spec.speed_mps = 2.0;
+    RandomStream rng(seed, "test/nees/nav_error");
+    spec.nav_error_NE_m = Eigen::Vector2d(rng.normal(0, cfg.prior_std_m), rng.normal(0, cfg.prior_std_m));
+    spec.start_NE_m = Eigen::Vector2d(rng.uniform(-800, 500), rng.uniform(-800, 500));
+    EstimatorConfig c = cfg;
+    c.seed = static_cast<std::uint64_t>(seed);
+    c.batch_pings = batch;
+    TerrainNavigator nav(c, w.dtm_map);
+    std::optional<Fix> f;
+    for (const test::Sample& smp : test::simulate_run(w, s, spec, 500 + seed)) {
+      if (auto x = nav.process(smp.nav, smp.bat, s.model)) f = x;
+    }
+    r.mean_nees += test::nees(f->estimate.delta_NE_m, f->estimate.cov_NE_m2, spec.nav_error_NE_m) / kSeeds;
+    r.rms_error_m += (f->estimate.delta_NE_m - spec.nav_error_NE_m).squaredNorm() / kSeeds;
+  }
+  r.rms_error_m = std::sqrt(r.rms_error_m);
+  std::printf("[ NEES ] %-16s mean %.2f (95%% band [%.2f, %.2f]), rms error %.2f m\n", cfg.name.c_str(), r.mean_nees,
+              kBandLow, kBandHigh, r.rms_error_m);
+  return r;
+}
+
+TEST(NeesMonteCarlo, PmfWithDecimationIsConsistent) {
+  const Result r = monte_carlo(small("pmf2d", Algorithm::kPmf2d));
+  EXPECT_GT(r.mean_nees, kBandLow);
+  EXPECT_LT(r.mean_nees, kBandHigh);
+}
+
+TEST(NeesMonteCarlo, PfWithDecimationIsConsistent) {
+  const Result r = monte_carlo(small("pf2d", Algorithm::kPf2d));
+  EXPECT_GT(r.mean_nees, kBandLow);
+  EXPECT_LT(r.mean_nees, kBandHigh);
+}
+
+TEST(NeesMonteCarlo, EveryOtherEstimatorIsReported) {
+  for (Algorithm a : {Algorithm::kPmf2dAdaptive, Algorithm::kPmf3d, Algorithm::kPf3d}) {
+    const Result r = monte_carlo(small(to_string(a), a));
+    EXPECT_TRUE(std::isfinite(r.mean_nees));
+  }
+  EstimatorConfig t = small("tercom", Algorithm::kTercom);
+  t.decimation = {};
+  const Result r = monte_carlo(t, 20);
+  EXPECT_TRUE(std::isfinite(r.mean_nees));
+  EstimatorConfig u = small("pmf2d_undecimated", Algorithm::kPmf2d);
+  u.decimation = {};
+  const Result ru = monte_carlo(u);
+  EXPECT_TRUE(std::isfinite(ru.mean_nees));
+}
+
+}  // namespace
+}  // namespace terrlab::nav
