@@ -22,7 +22,7 @@
 ///     gnss:    {enabled: true, rate_hz: 1, noise_std_m: 3, max_depth_m: 0.5}
 ///     bias:    {heading_bias_deg: 0.5, surge_scale: 0.002, depth_bias_m: 0.2, random_walk_m_per_sqrt_s: 0.01,
 ///               heading_std_deg: 1, surge_scale_std: 0.005, depth_std_m: 0.3, initial_std_m: 1}
-///     external: {csv: nav.csv}    # model: external (format in external_nav.h)
+///     external: {csv: nav.csv}    # model: external (format in external_nav.h); relative to the scenario
 
 #include <filesystem>
 #include <string>

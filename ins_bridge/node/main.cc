@@ -2,7 +2,9 @@
 /// the simulated INS (bias model or aided strapdown) or an external navigation log, and takes the
 /// terrain-navigation fixes of `ins.aiding` back in.
 ///   ins_bridge --name N --domain D --config FILE.yaml [--transport shm|udp] [--qos FILE.xml]
-/// FILE.yaml holds the `ins:` section (ins_config.h) and `scenario: {name, seed, duration_s, step_s}`.
+/// FILE.yaml holds the `ins:` section (ins_config.h) and the runner's `scenario:` section (seed, and dir:
+/// the scenario's folder, against which a relative ins.external.csv is resolved).
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -27,16 +29,17 @@ int main(int argc, char** argv) {
     if (node.config_file.empty()) throw terrlab::config::Error("ins_bridge: --config FILE is required");
     auto doc = terrlab::config::Document::from_file(node.config_file);
     auto root = doc.root();
+    // The runner's section (its other keys are the runner's business, so no finish() on it).
     auto scenario = root.section("scenario");
     scenario.get("seed", seed);
-    std::string name;
-    double duration_s = 0, step_s = 0;
-    scenario.get("name", name);
-    scenario.get("duration_s", duration_s);
-    scenario.get("step_s", step_s);
-    scenario.finish();
+    std::string dir;
+    scenario.get("dir", dir);
     config = terrlab::ins::read_ins_config(root.section("ins"));
     root.finish();
+    // A relative external log is relative to the scenario file's folder.
+    if (!config.external_csv.empty() && config.external_csv.is_relative() && !dir.empty()) {
+      config.external_csv = std::filesystem::path(dir) / config.external_csv;
+    }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -14,6 +14,7 @@ terrlab_test(ins_external_nav_test SOURCES external_nav_test.cc DEPS terrlab_ins
 terrlab_test(ins_config_test SOURCES ins_config_test.cc DEPS terrlab_ins LABELS ins_bridge)
 
 # The node: core <-> message mapping, and `terrlab run` with ins_bridge beside a test truth publisher.
+terrlab_test(ins_node_test SOURCES ins_node_test.cc DEPS terrlab_ins_node terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_executable(ins_truth_publisher SOURCES ins_truth_publisher.cc DEPS terrlab_ins_test_trajectory terrlab_dds)
 terrlab_test(ins_bridge_run_test SOURCES ins_bridge_run_test.cc
   DEPS terrlab_test_command terrlab_ins_node LABELS ins_bridge integration TIMEOUT 300)

@@ -245,5 +245,48 @@ TEST(AidedIns, OutputStandardDeviationsComeFromTheCovariance) {
   EXPECT_NEAR(o.depth_m, truth.back().depth_m, 1.0);
 }
 
+TEST(AidedIns, OneStepPredictionMatchesTheLaterSolution) {
+  const auto truth = testing::make_trajectory(testing::turns_and_dives, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0,
+                                              30.0, 100.0, 2);
+  AidedInsOptions o = trn_options();
+  o.imu_rate_hz = 100;
+  AidedIns ins(o, 4);
+  std::size_t k = 0;
+  for (; to_seconds(truth[k].t) < 20.0 - 1e-9; ++k) ins.add_truth(truth[k]);
+  ins.add_truth(truth[k]);  // at 20.0 s
+  EXPECT_FALSE(ins.predict(truth[k - 1].t));  // before the latest epoch
+  const auto predicted = *ins.predict(from_seconds(20.1));
+  for (++k; to_seconds(truth[k].t) < 20.1 - 1e-9; ++k) ins.add_truth(truth[k]);
+  ins.add_truth(truth[k]);
+  const auto actual = *ins.nav_at(from_seconds(20.1));
+  const auto d = geo::displacement({actual.lat_rad, actual.lon_rad}, {predicted.lat_rad, predicted.lon_rad});
+  std::cout << "0.1 s prediction vs solution: " << std::hypot(d.north, d.east) * 1000 << " mm, heading "
+            << rad_to_deg(wrap_pi(predicted.heading_rad - actual.heading_rad)) << " deg\n";
+  EXPECT_LT(std::hypot(d.north, d.east), 0.005);
+  EXPECT_NEAR(predicted.depth_m, actual.depth_m, 0.005);
+  EXPECT_LT(std::abs(wrap_pi(predicted.heading_rad - actual.heading_rad)), deg_to_rad(0.1));
+  EXPECT_GE(predicted.north_std_m, ins.nav_at(from_seconds(20.0))->north_std_m);
+}
+
+TEST(AidedIns, GnssAtTheSurfaceOnly) {
+  // 60 s at the surface (GNSS 1 Hz, 3 m), then the same S-turn at 50 m: no GNSS below max_depth_m.
+  auto motion = [](double t) {
+    testing::Motion m = s_turn(t);
+    m.pitch_rad = t < 60.0 ? 0.0 : (t < 80.0 ? -deg_to_rad(20.0) : 0.0);
+    return m;
+  };
+  const auto truth = testing::make_trajectory(motion, deg_to_rad(36.8), deg_to_rad(-121.9), 0.0, 120.0, 50.0, 2);
+  AidedInsOptions o = trn_options();  // 30 m initial horizontal sigma
+  AidedIns ins(o, 8);
+  double std_at_60 = 0;
+  for (const auto& t : truth) {
+    ins.add_truth(t);
+    if (t.t == from_seconds(60.0)) std_at_60 = ins.latest().north_std_m;
+  }
+  EXPECT_LT(std_at_60, 2.5);  // GNSS pulled 30 m down to about its own 3 m / sqrt(n)
+  EXPECT_GT(truth.back().depth_m, 5.0);
+  EXPECT_LT(horizontal_error(ins.state(), truth.back()), 8.0);
+}
+
 }  // namespace
 }  // namespace terrlab::ins

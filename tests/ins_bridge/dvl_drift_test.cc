@@ -52,8 +52,9 @@ TEST(DvlAidedDrift, TacticalImuOverOneHourLawnmower) {
     const double pct = 100.0 * err / distance_m;
     const double sigma = std::sqrt(ins.covariance().topLeftCorner<2, 2>().trace());
     std::cout << "seed " << seed << ": distance " << distance_m << " m, final horizontal error " << err
-              << " m (max " << max_err << " m, filter 1-sigma " << sigma << " m) = " << pct
-              << " % of distance; DVL scale factor " << ins.sensors().dvl_scale_factor() * 100 << " %\n";
+ << " m = " << pct << " % of distance (max over the run " << max_err << " m = "
+              << 100.0 * max_err / distance_m << " %; filter 1-sigma at the end " << sigma
+              << " m); DVL scale factor " << ins.sensors().dvl_scale_factor() * 100 << " %\n";
     worst_pct = std::max(worst_pct, pct);
     sum_pct += pct;
     EXPECT_LT(err, 4.0 * sigma + 5.0) << "error far outside the filter's own covariance";

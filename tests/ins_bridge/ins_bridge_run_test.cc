@@ -96,6 +96,23 @@ TEST(InsBridgeRun, OpenLoopAndReruns) {
   EXPECT_GT(nav.back().north_std_m(), 10.0);  // the initial 20 m, never corrected
 }
 
+TEST(InsBridgeRun, BiasModelClosedLoop) {
+  const auto out = fresh_dir();
+  const auto r = run_ins(out, {"duration_s=20", "participants.1.config.ins={model: bias, aiding: [pmf]}"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << read_file(out / "logs" / "ins.log");
+  const auto c = parse_mcap(read_file(out / "record.mcap"));
+  const auto nav = decode<msg::NavSolution>(c, "NavSolution");
+  ASSERT_EQ(nav.size(), 200u);
+  EXPECT_EQ(nav.back().fixes_accepted(), 3u);  // 5.01, 10.01, 15.01 s
+  const auto truth = decode<msg::VehicleTruth>(c, "VehicleTruth");
+  const auto* at = &truth.front();
+  for (const auto& t : truth) {
+    if (t.header().stamp_ns() == nav.back().header().stamp_ns()) at = &t;
+  }
+  ASSERT_EQ(at->header().stamp_ns(), nav.back().header().stamp_ns());
+  EXPECT_NEAR(nav.back().depth_m(), at->depth_m() + 0.2, 0.02);  // the default depth bias (0.1 s extrapolated)
+}
+
 TEST(InsBridgeRun, ExternalCsvIsPublishedInLockstep) {
   const auto out = fresh_dir();
   const fs::path csv = out / "nav_in.csv";
