@@ -80,6 +80,8 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
   for (const auto& s : truth) model_->add_truth(to_truth_sample(s));
   for (const auto& f : fixes) {
     if (std::find(config_.aiding.begin(), config_.aiding.end(), f.estimator()) == config_.aiding.end()) continue;
+    // An estimator that says it diverged or is off its map gives no position to fuse.
+    if (f.status() == msg::FixStatus::DIVERGED || f.status() == msg::FixStatus::NO_COVERAGE) continue;
     model_->add_fix(to_fix_sample(f));
   }
   if (ctx.step == 0) return out;

@@ -5,8 +5,8 @@
 ///
 /// Per lockstep step k (inputs stamped <= t_{k-1}):
 /// - simulated models: the released truth samples go to the model in stamp order, then the released
-///   fixes of the estimators in `ins.aiding` (others ignored), fused at their own stamps (the model
-///   rewinds and re-propagates); then one NavSolution for each multiple of 1/rate_hz in
+///   fixes of the estimators in `ins.aiding` (others, and fixes with status DIVERGED or NO_COVERAGE,
+///   ignored and not counted), fused at their own stamps (the model rewinds and re-propagates); then one NavSolution for each multiple of 1/rate_hz in
 ///   (t_{k-1}, t_k], stamped exactly there. The truth of that interval is being computed in the same
 ///   step by vehicle_sim, so those samples are the INS extrapolated from its latest epoch t_{k-1}
 ///   (NavModel::predict: the latest IMU increment held over at most one macro step, no measurement;

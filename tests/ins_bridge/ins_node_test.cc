@@ -40,6 +40,7 @@ msg::PositionFix fix_msg(const TruthSample& t, const std::string& estimator, dou
   f.lat_rad(p.lat);
   f.lon_rad(p.lon);
   f.cov_NED_m2({4, 0, 0, 0, 4, 0, 0, 0, 1});
+  f.status(msg::FixStatus::CONVERGED);
   return f;
 }
 
@@ -73,6 +74,8 @@ TEST(InsNode, PublishesEachStepsTicksAndFusesOnlyTheAidingEstimators) {
     if (k == 15) {  // one fix each from pmf and tercom, stamped 1.3 s (in the past for the INS)
       fixes.push_back(fix_msg(truth[130], "pmf", 0.0));
       fixes.push_back(fix_msg(truth[130], "tercom", 0.0));
+      fixes.push_back(fix_msg(truth[131], "pmf", 0.0));
+      fixes.back().status(msg::FixStatus::DIVERGED);
     }
     const auto out = node.step(ctx, produced, fixes);
     if (k == 0) {
