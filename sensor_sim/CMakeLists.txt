@@ -10,6 +10,7 @@ terrlab_library(terrlab_sensor
     error_model.cc
     sensor_simulator.cc
     truth_track.cc
+    beam_footprint.cc
   DEPS
     terrlab_core
     terrlab_config
@@ -20,3 +21,19 @@ terrlab_library(terrlab_sensor
 )
 
 add_subdirectory(node)
+
+# `terrlab sensor residuals RUN_DIR`: the sensor evaluation tool, for the terrlab executable to link
+# (add_sensor_command in sensor_sim/tools/residuals_command.h).
+terrlab_library(terrlab_sensor_command
+  SOURCES
+    tools/residuals_command.cc
+  DEPS
+    terrlab_sensor_messages
+    terrlab_mcap
+    CLI11::CLI11
+  PRIVATE_DEPS
+    nlohmann_json::nlohmann_json
+)
+target_compile_definitions(terrlab_sensor_command PRIVATE
+  TERRLAB_SENSOR_PLOT_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_sensor_residuals.py")
+configure_file(tools/plot_sensor_residuals.py ${CMAKE_BINARY_DIR}/bin/plot_sensor_residuals.py COPYONLY)

@@ -7,10 +7,13 @@ terrlab_test(sensor_truth_track_test SOURCES truth_track_test.cc DEPS terrlab_se
 
 # A test-only truth source: VehicleTruth along a straight line at constant depth and heading.
 terrlab_executable(sensor_test_truth SOURCES test_truth_main.cc DEPS terrlab_dds terrlab_core)
+# Test-only driver of the `sensor residuals` subcommand (the terrlab executable belongs to scenarios/runner).
+terrlab_executable(sensor_residuals_cli SOURCES residuals_cli_main.cc DEPS terrlab_sensor_command)
+terrlab_test(sensor_footprint_test SOURCES footprint_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 if(TARGET terrlab_test_command)
   terrlab_test(sensor_sim_run_test SOURCES sensor_sim_run_test.cc
-    DEPS terrlab_test_command terrlab_dds terrlab_mcap LABELS sensor_sim TIMEOUT 300)
+    DEPS terrlab_test_command terrlab_dds terrlab_mcap nlohmann_json::nlohmann_json LABELS sensor_sim TIMEOUT 300)
   target_compile_definitions(sensor_sim_run_test PRIVATE
     TERRLAB_SENSOR_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
-  add_dependencies(sensor_sim_run_test terrlab sensor_sim sensor_test_truth)
+  add_dependencies(sensor_sim_run_test terrlab sensor_sim sensor_test_truth sensor_residuals_cli)
 endif()

@@ -2,6 +2,7 @@
 /// participants; the recording holds every ping at each sensor's rate with exact stamps, flat-seabed ranges,
 /// SensorInfo once per sensor, and identical bytes on a rerun.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <map>
@@ -89,6 +90,24 @@ TEST(SensorSimRun, PingsAtEachRateWithExactStampsAndFlatSeabedRanges) {
   EXPECT_EQ(total, 9U * 16U);
   EXPECT_GT(invalid, 0U);
   EXPECT_LT(invalid, total / 3);
+
+  // The sensor evaluation tool on the same run: the noise-free sensors sit on the (noise-free, flat) DTM.
+  const auto res = run({bin("sensor_residuals_cli"), "sensor", "residuals", out.string(), "--config",
+                        (out / "config" / "sensors.yaml").string()});
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  const auto js = nlohmann::json::parse(read_file(out / "sensor_residuals.json"));
+  for (const char* name : {"alt", "dvl", "mbes"}) {
+    const auto& all = js["sensors"][name]["all"];
+    EXPECT_EQ(all["count"].get<std::size_t>(), rate_and_count.at(name).second * by_sensor[name][0].beams().size()) << name;
+    EXPECT_NEAR(all["mean_m"].get<double>(), 0.0, 1e-6) << name;
+    EXPECT_NEAR(all["std_m"].get<double>(), 0.0, 1e-6) << name;
+  }
+  const auto& noisy = js["sensors"]["noisy"];
+  EXPECT_EQ(noisy["invalid_beams"].get<std::size_t>(), invalid);
+  EXPECT_EQ(noisy["beams"].size(), 16U);
+  EXPECT_GT(noisy["all"]["std_m"].get<double>(), 0.01);
+  EXPECT_LT(std::abs(noisy["all"]["mean_m"].get<double>()), 0.5);
+  EXPECT_TRUE(fs::exists(out / "sensor_residuals.csv"));
 }
 
 TEST(SensorSimRun, SameSeedSamePings) {

@@ -1,0 +1,204 @@
+#include "sensor_sim/tools/residuals_command.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/config/config.h"
+#include "common/dds/endpoints.h"
+#include "common/dds/topics.h"
+#include "common/mcap/reader.h"
+#include "common/terrain/terrain_config.h"
+#include "sensor_sim/beam_footprint.h"
+#include "sensor_sim/node/ping_messages.h"
+#include "sensor_sim/truth_track.h"
+
+namespace terrlab::sensor {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BeamRow {
+  std::string sensor;
+  std::size_t beam = 0;
+  std::int64_t stamp_ns = 0;
+  Eigen::Vector3d foot_N;
+  double residual_m = 0.0;
+};
+
+nlohmann::json to_json(const ResidualStats& s) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"count", s.count}, {"mean_m", num(s.mean_m)}, {"std_m", num(s.std_m)},
+          {"p05_m", num(s.p05_m)}, {"p50_m", num(s.p50_m)}, {"p95_m", num(s.p95_m)}};
+}
+
+fs::path plot_script() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(exe.parent_path() / "plot_sensor_residuals.py")) return exe.parent_path() / "plot_sensor_residuals.py";
+  return fs::path(TERRLAB_SENSOR_PLOT_SOURCE_FILE);
+}
+
+}  // namespace
+
+int run_residuals(const ResidualsOptions& options) {
+  try {
+    const fs::path record = options.run_dir / "record.mcap";
+    if (!fs::exists(record)) throw std::runtime_error("no recording " + record.string());
+    fs::path config_file = options.config_file.value_or(options.run_dir / "config" / "sensor_sim.yaml");
+    if (!options.config_file && !fs::exists(config_file)) config_file = options.run_dir / "scenario.yaml";
+    auto doc = config::Document::from_file(config_file);
+    auto root = doc.root();
+    std::uint64_t seed = 0;
+    if (root.has("scenario")) {
+      root.section("scenario").get("seed", seed);
+    } else {
+      root.get("seed", seed);
+    }
+    if (!root.has("terrain")) throw std::runtime_error(config_file.string() + ": no terrain: section");
+    const fs::path base = options.base_dir.value_or(fs::absolute(config_file).parent_path());
+    const auto terrain_config = terrain::read_terrain_config(root.section("terrain"), base);
+    const auto truth_grid = terrain::build_truth(terrain_config, seed);
+    const auto dtm = terrain::build_dtm(terrain_config, *truth_grid, seed);
+    const auto map = terrain::build_dtm_map(terrain_config, dtm);
+
+    // The recording: truth, sensor descriptions, pings (in log-time order).
+    TruthTrack track;
+    std::map<std::string, Eigen::Vector3d> lever_arm;
+    std::vector<msg::BathyPing> pings;
+    {
+      mcap::Reader reader(record);
+      std::map<uint16_t, const dds::TopicInfo*> topic_of;
+      for (const auto& [id, ch] : reader.channels()) {
+        try {
+          topic_of[id] = &dds::topic_info(ch.topic);
+        } catch (const std::out_of_range&) {
+        }
+      }
+      std::vector<TruthSample> truth;
+      reader.for_each_message([&](const mcap::Message& m) {
+        const auto it = topic_of.find(m.channel_id);
+        if (it == topic_of.end()) return;
+        const dds::TopicInfo& topic = *it->second;
+        if (topic.name == "VehicleTruth") {
+          truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size()))));
+        } else if (topic.name == "SensorInfo") {
+          const auto s = std::static_pointer_cast<msg::SensorInfo>(dds::deserialize(topic, m.data.data(), m.data.size()));
+          lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());
+        } else if (topic.name == "BathyPing") {
+          pings.push_back(*std::static_pointer_cast<msg::BathyPing>(dds::deserialize(topic, m.data.data(), m.data.size())));
+        }
+      });
+      std::stable_sort(truth.begin(), truth.end(), [](const TruthSample& a, const TruthSample& b) { return a.stamp < b.stamp; });
+      for (const auto& t : truth) track.add(t);
+    }
+
+    struct PerSensor {
+      std::size_t pings = 0, invalid = 0, off_map = 0, no_truth = 0;
+      std::map<std::size_t, std::vector<double>> by_beam;
+      std::vector<double> all;
+    };
+    std::map<std::string, PerSensor> sensors;
+    std::vector<BeamRow> rows;
+    for (const auto& p : pings) {
+      PerSensor& ps = sensors[p.sensor()];
+      ++ps.pings;
+      const auto state = track.at(SimTime(p.header().stamp_ns()));
+      if (!state) {
+        ++ps.no_truth;
+        continue;
+      }
+      const terrain::NorthEast ne = truth_grid->frame().to_local(terrain::GeoPoint{state->lat_rad, state->lon_rad});
+      VehiclePose pose;
+      pose.p_N_B_m = Eigen::Vector3d(ne.north_m, ne.east_m, state->depth_m);
+      pose.R_N_B = state->q_N_B.toRotationMatrix();
+      const auto arm = lever_arm.find(p.sensor());
+      const Eigen::Vector3d p_B_S = arm == lever_arm.end() ? Eigen::Vector3d::Zero() : arm->second;
+      const OutputGeometry geometry = p.geometry() == msg::BeamGeometry::RANGE_B ? OutputGeometry::kRangeB : OutputGeometry::kVectorBm;
+      for (std::size_t b = 0; b < p.beams().size(); ++b) {
+        const auto& beam = p.beams()[b];
+        if (!beam.valid()) {
+          ++ps.invalid;
+          continue;
+        }
+        const Eigen::Vector3d foot = footprint_N(geometry, beam.triple(), pose, p_B_S);
+        // The DTM shares the truth's frame (terrain_config.h), so N/E mean the same in both.
+        const terrain::MapSample s = map->query(terrain::NorthEast{foot.x(), foot.y()}, terrain::MapFields::kDepth);
+        if (!s.ok()) {
+          ++ps.off_map;
+          continue;
+        }
+        const double r = foot.z() - s.depth_m;
+        ps.by_beam[b].push_back(r);
+        ps.all.push_back(r);
+        rows.push_back({p.sensor(), b, p.header().stamp_ns(), foot, r});
+      }
+    }
+
+    nlohmann::json out;
+    out["run_dir"] = fs::absolute(options.run_dir).string();
+    out["config"] = fs::absolute(config_file).string();
+    out["residual"] = "measured footprint depth - DTM depth (m), footprint from the true pose (eq. 1)";
+    out["dtm"] = {{"interpolation", terrain::to_string(terrain_config.dtm.interpolation)},
+                  {"node_std_m", terrain_config.dtm.node_std_m}};
+    for (auto& [name, ps] : sensors) {
+      nlohmann::json js;
+      js["pings"] = ps.pings;
+      js["invalid_beams"] = ps.invalid;
+      js["off_map_beams"] = ps.off_map;
+      js["pings_without_truth"] = ps.no_truth;
+      js["all"] = to_json(residual_stats(ps.all));
+      nlohmann::json beams = nlohmann::json::array();
+      for (auto& [b, v] : ps.by_beam) {
+        nlohmann::json jb = to_json(residual_stats(v));
+        jb["beam"] = b;
+        beams.push_back(jb);
+      }
+      js["beams"] = beams;
+      out["sensors"][name] = js;
+    }
+    const fs::path json_file = options.run_dir / "sensor_residuals.json";
+    std::ofstream(json_file) << out.dump(2) << "\n";
+    {
+      std::ofstream csv(options.run_dir / "sensor_residuals.csv");
+      csv << "sensor,beam,stamp_ns,north_m,east_m,depth_m,residual_m\n" << std::setprecision(10);
+      for (const BeamRow& r : rows) {
+        csv << r.sensor << ',' << r.beam << ',' << r.stamp_ns << ',' << r.foot_N.x() << ',' << r.foot_N.y() << ','
+            << r.foot_N.z() << ',' << r.residual_m << '\n';
+      }
+      if (!csv) throw std::runtime_error("cannot write " + (options.run_dir / "sensor_residuals.csv").string());
+    }
+    if (options.plot && fs::exists("/usr/bin/python3")) {
+      const std::string cmd = "/usr/bin/python3 '" + plot_script().string() + "' '" + json_file.string() + "' '" +
+                              (options.run_dir / "sensor_residuals.png").string() + "' >/dev/null 2>&1";
+      if (std::system(cmd.c_str()) != 0) std::cerr << "terrlab sensor residuals: no plot (python3-matplotlib missing?)\n";
+    }
+    std::cout << out["sensors"].dump() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab sensor residuals: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void add_sensor_command(CLI::App& app, int& exit_code) {
+  auto* sensor = app.add_subcommand("sensor", "sensor evaluation tools");
+  sensor->require_subcommand(1);
+  auto options = std::make_shared<ResidualsOptions>();
+  auto* residuals = sensor->add_subcommand("residuals", "recorded pings against the DTM: residual statistics per beam");
+  residuals->add_option("run_dir", options->run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  residuals->add_option("--config", options->config_file, "terrain section and seed (default: RUN_DIR/config/sensor_sim.yaml, else RUN_DIR/scenario.yaml)");
+  residuals->add_option("--base-dir", options->base_dir, "base of relative terrain paths (default: the config file's folder)");
+  residuals->add_flag("!--no-plot", options->plot, "skip the PNG");
+  residuals->callback([options, &exit_code] { exit_code = run_residuals(*options); });
+}
+
+}  // namespace terrlab::sensor
