@@ -14,11 +14,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Relative paths in the sections the participants get are made absolute here, so their --config files
+/// (in the run folder) mean the same as the scenario.
 /// Makes a relative path (or list of paths) at node[keys...] absolute against dir.
+/// (yaml-cpp: `a = b` overwrites what a refers to; reset() rebinds, which is what a walk needs.)
 void absolutize(YAML::Node node, const std::vector<std::string>& keys, const fs::path& dir) {
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
     if (!node.IsMap() || !node[keys[i]]) return;
-    node = node[keys[i]];
+    node.reset(node[keys[i]]);
   }
   if (!node.IsMap() || !node[keys.back()]) return;
   YAML::Node leaf = node[keys.back()];
@@ -79,7 +82,7 @@ std::vector<ParticipantSpec> component_participants(const YAML::Node& resolved, 
     }
   }
   if (simulated) out.push_back(spec("sensor_sim", "sensor_sim", {"terrain", "sensors"}));
-  if (resolved["ins"]) out.push_back(spec("ins_bridge", "ins_bridge", {"ins", "vehicle"}));
+  if (resolved["ins"]) out.push_back(spec("ins_bridge", "ins_bridge", {"ins"}));
   if (resolved["navigation"]) {
     for (const auto& entry : resolved["navigation"]) {
       const auto name = entry["name"].as<std::string>();

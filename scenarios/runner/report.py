@@ -44,26 +44,27 @@ def local_ne(rows, lat0, lon0):
     return n, e
 
 
-def hillshade_image(run_dir):
-    """(image, extent) of dtm_grid.csv (north_m, east_m, depth_m on a regular grid) if the run wrote it."""
-    path = os.path.join(run_dir, "dtm_grid.csv")
-    rows = read_csv(path)
+def hillshade_image(run_dir, lat0, lon0):
+    """(image, extent) of dtm_grid.csv (lat_deg, lon_deg, depth_m, row, col on a regular grid) if the run wrote it,
+    placed in the same local north/east metres as the tracks."""
+    rows = read_csv(os.path.join(run_dir, "dtm_grid.csv"))
     if not rows:
         return None
     import numpy as np
-
-    n = np.array(col(rows, "north_m"))
-    e = np.array(col(rows, "east_m"))
-    d = np.array(col(rows, "depth_m"))
-    ns, es = np.unique(n), np.unique(e)
-    grid = np.full((len(ns), len(es)), np.nan)
-    grid[np.searchsorted(ns, n), np.searchsorted(es, e)] = d
     from matplotlib.colors import LightSource
 
-    ls = LightSource(azdeg=315, altdeg=45)
+    r = np.array(col(rows, "row")).astype(int)
+    c = np.array(col(rows, "col")).astype(int)
+    d = np.array(col(rows, "depth_m"))
+    grid = np.full((r.max() + 1, c.max() + 1), np.nan)
+    grid[r, c] = d
+    n, e = local_ne(rows, lat0, lon0)
+    n, e = np.array(n), np.array(e)
+    dn = (n.max() - n.min()) / max(1, grid.shape[0] - 1)
+    de = (e.max() - e.min()) / max(1, grid.shape[1] - 1)
     z = -np.nan_to_num(grid, nan=np.nanmean(grid))
-    shade = ls.hillshade(z, vert_exag=3, dx=es[1] - es[0], dy=ns[1] - ns[0])
-    return shade, (es[0], es[-1], ns[0], ns[-1])
+    shade = LightSource(azdeg=315, altdeg=45).hillshade(z, vert_exag=3, dx=de, dy=dn)
+    return shade, (e.min(), e.max(), n.min(), n.max())
 
 
 def campaign_page(out_dir):
@@ -135,7 +136,7 @@ def main(run_dir):
     if truth:
         lat0, lon0 = float(truth[0]["lat_deg"]), float(truth[0]["lon_deg"])
         fig, ax = plt.subplots(figsize=(8, 7))
-        shade = hillshade_image(run_dir)
+        shade = hillshade_image(run_dir, lat0, lon0)
         if shade is not None:
             ax.imshow(shade[0], extent=shade[1], origin="lower", cmap="gray", alpha=0.8)
         n, e = local_ne(truth, lat0, lon0)

@@ -219,6 +219,7 @@ int run_scenario(const RunOptions& options) {
   info.rejected_samples = rejected;
   try {
     write_run_outputs(out_dir, info);
+    if (sc.report) write_dtm_grid(out_dir, out_dir / "scenario.yaml", scenario_dir);
     if (sc.report && make_report(out_dir) != 0 && exit_code == kOk) exit_code = kRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "terrlab: evaluating the run: " << e.what() << "\n";
