@@ -125,3 +125,41 @@ TEST(SensorSimRun, SameSeedSamePings) {
 
 }  // namespace
 }  // namespace terrlab::testing
+
+namespace terrlab::testing {
+namespace {
+
+TEST(SensorSimRun, MontereyFromTheScenarioSectionsWithResidualsAgainstTheDtm) {
+  if (!std::filesystem::exists(std::filesystem::path(TERRLAB_SOURCE_DIR) / "../shared/data/monterey")) {
+    GTEST_SKIP() << "no ../shared/data/monterey";
+  }
+  const auto out = fresh_dir();
+  const auto r = run({bin("terrlab"), "run", std::string(TERRLAB_SENSOR_SCENARIOS) + "/monterey_native.yaml", "--out",
+                      out.string()},
+                     std::chrono::seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto content = parse_mcap(read_file(out / "record.mcap"));
+  std::map<std::string, std::size_t> count;
+  std::size_t valid = 0;
+  std::size_t beams = 0;
+  for (auto& p : decode<msg::BathyPing>(content, "BathyPing")) {
+    ++count[p.sensor()];
+    for (const auto& b : p.beams()) valid += b.valid();
+    beams += p.beams().size();
+  }
+  EXPECT_EQ(count["alt"], 10U);  // 0 .. 1.8 s at 5 Hz
+  EXPECT_EQ(count["mbes"], 4U);  // 0 .. 1.5 s at 2 Hz
+  EXPECT_GT(valid, beams * 9 / 10);
+  // The runner wrote config/sensor_sim.yaml with absolute terrain paths: the tool's default.
+  const auto res = run({bin("sensor_residuals_cli"), "sensor", "residuals", out.string(), "--no-plot"});
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  const auto js = nlohmann::json::parse(read_file(out / "sensor_residuals.json"));
+  // The noise-free altimeter against a 4 m bilinear DTM resampled from the same truth (8 x 10 m cells):
+  // representation error only, up to ~0.4 m where the track crosses a kink of the canyon head.
+  EXPECT_LT(std::abs(js["sensors"]["alt"]["all"]["mean_m"].get<double>()), 0.6);
+  EXPECT_LT(js["sensors"]["alt"]["all"]["std_m"].get<double>(), 0.3);
+  EXPECT_LT(std::abs(js["sensors"]["mbes"]["all"]["p50_m"].get<double>()), 0.5);
+}
+
+}  // namespace
+}  // namespace terrlab::testing
