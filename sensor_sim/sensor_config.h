@@ -87,12 +87,12 @@ struct SensorConfig {
   Eigen::Vector3d p_B_S_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy_B_S_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw of R_B_S
   double max_range_m = 200.0;
-  double beam_width_rad = 0.0;  ///< default per type: see default_beam_width_rad()
+  double beam_width_rad = 0.0;  ///< full width; read_sensors_config defaults it to default_beam_width_rad(type)
   int rays_per_beam = 1;
   Detection detection = Detection::kClosest;
   double dvl_beam_angle_rad = 0.4363323129985824;  ///< 25 deg
   double dvl_rotation_rad = 0.7853981633974483;    ///< 45 deg
-  int beam_count = 1;                               ///< multibeam default 256; 4 for dvl, 1 otherwise
+  int beam_count = 1;                               ///< read_sensors_config: multibeam default 256, dvl 4, others 1
   double swath_rad = 2.0943951023931953;            ///< 120 deg
   BeamSpacing spacing = BeamSpacing::kEquiangular;
   double sound_speed_mps = 1500.0;

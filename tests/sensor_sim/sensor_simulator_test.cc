@@ -217,6 +217,27 @@ TEST(SensorSimulator, VectorBmIsTheFootprintInTheCompensatedFrame) {
   }
 }
 
+TEST(SensorSimulator, RaysInGridLinePlanesDoNotLeak) {
+  // A fan across track at heading 0 from a point on a grid line lies in that grid-line plane, and nadir
+  // rays over nodes hit vertices: without RTC_SCENE_FLAG_ROBUST some of these pass between triangles.
+  auto tracer = tracer_for(make_terrain(100, 2.0, [](double n, double e) { return 80.0 + 0.01 * n + 0.02 * e; }));
+  SensorConfig c = quiet(SensorType::kMultibeam);
+  c.beam_count = 255;
+  c.max_range_m = 500;
+  SensorSimulator sim(c, tracer, 1);
+  int beams = 0;
+  for (int i = -20; i <= 20; ++i) {
+    for (int j = -5; j <= 5; ++j) {
+      const SimPing p = sim.ping(SimTime(0), at(2.0 * i, 2.0 * j, 30.0));
+      for (const SimBeam& b : p.beams) {
+        ASSERT_TRUE(b.valid) << "leak at north " << 2.0 * i << ", east " << 2.0 * j;
+        ++beams;
+      }
+    }
+  }
+  EXPECT_EQ(beams, 41 * 11 * 255);
+}
+
 TEST(SensorSimulator, NoHitBeamsAreInvalidNotDropped) {
   auto tracer = tracer_for(flat_terrain(100.0, 20, 5.0));  // +-100 m
   SensorConfig c = quiet(SensorType::kMultibeam);
