@@ -9,3 +9,10 @@ terrlab_test(terrain_nav_tercom_test SOURCES tercom_test.cc DEPS terrlab_nav_tes
 terrlab_test(terrain_nav_decimation_test SOURCES decimation_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
 terrlab_test(terrain_nav_estimator_config_test SOURCES estimator_config_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_nees_monte_carlo_test SOURCES nees_monte_carlo_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav slow TIMEOUT 120)
+
+# The node end to end (needs the terrlab runner and the DDS runtime).
+terrlab_executable(nav_feeder SOURCES nav_feeder.cc DEPS terrlab_nav_test_sim terrlab_dds CLI11::CLI11 spdlog::spdlog)
+if(TARGET terrlab_test_command AND TARGET terrain_nav)
+  terrlab_test(terrain_nav_node_test SOURCES node_test.cc DEPS terrlab_test_command LABELS terrain_nav integration TIMEOUT 300)
+  add_dependencies(terrain_nav_node_test terrlab terrain_nav nav_feeder)
+endif()
