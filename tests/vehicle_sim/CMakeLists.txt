@@ -6,6 +6,8 @@ terrlab_test(vehicle_config_test SOURCES vehicle_config_test.cc DEPS terrlab_veh
 terrlab_test(vehicle_simulator_test SOURCES vehicle_simulator_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
 
 # Through the real terrlab command (needs terrlab, vehicle_sim and the test participant built).
-terrlab_test(vehicle_run_test SOURCES vehicle_run_test.cc
-  DEPS terrlab_test_command terrlab_dds terrlab_vehicle terrlab_terrain LABELS "vehicle_sim;integration" TIMEOUT 300)
-add_dependencies(vehicle_run_test terrlab vehicle_sim test_participant)
+if(TARGET terrlab_test_command AND TARGET terrlab AND TARGET test_participant)
+  terrlab_test(vehicle_run_test SOURCES vehicle_run_test.cc
+    DEPS terrlab_test_command terrlab_dds terrlab_vehicle terrlab_terrain LABELS "vehicle_sim;integration" TIMEOUT 300)
+  add_dependencies(vehicle_run_test terrlab vehicle_sim test_participant)
+endif()

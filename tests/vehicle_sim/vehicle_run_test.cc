@@ -95,6 +95,27 @@ TEST(VehicleRun, SteersOnNavSolutionFromAParticipantAndRerunsAreByteIdentical) {
   EXPECT_NEAR(t.front().depth_m(), 30.0, 1e-12);
 }
 
+TEST(VehicleRun, SeabedContactIsFlaggedInTruthAndWarnedInTheLog) {
+  const auto out = fresh_dir();
+  const auto r = run({bin("terrlab"), "run", nav_scenario(), "--out", out.string(), "--set", "duration_s=40", "--set",
+                      "participants.0.config.vehicle.start.depth_m=68", "--set",
+                      "participants.0.config.vehicle.guidance.depth_m=200", "--set",
+                      "participants.0.config.vehicle.guidance.steer_on=truth"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto t = truths(parse_mcap(read_file(out / "record.mcap")));
+  std::size_t contacts = 0;
+  for (const auto& s : t) contacts += s.seabed_contact() ? 1 : 0;
+  std::cout << "commanded into the seabed: " << contacts << " of " << t.size() << " truth samples in contact, final altitude "
+            << t.back().altitude_m() << " m\n";
+  EXPECT_GT(contacts, 100u);
+  EXPECT_TRUE(t.back().seabed_contact());
+  // Resting nose down on the seabed: CO between the hull radius and half a hull length above it.
+  EXPECT_LT(t.back().altitude_m(), 0.6);
+  EXPECT_GT(t.back().altitude_m(), 0.09);
+  const std::string log = read_file(out / "logs" / "vehicle.log");
+  EXPECT_NE(log.find("[warning] vehicle: seabed contact at t = "), std::string::npos) << log;
+}
+
 TEST(VehicleRun, StartBelowTheSeabedIsRefusedNamingTheKey) {
   const auto out = fresh_dir();
   const auto r = run({bin("terrlab"), "run", nav_scenario(), "--out", out.string(), "--set",

@@ -3,8 +3,9 @@
 /// and steers on NavSolution (or on truth with `vehicle.guidance.steer_on: truth`).
 ///   vehicle_sim --name N --domain D --config FILE.yaml [--transport shm|udp] [--qos FILE.xml]
 /// FILE.yaml holds `vehicle:` (vehicle_config.h), `terrain:` (common/terrain/terrain_config.h) and
-/// `scenario: {name, seed, duration_s, step_s}`. At the end it logs the cross-track statistics of the
-/// true track against the planned path and writes them to FILE.metrics.json beside FILE.yaml.
+/// `scenario: {seed, step_s, dir, ...}` (dir: the scenario file's folder, for relative paths).
+/// At the end it logs the cross-track statistics of the true track against the planned path and
+/// writes them to FILE.metrics.json beside FILE.yaml.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -63,16 +64,16 @@ int main(int argc, char** argv) {
     if (node.config_file.empty()) throw config::Error("vehicle_sim: --config FILE is required");
     auto doc = config::Document::from_file(node.config_file);
     auto root = doc.root();
+    // The runner's section (its other keys are the runner's business, so no finish() on it).
     auto scenario = root.section("scenario");
-    std::string name;
-    double duration_s = 0;
-    scenario.get("name", name);
+    std::string dir;
     scenario.get("seed", seed);
-    scenario.get("duration_s", duration_s);
     scenario.get("step_s", step_s, config::Check::positive());
-    scenario.finish();
+    scenario.get("dir", dir);
     config = vehicle::read_vehicle_config(root.section("vehicle"));
-    terrain_config = terrain::read_terrain_config(root.section("terrain"));
+    // Relative terrain paths are relative to the scenario file's folder when the runner names it.
+    terrain_config = dir.empty() ? terrain::read_terrain_config(root.section("terrain"))
+                                 : terrain::read_terrain_config(root.section("terrain"), dir);
     root.finish();
     const std::int64_t step_ns = from_seconds(step_s).count();
     if (step_ns % config.period_ns() != 0) {
