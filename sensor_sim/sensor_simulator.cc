@@ -10,9 +10,8 @@
 namespace terrlab::sensor {
 namespace {
 
-/// Depth step of the chords of a bent ray: with the gradients of real profiles the arc's radius is
-/// tens of kilometres, so a 10 m chord strays from it by well under a millimetre.
-constexpr double kChordStepM = 10.0;
+/// Largest distance between a bent ray's arc and the chords traced in its place.
+constexpr double kMaxSagittaM = 1e-3;
 /// Rays closer than this to the horizontal (cos of the zenith) are traced straight even with an SVP.
 constexpr double kMinDownCos = 0.02;
 
@@ -121,7 +120,7 @@ void SensorSimulator::trace_bent(const Eigen::Vector3d& o_N, const Eigen::Matrix
       r.beta0 = std::acos(std::min(1.0, r.dir_N.z()));
       const double h = std::hypot(r.dir_N.x(), r.dir_N.y());
       r.horizontal = h > 0.0 ? Eigen::Vector3d(r.dir_N.x() / h, r.dir_N.y() / h, 0.0) : Eigen::Vector3d::Zero();
-      r.path = svp_.path(z_s, r.beta0, z_end, kChordStepM);
+      r.path = svp_.path(z_s, r.beta0, z_end, kMaxSagittaM);
       levels = std::max(levels, r.path.size() - 1);
     }
   }

@@ -124,7 +124,7 @@ std::optional<RayPoint> SoundVelocityProfile::at_time(double z0, double beta0, d
   return point;
 }
 
-std::vector<RayPoint> SoundVelocityProfile::path(double z0, double beta0, double z_end, double max_step_m) const {
+std::vector<RayPoint> SoundVelocityProfile::path(double z0, double beta0, double z_end, double max_sagitta_m) const {
   const double p = std::sin(beta0) / speed(z0);
   std::vector<RayPoint> out{RayPoint{0.0, z0, 0.0}};
   std::vector<double> stops = boundaries(z0, z_end);
@@ -132,7 +132,19 @@ std::vector<RayPoint> SoundVelocityProfile::path(double z0, double beta0, double
   double za = z0;
   RayPoint point = out.front();
   for (double zb : stops) {
-    const int n = std::max(1, static_cast<int>(std::ceil((zb - za) / max_step_m)));
+    if (zb <= za) continue;
+    // Chord length L for a sagitta s on an arc of radius R = 1 / (p |g|): L = sqrt(8 R s); in depth
+    // that is L cos(beta) at the steeper (smaller cos) end of the layer.
+    const double ca = speed(za);
+    const double cb = speed(zb);
+    const double g = (cb - ca) / (zb - za);
+    int n = 1;
+    if (p > 0.0 && std::abs(g) > 1e-12) {
+      const double s_max = std::min(1.0 - 1e-12, p * std::max(ca, cb));
+      const double cos_min = std::sqrt(1.0 - s_max * s_max);
+      const double dz = std::max(0.1, cos_min * std::sqrt(8.0 / (p * std::abs(g)) * max_sagitta_m));
+      n = std::max(1, static_cast<int>(std::ceil((zb - za) / dz)));
+    }
     for (int i = 1; i <= n; ++i) {
       const double z = i == n ? zb : za + (zb - za) * i / n;
       if (!advance(p, point.z_m, z, point)) return out;

@@ -38,9 +38,10 @@ class SoundVelocityProfile {
   /// The point at one-way travel time t >= 0 along that ray (found by bisection on depth within the
   /// layer), or nothing when the ray turns before t.
   std::optional<RayPoint> at_time(double z0, double beta0, double t) const;
-  /// Points of the ray from z0 down to z_end (or its turning depth): every layer boundary between them
-  /// and steps of at most max_step_m in depth, starting with (0, z0, 0).
-  std::vector<RayPoint> path(double z0, double beta0, double z_end, double max_step_m) const;
+  /// Points of the ray from z0 down to z_end (or its turning depth), starting with (0, z0, 0): every
+  /// layer boundary between them, and within a layer enough points that no chord strays from the arc
+  /// by more than max_sagitta_m (L^2 / (8 R) with R = 1 / (p |g|)); straight layers need none.
+  std::vector<RayPoint> path(double z0, double beta0, double z_end, double max_sagitta_m) const;
 
  private:
   /// Advances a ray from depth za to zb (za <= zb, within one layer) with parameter p; false when it turns.

@@ -71,6 +71,24 @@ void BM_MultibeamRays(benchmark::State& state) {
 }
 BENCHMARK(BM_MultibeamRays)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
 
+/// The same multibeam through a layered SVP (bent rays traced as 10 m chords).
+void BM_MultibeamBentRays(benchmark::State& state) {
+  auto tracer = big_tracer();
+  SensorConfig c = multibeam();
+  c.svp.depth_m = {0.0, 30.0, 80.0, 300.0};
+  c.svp.speed_mps = {1510.0, 1495.0, 1485.0, 1488.0};
+  SensorSimulator sim(c, tracer, 1);
+  std::int64_t i = 0;
+  const std::uint64_t before = sim.rays_traced();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sim.ping(SimTime(i), pose_at(i)));
+    ++i;
+  }
+  state.counters["pings/s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
+  state.counters["chords/ping"] = static_cast<double>(sim.rays_traced() - before) / static_cast<double>(std::max<std::int64_t>(i, 1));
+}
+BENCHMARK(BM_MultibeamBentRays)->Unit(benchmark::kMillisecond);
+
 void BM_DvlPings(benchmark::State& state) {
   auto tracer = big_tracer();
   SensorConfig c;

@@ -54,8 +54,16 @@ TEST(SoundVelocityProfile, ConstantGradientRaysAreCircles) {
       EXPECT_NEAR(q->z_m, z, 1e-6);
       EXPECT_NEAR(q->x_m, p->x_m, 1e-6);
     }
-    for (const RayPoint& pt : svp.path(circle.z0, circle.beta0, 300.0, 7.0)) {
+    const auto path = svp.path(circle.z0, circle.beta0, 300.0, 1e-3);
+    ASSERT_GE(path.size(), 2U);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const RayPoint& pt = path[i];
       EXPECT_NEAR(std::hypot(pt.x_m - circle.xc(), pt.z_m - circle.zc()), circle.R(), 1e-9 * circle.R());
+      if (i == 0) continue;
+      // The chord's midpoint is within the sagitta bound of the arc.
+      const double mx = 0.5 * (pt.x_m + path[i - 1].x_m);
+      const double mz = 0.5 * (pt.z_m + path[i - 1].z_m);
+      EXPECT_LE(circle.R() - std::hypot(mx - circle.xc(), mz - circle.zc()), 1e-3 + 1e-9 * circle.R());
     }
   }
 }
