@@ -126,6 +126,15 @@ TEST(VehicleRun, StartBelowTheSeabedIsRefusedNamingTheKey) {
   EXPECT_NE(log.find("key 'vehicle.start': start depth 500.0 m is at or below the seabed"), std::string::npos) << log;
 }
 
+TEST(VehicleRun, BadVehicleSectionIsRefusedByTheRunnerWithItsLine) {
+  const auto out = fresh_dir();
+  const auto r = run({bin("terrlab"), "run", lawnmower_scenario(), "--out", out.string(), "--set",
+                      "vehicle.dynamics.rate_hz=300"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'vehicle.dynamics.rate_hz': must give a whole number of nanoseconds"), std::string::npos)
+      << r.output;
+}
+
 TEST(VehicleRun, BadVehicleKeyIsRefusedWithItsLine) {
   const auto out = fresh_dir();
   const auto r = run({bin("terrlab"), "run", nav_scenario(), "--out", out.string(), "--set",
