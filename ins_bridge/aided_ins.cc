@@ -75,7 +75,8 @@ void AidedIns::add_truth(const TruthSample& truth) {
     ErrorVector sd;
     sd << u.horizontal_std_m, u.horizontal_std_m, u.depth_std_m, u.velocity_std_mps, u.velocity_std_mps,
         u.velocity_std_mps, u.roll_pitch_std_rad, u.roll_pitch_std_rad, u.heading_std_rad,
-        Eigen::Vector3d::Constant(noise_.accel_bias_sigma_mps2), Eigen::Vector3d::Constant(noise_.gyro_bias_sigma_rps);
+        Eigen::Vector3d::Constant(noise_.accel_bias_sigma_mps2), Eigen::Vector3d::Constant(noise_.gyro_bias_sigma_rps),
+        Eigen::Vector3d::Constant(options_.imu.gyro_scale_factor);
     e.P = sd.cwiseProduct(sd).asDiagonal();
     if (u.draw_errors) {
       /// Estimate = truth − error: inject the negated draw (the bias estimates start at zero, their
@@ -120,9 +121,9 @@ void AidedIns::propagate(const Epoch& prev, Epoch& next) const {
   next.x = prev.x;
   next.P = prev.P;
   const double dt = next.imu.dt_s;
-  const Eigen::Vector3d dtheta = next.imu.dtheta_B_rad - prev.x.b_g_rps * dt;
-  const Eigen::Vector3d dv = next.imu.dv_B_mps - prev.x.b_a_mps2 * dt;
-  eskf_predict(prev.x, dv / dt, dt, noise_, next.P);
+  const Eigen::Vector3d dtheta = prev.x.corrected_dtheta(next.imu.dtheta_B_rad, dt);
+  const Eigen::Vector3d dv = prev.x.corrected_dv(next.imu.dv_B_mps, dt);
+  eskf_predict(prev.x, dv / dt, dtheta / dt, dt, noise_, next.P);
   strapdown_step(next.x, dtheta, dv, dt);
   if (options_.filter_enabled) {
     apply_measurements(next);
@@ -237,9 +238,9 @@ std::optional<NavOutput> AidedIns::predict(SimTime t) const {
   const double dt = to_seconds(t - e.t);
   if (history_.size() >= 2 && e.imu.dt_s > 0) {
     const double scale = dt / e.imu.dt_s;
-    const Eigen::Vector3d dtheta = (e.imu.dtheta_B_rad - e.x.b_g_rps * e.imu.dt_s) * scale;
-    const Eigen::Vector3d dv = (e.imu.dv_B_mps - e.x.b_a_mps2 * e.imu.dt_s) * scale;
-    eskf_predict(e.x, dv / dt, dt, noise_, p.P);
+    const Eigen::Vector3d dtheta = e.x.corrected_dtheta(e.imu.dtheta_B_rad, e.imu.dt_s) * scale;
+    const Eigen::Vector3d dv = e.x.corrected_dv(e.imu.dv_B_mps, e.imu.dt_s) * scale;
+    eskf_predict(e.x, dv / dt, dtheta / dt, dt, noise_, p.P);
     strapdown_step(p.x, dtheta, dv, dt);
   } else {
     update_position(p.x.lat_rad, p.x.lon_rad, p.x.height_m, p.x.v_N_mps, p.x.v_N_mps, dt);

@@ -31,7 +31,8 @@ EskfNoise EskfNoise::from(const ImuErrorParams& p) {
   return n;
 }
 
-void eskf_predict(const NavState& x, const Eigen::Vector3d& f_B, double dt, const EskfNoise& noise, ErrorCov& P) {
+void eskf_predict(const NavState& x, const Eigen::Vector3d& f_B, const Eigen::Vector3d& w_B, double dt,
+                  const EskfNoise& noise, ErrorCov& P) {
   using namespace err;
   const EarthTerms e = earth_terms(x.lat_rad, x.height_m, x.v_N_mps);
   const Eigen::Matrix3d C = x.q_N_B.toRotationMatrix();
@@ -54,6 +55,7 @@ void eskf_predict(const NavState& x, const Eigen::Vector3d& f_B, double dt, cons
   F(kAtt + 0, kPos + 0) = geo::kEarthRate * sl / rm;
   F(kAtt + 2, kPos + 0) = geo::kEarthRate * cl / rm;
   F.block<3, 3>(kAtt, kGyroBias) = -C;
+  F.block<3, 3>(kAtt, kGyroScale) = -C * w_B.asDiagonal();
   F.block<3, 3>(kAccBias, kAccBias) = -Eigen::Matrix3d::Identity() / noise.accel_bias_tau_s;
   F.block<3, 3>(kGyroBias, kGyroBias) = -Eigen::Matrix3d::Identity() / noise.gyro_bias_tau_s;
 
@@ -85,6 +87,7 @@ void eskf_inject(NavState& x, const ErrorVector& dx) {
   x.q_N_B = (quat_exp(dx.segment<3>(kAtt)) * x.q_N_B).normalized();
   x.b_a_mps2 += dx.segment<3>(kAccBias);
   x.b_g_rps += dx.segment<3>(kGyroBias);
+  x.gyro_scale_factor += dx.segment<3>(kGyroScale);
 }
 
 template <int M>

@@ -3,15 +3,17 @@
 /// The error-state Kalman filter of the aided INS (Groves 2013 §14.2, local-navigation-frame
 /// formulation; Titterton & Weston 2004 §12.3 for the error equations).
 ///
-/// Error state (true − estimate), 15 elements:
+/// Error state (true − estimate), 18 elements:
 ///   δr_N [0..2]  position error north, east, down [m]
 ///   δv_N [3..5]  velocity error [m/s]
 ///   δθ_N [6..8]  attitude error, C_N_B,true = Exp(δθ) · C_N_B,est [rad]
 ///   δb_a [9..11] accelerometer bias error (in B) [m/s²]
 ///   δb_g [12..14] gyro bias error (in B) [rad/s]
+///   δs_g [15..17] gyro scale factor error per axis (constant; 300 ppm in 3°/s turns is 3 deg/h, more
+///                 than a tactical gyro's bias: without these states the filter is optimistic over an hour)
 /// Continuous error dynamics (the "psi-angle"-free form with the Schuler, Earth-rate and vertical
 /// terms):  δṙ = δv;  δv̇ = −[f_N×] δθ − C δb_a − (2ω_ie + ω_en) × δv + (2γ/R) δr_D e_D;
-///          δθ̇ = −ω_in × δθ − δω_in(δr, δv) − C δb_g;  δḃ = −δb/τ + w.
+///          δθ̇ = −ω_in × δθ − δω_in(δr, δv) − C (δb_g + ω_B ⊙ δs_g);  δḃ = −δb/τ + w;  δṡ_g = 0.
 /// Discretised as Φ = I + F dt, Q = G Q_c Gᵀ dt (fine at IMU rates of 10 Hz and more).
 /// After every update the error is injected into the nominal state and reset to zero.
 
@@ -22,12 +24,12 @@
 
 namespace terrlab::ins {
 
-inline constexpr int kErrorStates = 15;
+inline constexpr int kErrorStates = 18;
 using ErrorVector = Eigen::Matrix<double, kErrorStates, 1>;
 using ErrorCov = Eigen::Matrix<double, kErrorStates, kErrorStates>;
 
 namespace err {
-inline constexpr int kPos = 0, kVel = 3, kAtt = 6, kAccBias = 9, kGyroBias = 12;
+inline constexpr int kPos = 0, kVel = 3, kAtt = 6, kAccBias = 9, kGyroBias = 12, kGyroScale = 15;
 }
 
 /// The filter's model of the IMU noise, from the grade's figures.
@@ -43,11 +45,11 @@ struct EskfNoise {
 };
 
 /// Covariance propagation over one IMU interval of length dt, linearised about `x` at the start of
-/// the interval and the mean bias-compensated specific force f_B over it.
-void eskf_predict(const NavState& x, const Eigen::Vector3d& f_B_mps2, double dt_s, const EskfNoise& noise,
-                  ErrorCov& P);
+/// the interval and the mean corrected specific force f_B and angular rate w_B over it.
+void eskf_predict(const NavState& x, const Eigen::Vector3d& f_B_mps2, const Eigen::Vector3d& w_B_rps, double dt_s,
+                  const EskfNoise& noise, ErrorCov& P);
 
-/// Applies an error estimate to the nominal state (position, velocity, attitude, biases).
+/// Applies an error estimate to the nominal state (position, velocity, attitude, biases, scale factors).
 void eskf_inject(NavState& x, const ErrorVector& dx);
 
 struct UpdateResult {

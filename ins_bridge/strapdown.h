@@ -27,6 +27,13 @@ struct NavState {
   Eigen::Quaterniond q_N_B = Eigen::Quaterniond::Identity();  ///< R_N_B as a unit quaternion
   Eigen::Vector3d b_a_mps2 = Eigen::Vector3d::Zero();  ///< accelerometer bias estimate (in B)
   Eigen::Vector3d b_g_rps = Eigen::Vector3d::Zero();   ///< gyro bias estimate (in B)
+  Eigen::Vector3d gyro_scale_factor = Eigen::Vector3d::Zero();  ///< gyro scale factor estimate per axis
+
+  /// The measured increments corrected by the estimates: (Δθ − b_g dt) ⊘ (1 + s_g), Δv − b_a dt.
+  Eigen::Vector3d corrected_dtheta(const Eigen::Vector3d& dtheta_B_rad, double dt_s) const {
+    return (dtheta_B_rad - b_g_rps * dt_s).cwiseQuotient(Eigen::Vector3d::Ones() + gyro_scale_factor);
+  }
+  Eigen::Vector3d corrected_dv(const Eigen::Vector3d& dv_B_mps, double dt_s) const { return dv_B_mps - b_a_mps2 * dt_s; }
 
   double depth_m() const { return -height_m; }
 };

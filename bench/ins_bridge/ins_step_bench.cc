@@ -45,9 +45,9 @@ void BM_MechanisationAndEskfPrediction(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const ImuIncrement& inc = incs[i];
-    const Eigen::Vector3d dth = inc.dtheta_B_rad - x.b_g_rps * inc.dt_s;
-    const Eigen::Vector3d dv = inc.dv_B_mps - x.b_a_mps2 * inc.dt_s;
-    eskf_predict(x, dv / inc.dt_s, inc.dt_s, noise, P);
+    const Eigen::Vector3d dth = x.corrected_dtheta(inc.dtheta_B_rad, inc.dt_s);
+    const Eigen::Vector3d dv = x.corrected_dv(inc.dv_B_mps, inc.dt_s);
+    eskf_predict(x, dv / inc.dt_s, dth / inc.dt_s, inc.dt_s, noise, P);
     strapdown_step(x, dth, dv, inc.dt_s);
     benchmark::DoNotOptimize(P.data());
     if (++i == incs.size()) {

@@ -30,15 +30,23 @@ ErrorVector true_error(const AidedIns& ins, const TruthSample& t) {
   dx.segment<3>(6) = quat_log(q * x.q_N_B.conjugate());
   dx.segment<3>(9) = ins.imu().accel_bias_mps2() - x.b_a_mps2;
   dx.segment<3>(12) = ins.imu().gyro_bias_rps() - x.b_g_rps;
+  dx.segment<3>(15) = ins.imu().gyro_scale_factor() - x.gyro_scale_factor;
   return dx;
 }
 
-/// NEES = δxᵀ P⁻¹ δx, computed on the correlation matrix (the states span 13 orders of magnitude).
-double nees(const ErrorVector& dx, const ErrorCov& P) {
-  const ErrorVector d = P.diagonal().cwiseSqrt();
-  const ErrorVector z = dx.cwiseQuotient(d);
-  const ErrorCov Pn = P.cwiseQuotient(d * d.transpose());
-  return z.dot(Eigen::LDLT<ErrorCov>(Pn).solve(z));
+/// NEES of the first 15 states (position, velocity, attitude, biases; the scale factors are zero and
+/// known exactly in this test) = δxᵀ P⁻¹ δx of the marginal, computed on the correlation matrix (the
+/// states span 13 orders of magnitude).
+constexpr int kNeesStates = 15;
+double nees(const ErrorVector& dx_all, const ErrorCov& P_all) {
+  using Vec = Eigen::Matrix<double, kNeesStates, 1>;
+  using Mat = Eigen::Matrix<double, kNeesStates, kNeesStates>;
+  const Vec dx = dx_all.head<kNeesStates>();
+  const Mat P = P_all.topLeftCorner<kNeesStates, kNeesStates>();
+  const Vec d = P.diagonal().cwiseSqrt();
+  const Vec z = dx.cwiseQuotient(d);
+  const Mat Pn = P.cwiseQuotient(d * d.transpose());
+  return z.dot(Eigen::LDLT<Mat>(Pn).solve(z));
 }
 
 /// χ² quantile by Wilson-Hilferty (accurate to 1e-3 relative for k of several hundred).
@@ -94,7 +102,7 @@ TEST(AidedIns, NeesOverFiftyRunsIsInsideItsNinetyFivePercentInterval) {
       }
     }
   }
-  const double k = runs * kErrorStates;
+  const double k = runs * kNeesStates;
   const double lo = chi2_quantile(-1.959964, k) / runs, hi = chi2_quantile(1.959964, k) / runs;
   std::cout << "mean NEES over " << runs << " runs (15 states), 95% interval [" << lo << ", " << hi << "]:";
   for (std::size_t i = 0; i < eval_s.size(); ++i) std::cout << " t=" << eval_s[i] << "s " << sum[i] / runs;

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <Eigen/Cholesky>
 #include <iostream>
 
 #include "common/core/rotations.h"
@@ -62,6 +64,42 @@ TEST(DvlAidedDrift, TacticalImuOverOneHourLawnmower) {
   std::cout << "DVL-aided drift, tactical IMU, 1 h lawnmower: mean " << sum_pct / 3 << " %, worst " << worst_pct
             << " % of distance\n";
   EXPECT_LT(worst_pct, 1.0);
+}
+
+TEST(DvlAidedDrift, HorizontalNeesOverOneHourIsConsistent) {
+  // 30 runs of the same tactical, DVL-aided lawnmower at 10 Hz (every error source on: turn-on biases,
+  // scale factors, DVL scale factor): the mean horizontal NEES (2 dof) every 10 minutes must lie in its
+  // 95% interval [χ²(60)_0.025, χ²(60)_0.975] / 30 = [1.35, 2.78], allowing one miss.
+  const auto truth = testing::make_trajectory([](double t) { return testing::lawnmower(t, 600.0); },
+                                              deg_to_rad(59.9), deg_to_rad(10.7), 80.0, 3600.0, 10.0, 1);
+  AidedInsOptions o;
+  o.imu = imu_grade("tactical");
+  o.imu_rate_hz = 10;
+  o.gnss.enabled = false;
+  o.initial.heading_std_rad = deg_to_rad(0.1);
+  const int runs = 30;
+  std::vector<double> sum(6, 0.0);
+  for (int r = 0; r < runs; ++r) {
+    AidedIns ins(o, 100 + static_cast<std::uint64_t>(r));
+    std::size_t e = 0;
+    for (const auto& t : truth) {
+      ins.add_truth(t);
+      if (t.t.count() > 0 && t.t.count() % 600'000'000'000 == 0) {
+        const auto d = geo::displacement({ins.state().lat_rad, ins.state().lon_rad}, {t.lat_rad, t.lon_rad});
+        const Eigen::Vector2d y(d.north, d.east);
+        sum[e++] += y.dot(ins.covariance().topLeftCorner<2, 2>().ldlt().solve(y));
+      }
+    }
+  }
+  int inside = 0;
+  std::cout << "1 h horizontal NEES (2 dof, " << runs << " runs, 95% interval [1.35, 2.78]):";
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    const double m = sum[i] / runs;
+    std::cout << " " << (i + 1) * 10 << " min " << m;
+    inside += (m >= 1.35 && m <= 2.78) ? 1 : 0;
+  }
+  std::cout << "\n";
+  EXPECT_GE(inside, 5);
 }
 
 }  // namespace
