@@ -158,5 +158,16 @@ TEST(InsBridgeRun, BadExternalCsvFailsNamingTheLine) {
   EXPECT_NE(log.find("bad.csv:3: time_s 0 is not after 0 (line 2): time must increase"), std::string::npos) << log;
 }
 
+TEST(TerrlabDepth, PrintsTheDepthThroughTheRealCommand) {
+  auto r = run({bin("terrlab"), "depth", "--pressure-dbar", "10000", "--lat", "30"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("9712.653"), std::string::npos) << r.output;
+  r = run({bin("terrlab"), "depth", "--pressure-dbar", "7500.004", "--lat", "30", "--formula", "saunders1981"});
+  EXPECT_NE(r.output.find("7321.448"), std::string::npos) << r.output;
+  r = run({bin("terrlab"), "depth", "--pressure-dbar", "100", "--lat", "30", "--formula", "leroy"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--formula must be unesco1983 or saunders1981"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace terrlab::testing
