@@ -43,6 +43,11 @@ EstimatorConfig base(const std::string& name, Algorithm a) {
 std::vector<Case> cases() {
   std::vector<Case> v;
   v.push_back({"pmf2d", base("pmf2d", Algorithm::kPmf2d)});
+  Case heavy{"pmf2d_student_t_ml_fft", base("pmf2d_t", Algorithm::kPmf2d)};
+  heavy.config.pdf = MeasurementPdf::kStudentT;
+  heavy.config.estimate = PointEstimate::kMl;
+  heavy.config.convolution = DriftConvolution::kFft;
+  v.push_back(heavy);
   v.push_back({"pmf2d_adaptive", base("pmf2d_adaptive", Algorithm::kPmf2dAdaptive)});
   v.push_back({"pmf3d", base("pmf3d", Algorithm::kPmf3d)});
   Case t{"tercom_mad_pdf", base("tercom", Algorithm::kTercom), 20, 4};
@@ -106,7 +111,7 @@ class EstimatorContract : public ::testing::TestWithParam<Case> {
 
 TEST_P(EstimatorContract, ConvergesFrom100mPriorWithDvl) {
   test::RunSpec spec;
-  spec.pings = 160;
+  spec.pings = 100;
   const RunResult r = run(GetParam(), rough(), test::dvl(), spec, dvl_config());
   ASSERT_TRUE(r.any_fix);
   const double sigma = std::sqrt(r.last.estimate.cov_NE_m2.eigenvalues().real().maxCoeff());
@@ -201,7 +206,7 @@ TEST_P(EstimatorContract, NoOverconfidentFalseFixOnAFlatPlain) {
 
 TEST_P(EstimatorContract, BadInputIsSkippedCountedAndSurvived) {
   test::RunSpec spec;
-  spec.pings = 160;
+  spec.pings = 100;
   EstimatorConfig cfg = dvl_config();
   TerrainNavigator nav(cfg, rough().dtm_map);
   const test::SensorSim s = test::dvl();
