@@ -1,6 +1,7 @@
 #include "tests/terrain_nav/nav_sim.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <Eigen/LU>
 
@@ -26,7 +27,10 @@ World make_world(Seabed seabed, std::uint64_t dtm_seed, double dtm_spacing_m, do
   const terrain::GeoPoint origin{terrain::deg_to_rad(36.8), terrain::deg_to_rad(-121.9)};
   static std::shared_ptr<const terrain::Grid> rough, flat;  // the truths are the same every time
   auto& cache = seabed == Seabed::kRough ? rough : flat;
-  if (!cache) cache = std::make_shared<const terrain::Grid>(terrain::make_synthetic_seabed(spec, origin, 7));
+  // TERRLAB_NAV_SIM_TERRAIN_SEED: another relief realisation, for checking that results do not hinge on one.
+  const char* env = std::getenv("TERRLAB_NAV_SIM_TERRAIN_SEED");
+  const std::uint64_t terrain_seed = env ? std::strtoull(env, nullptr, 10) : 7;
+  if (!cache) cache = std::make_shared<const terrain::Grid>(terrain::make_synthetic_seabed(spec, origin, terrain_seed));
   World w;
   w.truth = cache;
   w.truth_map = terrain::make_map(w.truth, terrain::Interpolation::kBilinear);
