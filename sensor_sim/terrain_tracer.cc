@@ -1,6 +1,9 @@
 #include "sensor_sim/terrain_tracer.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +25,7 @@ TerrainTracer::TerrainTracer(std::shared_ptr<const terrain::Grid> truth)
       if (!std::isnan(grid_->depth_m(r, c))) node_of_vertex_.push_back(static_cast<std::uint32_t>(grid_->index(r, c)));
     }
   }
+  dense_ = node_of_vertex_.size() == grid_->geometry().node_count();
   device_ = rtcNewDevice(nullptr);
   if (device_ == nullptr) throw std::runtime_error("sensor_sim: Embree device creation failed");
   scene_ = rtcNewScene(device_);
@@ -56,14 +60,122 @@ Eigen::Vector3d TerrainTracer::vertex(std::uint32_t v) const {
   return {p.north_m, p.east_m, static_cast<double>(grid_->depth_m(row, col))};
 }
 
+namespace {
+
+/// Moller-Trumbore in double: distance along the ray to triangle (a, b, c), or nothing when the ray
+/// misses it by more than `tol` in barycentric terms.
+std::optional<double> intersect(const TraceRay& ray, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c, double tol) {
+  const Eigen::Vector3d e1 = b - a;
+  const Eigen::Vector3d e2 = c - a;
+  const Eigen::Vector3d q = ray.direction_N.cross(e2);
+  const double det = e1.dot(q);
+  if (std::abs(det) < 1e-15) return std::nullopt;
+  const Eigen::Vector3d s = ray.origin_N - a;
+  const double u = s.dot(q) / det;
+  const Eigen::Vector3d r = s.cross(e1);
+  const double v = ray.direction_N.dot(r) / det;
+  if (u < -tol || v < -tol || u + v > 1.0 + tol) return std::nullopt;
+  return e2.dot(r) / det;
+}
+
+}  // namespace
+
+Eigen::Vector3d TerrainTracer::node(int row, int col) const {
+  const terrain::NorthEast p = grid_->node_position(row, col);
+  // Without holes, vertex i is node i: read the depth from the vertex buffer Embree has just touched.
+  const float depth = dense_ ? mesh_.vertices_ned[3 * grid_->index(row, col) + 2] : grid_->depth_m(row, col);
+  return {p.north_m, p.east_m, static_cast<double>(depth)};
+}
+
+bool TerrainTracer::refine_on_grid(const TraceRay& ray, double t_embree, TraceHit& hit) const {
+  // The cell under Embree's hit, and its neighbours when the hit is near the cell's border: every
+  // triangle that may hold the hit point is tried, and the choice among them (shortest distance, then
+  // the lowest cell and triangle) does not depend on which one Embree reported.
+  const terrain::GridGeometry& g = grid_->geometry();
+  const Eigen::Vector3d p = ray.origin_N + t_embree * ray.direction_N;
+  const double fr = (p.x() - g.north0_m) / g.dnorth_m;
+  const double fc = (p.y() - g.east0_m) / g.deast_m;
+  const int r0 = std::clamp(static_cast<int>(std::floor(fr)), 0, g.rows - 2);
+  const int c0 = std::clamp(static_cast<int>(std::floor(fc)), 0, g.cols - 2);
+  const double u = fr - r0;
+  const double v = fc - c0;
+  constexpr double kBorder = 1e-3;
+  const int reach = std::min({u, 1.0 - u, v, 1.0 - v}) < kBorder ? 1 : 0;
+  // Well inside one triangle of a full cell (the common case): that triangle alone. Triangle
+  // (00, 01, 11) holds v >= u (v: east fraction, u: north fraction), (00, 11, 10) holds u >= v.
+  if (reach == 0 && std::abs(u - v) > kBorder) {
+    const Eigen::Vector3d n00 = node(r0, c0);
+    const Eigen::Vector3d n11 = node(r0 + 1, c0 + 1);
+    const Eigen::Vector3d other = v > u ? node(r0, c0 + 1) : node(r0 + 1, c0);
+    if (!std::isnan(n00.z()) && !std::isnan(n11.z()) && !std::isnan(other.z())) {
+      // The hit is inside this triangle by kBorder: its plane is enough.
+      Eigen::Vector3d n = v > u ? (other - n00).cross(n11 - n00) : (n11 - n00).cross(other - n00);
+      const double dn = n.dot(ray.direction_N);
+      if (std::abs(dn) > 1e-12 * n.norm()) {
+        const double t = n.dot(n00 - ray.origin_N) / dn;
+        if (t >= 0.0) {
+          n.normalize();
+          hit.t = t;
+          hit.normal_N = dn > 0.0 ? Eigen::Vector3d(-n) : n;
+          return true;
+        }
+      }
+    }
+  }
+  constexpr double kTol = 1e-9;
+  bool found = false;
+  double best_t = 0.0;
+  Eigen::Vector3d best_n;
+  for (int r = std::max(0, r0 - reach); r <= std::min(g.rows - 2, r0 + reach); ++r) {
+    for (int c = std::max(0, c0 - reach); c <= std::min(g.cols - 2, c0 + reach); ++c) {
+      const Eigen::Vector3d n00 = node(r, c), n01 = node(r, c + 1), n10 = node(r + 1, c), n11 = node(r + 1, c + 1);
+      const bool h00 = !std::isnan(n00.z()), h01 = !std::isnan(n01.z()), h10 = !std::isnan(n10.z()), h11 = !std::isnan(n11.z());
+      // The same triangles as terrain::build_triangle_mesh (split along 00-11, partial cells).
+      std::array<std::array<const Eigen::Vector3d*, 3>, 2> tris{};
+      int count = 0;
+      if (h00 && h01 && h10 && h11) {
+        tris[0] = {&n00, &n01, &n11};
+        tris[1] = {&n00, &n11, &n10};
+        count = 2;
+      } else if (h00 && h01 && h11) {
+        tris[0] = {&n00, &n01, &n11};
+        count = 1;
+      } else if (h00 && h11 && h10) {
+        tris[0] = {&n00, &n11, &n10};
+        count = 1;
+      } else if (h00 && h01 && h10) {
+        tris[0] = {&n00, &n01, &n10};
+        count = 1;
+      } else if (h01 && h11 && h10) {
+        tris[0] = {&n01, &n11, &n10};
+        count = 1;
+      }
+      for (int k = 0; k < count; ++k) {
+        const auto& t = tris[static_cast<std::size_t>(k)];
+        const auto d = intersect(ray, *t[0], *t[1], *t[2], kTol);
+        if (!d || *d < 0.0 || (found && *d >= best_t)) continue;
+        found = true;
+        best_t = *d;
+        best_n = (*t[1] - *t[0]).cross(*t[2] - *t[0]).normalized();
+      }
+    }
+  }
+  if (!found) return false;
+  hit.t = best_t;
+  hit.normal_N = best_n.dot(ray.direction_N) > 0.0 ? Eigen::Vector3d(-best_n) : best_n;
+  return true;
+}
+
 void TerrainTracer::refine(const TraceRay& ray, std::uint32_t prim, float t_embree, TraceHit& hit) const {
+  if (refine_on_grid(ray, static_cast<double>(t_embree), hit)) return;
+  // Fallback (not expected): the plane of the triangle Embree reported.
   const std::uint32_t* tri = &mesh_.triangles[3 * static_cast<std::size_t>(prim)];
   const Eigen::Vector3d v0 = vertex(tri[0]);
   Eigen::Vector3d n = (vertex(tri[1]) - v0).cross(vertex(tri[2]) - v0);
   n.normalize();
   const double dn = n.dot(ray.direction_N);
   double t = static_cast<double>(t_embree);
-  // The plane intersection in double; keep Embree's distance for grazing rays.
   if (std::abs(dn) > 1e-9) t = n.dot(v0 - ray.origin_N) / dn;
   hit.t = t;
   hit.normal_N = dn > 0.0 ? Eigen::Vector3d(-n) : n;

@@ -34,9 +34,12 @@ struct TraceHit {
 
 /// Rays against the true terrain: the grid's triangle mesh (terrain::build_triangle_mesh) in an Embree
 /// BVH built with RTC_SCENE_FLAG_ROBUST (rays in grid-line planes leak without it, TOOLCHAIN.md).
-/// Embree finds the triangle in single precision with 16-ray packets (rtcIntersect16); the distance
-/// and normal are then recomputed in double from the grid's own node positions, so a flat seabed gives
-/// ranges exact to ~1e-12 relative. trace() is const and thread-safe. Not copyable.
+/// Embree finds the hit in single precision with 16-ray packets (rtcIntersect16); the distance and
+/// normal are then recomputed in double from the grid's own node positions, among all triangles of the
+/// cells around the float hit (the shortest, ties to the lowest cell), so a flat seabed gives ranges
+/// exact to ~1e-12 relative and the result does not depend on which of two triangles sharing an edge
+/// Embree's kernel (SSE, AVX2, AVX-512: chosen per CPU) reported. trace() is const and thread-safe.
+/// Not copyable.
 class TerrainTracer {
  public:
   /// Builds the mesh and the BVH (seconds for millions of triangles). Throws std::runtime_error when
@@ -54,11 +57,15 @@ class TerrainTracer {
 
  private:
   Eigen::Vector3d vertex(std::uint32_t v) const;
+  Eigen::Vector3d node(int row, int col) const;
+  /// The exact hit among the grid triangles around Embree's float hit (see trace()).
+  bool refine_on_grid(const TraceRay& ray, double t_embree, TraceHit& hit) const;
   void refine(const TraceRay& ray, std::uint32_t prim, float t_embree, TraceHit& hit) const;
 
   std::shared_ptr<const terrain::Grid> grid_;
   terrain::TriangleMesh mesh_;
   std::vector<std::uint32_t> node_of_vertex_;  ///< grid index of each mesh vertex
+  bool dense_ = false;                         ///< no holes: vertex index == grid index
   RTCDeviceTy* device_ = nullptr;
   RTCSceneTy* scene_ = nullptr;
 };
