@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -370,6 +371,32 @@ TEST(SensorSimulator, SameSeedGivesIdenticalPings) {
   };
   EXPECT_EQ(run(11), run(11));
   EXPECT_NE(run(11), run(12));
+}
+
+TEST(SensorSimulator, TwoThreadsSharingOneTracerGiveTheSerialPings) {
+  auto tracer = tracer_for(make_terrain(60, 3.0, [](double n, double e) { return 95.0 + 6.0 * std::sin(n / 25.0) * std::cos(e / 35.0); }));
+  SensorConfig c = quiet(SensorType::kMultibeam);
+  c.rays_per_beam = 16;
+  c.error.range_std_pct = 0.5;
+  auto pings = [&](int offset) {
+    SensorSimulator sim(c, tracer, 9);
+    std::vector<double> v;
+    for (int i = 0; i < 30; ++i) {
+      for (const SimBeam& b : sim.ping(SimTime(i), at(offset + 1.3 * i, -0.7 * i, 40.0, 0.03, -0.02, 0.4)).beams) {
+        v.insert(v.end(), b.triple.begin(), b.triple.end());
+      }
+    }
+    return v;
+  };
+  const auto serial_a = pings(-40);
+  const auto serial_b = pings(10);
+  std::vector<double> a, b;
+  std::thread ta([&] { a = pings(-40); });
+  std::thread tb([&] { b = pings(10); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, serial_a);
+  EXPECT_EQ(b, serial_b);
 }
 
 TEST(SensorSimulator, PingStampsAreExactMultiplesOfThePeriod) {
