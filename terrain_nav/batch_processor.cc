@@ -16,6 +16,14 @@ Meas translate_to(const Meas& old, const Meas& now) {
   return m;
 }
 
+void BatchProcessor::navigation_jump(double north_m, double east_m) {
+  for (Meas& m : pending_) {
+    const geo::LatLon p = geo::offset({m.lat_rad, m.lon_rad}, north_m, east_m, -m.depth_m);
+    m.lat_rad = p.lat;
+    m.lon_rad = p.lon;
+  }
+}
+
 std::optional<Meas> BatchProcessor::add(const Meas& ping) {
   pending_.push_back(ping);
   if (static_cast<int>(pending_.size()) < pings_) return std::nullopt;

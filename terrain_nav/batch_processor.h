@@ -17,6 +17,9 @@ class BatchProcessor {
   /// Adds one ping's Meas; returns the batch when `pings` have been collected (then starts anew).
   std::optional<Meas> add(const Meas& ping);
   int pending() const { return static_cast<int>(pending_.size()); }
+  /// The navigation solution jumped: the pending pings' navigation moves with it, so the jump is
+  /// not mistaken for vehicle motion when they are translated.
+  void navigation_jump(double north_m, double east_m);
   void clear() { pending_.clear(); }
 
  private:

@@ -97,6 +97,11 @@ class Estimator {
 
   Estimate estimate() const;
   virtual Snapshot snapshot() const = 0;
+  /// The navigation solution jumped by `jump_NE_m` without the vehicle moving (an aided INS took a
+  /// fix, a reset): the error delta = p_true - p_nav moves by -jump. Belief kept, only translated.
+  void navigation_jump(const Eigen::Vector2d& jump_NE_m) {
+    if (jump_NE_m.allFinite()) do_shift(-jump_NE_m);
+  }
   const Counters& counters() const { return counters_; }
 
  protected:
@@ -105,6 +110,8 @@ class Estimator {
   /// Returns applied=false with a reason "off map" when no hypothesis had any beam on the map.
   virtual UpdateReport do_update(const Meas& meas, const terrain::Map& map) = 0;
   virtual Estimate do_estimate() const = 0;
+  /// Adds `d` to every hypothesis of delta.
+  virtual void do_shift(const Eigen::Vector2d& d) = 0;
 
   EstimatorConfig config_;
   Counters counters_;

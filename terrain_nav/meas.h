@@ -27,6 +27,8 @@ struct Nav {
   double heading_std_rad = 0.0;
   double depth_std_m = 0.0;
   Eigen::Matrix2d cov_NE_m2 = Eigen::Matrix2d::Zero();  ///< horizontal position covariance
+  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();    ///< velocity over ground (jump detection)
+  std::uint32_t fixes_accepted = 0;  ///< TRN fixes the INS has fused so far (a change: a jump)
   /// Every field finite, stds non-negative.
   bool finite() const;
 };

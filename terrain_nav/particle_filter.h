@@ -31,6 +31,10 @@ class ParticleFilter final : public Estimator {
   void do_predict(const Eigen::Matrix3d& Q) override { pending_Q_ += Q; }
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
   Estimate do_estimate() const override;
+  void do_shift(const Eigen::Vector2d& d) override {
+    for (double& v : n_) v += d.x();
+    for (double& v : e_) v += d.y();
+  }
 
  private:
   void resample();

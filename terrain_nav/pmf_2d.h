@@ -19,6 +19,7 @@ class Pmf2d final : public Estimator {
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
   Estimate do_estimate() const override;
+  void do_shift(const Eigen::Vector2d& d) override { grid_.translate(d); }
 
  private:
   PointMassGrid grid_;

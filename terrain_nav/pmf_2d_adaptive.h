@@ -21,6 +21,7 @@ class Pmf2dAdaptive final : public Estimator {
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
   Estimate do_estimate() const override;
+  void do_shift(const Eigen::Vector2d& d) override { grid_.translate(d); }
 
  private:
   void adapt();

@@ -22,6 +22,10 @@ class Pmf3d final : public Estimator {
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
   Estimate do_estimate() const override;
+  void do_shift(const Eigen::Vector2d& d) override {
+    cells_.north0_m += d.x();
+    cells_.east0_m += d.y();
+  }
 
  private:
   double bias_at(int k) const { return -config_.depth_half_width_m + k * dz_; }

@@ -36,6 +36,11 @@ class PointMassGrid {
   /// Second moment about `about` (plus the not yet applied drift).
   Eigen::Matrix2d covariance(const Eigen::Vector2d& about) const;
   std::size_t argmax() const;
+  /// Adds d to every cell position (the mass moves with its cells).
+  void translate(const Eigen::Vector2d& d) {
+    cells.north0_m += d.x();
+    cells.east0_m += d.y();
+  }
   /// Moves the grid by whole cells (mass that leaves is dropped; new cells start empty).
   void shift_cells(int di, int dj);
   /// Re-centres by whole cells when the mean is more than `fraction` of the half width off centre.

@@ -30,6 +30,11 @@ class Tercom final : public Estimator {
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
   Estimate do_estimate() const override;
+  void do_shift(const Eigen::Vector2d& d) override {
+    fix_ += d;
+    centre_ += d;
+    surface_.translate(d);
+  }
 
  private:
   PointMassGrid surface_;  ///< the matching-strength PDF of the last update

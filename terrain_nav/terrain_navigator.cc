@@ -67,6 +67,12 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
   return make_fix(*meas, rep.applied);
 }
 
+void TerrainNavigator::shift_last_nav(const Eigen::Vector2d& jump) {
+  const geo::LatLon p = geo::offset({last_nav_.lat_rad, last_nav_.lon_rad}, jump.x(), jump.y(), -last_nav_.depth_m);
+  last_nav_.lat_rad = p.lat;
+  last_nav_.lon_rad = p.lon;
+}
+
 Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
   Fix f;
   f.stamp_ns = meas.stamp_ns;

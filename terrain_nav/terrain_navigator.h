@@ -40,6 +40,14 @@ class TerrainNavigator {
   /// is decimated away or skipped before the estimator.
   std::optional<Fix> process(const Nav& nav, const Bat& bat, const SensorModel& sensor);
 
+  /// The navigation solution jumped (e.g. the INS fused a fix): see Estimator::navigation_jump.
+  void navigation_jump(const Eigen::Vector2d& jump_NE_m) {
+    if (!initialised_ || !jump_NE_m.allFinite()) return;
+    estimator_->navigation_jump(jump_NE_m);
+    batch_.navigation_jump(jump_NE_m.x(), jump_NE_m.y());
+    shift_last_nav(jump_NE_m);
+  }
+
   const Estimator& estimator() const { return *estimator_; }
   Estimator& estimator() { return *estimator_; }
   /// The estimator's counters plus the pings this engine skipped itself.
@@ -50,6 +58,7 @@ class TerrainNavigator {
 
  private:
   Fix make_fix(const Meas& meas, bool updated) const;
+  void shift_last_nav(const Eigen::Vector2d& jump_NE_m);
   EstimatorConfig config_;
   std::shared_ptr<const terrain::Map> map_;
   std::unique_ptr<Estimator> estimator_;

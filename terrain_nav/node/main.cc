@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 using namespace terrlab;
 
 struct NodeCounters {
-  std::size_t pings = 0, fixes = 0, snapshots = 0, pings_without_nav = 0, pings_unknown_sensor = 0;
+  std::size_t pings = 0, fixes = 0, snapshots = 0, pings_without_nav = 0, pings_unknown_sensor = 0, navigation_jumps = 0;
 };
 
 void write_metrics(const fs::path& file, const std::string& name, const nav::Counters& c, const NodeCounters& n,
@@ -43,7 +43,8 @@ void write_metrics(const fs::path& file, const std::string& name, const nav::Cou
       << ",\n    \"skipped_no_valid_beams\": " << c.skipped_no_valid_beams << ",\n    \"skipped_off_map\": "
       << c.skipped_off_map << ",\n    \"skipped_bad_nav\": " << c.skipped_bad_nav << ",\n    \"skipped_out_of_order\": "
       << c.skipped_out_of_order << ",\n    \"pings_without_nav\": " << n.pings_without_nav
-      << ",\n    \"pings_unknown_sensor\": " << n.pings_unknown_sensor << ",\n    \"wild_points\": " << wild
+      << ",\n    \"pings_unknown_sensor\": " << n.pings_unknown_sensor << ",\n    \"navigation_jumps\": " << n.navigation_jumps
+      << ",\n    \"wild_points\": " << wild
       << ",\n    \"decimated_pings\": " << dec_pings << ",\n    \"decimated_beams\": " << dec_beams
       << ",\n    \"resamples\": " << c.resamples << "\n  }\n}\n";
 }
@@ -124,7 +125,22 @@ int main(int argc, char** argv) {
     lockstep.run([&](const terrlab::dds::StepContext& step) {
       if (step.step == 0) return;
       for (const auto& s : info_in.samples()) sensors[s.sensor()] = nav::sensor_model(s);
-      for (const auto& s : nav_in.samples()) navs.push_back(nav::from_message(s));
+      for (const auto& s : nav_in.samples()) {
+        nav::Nav n = nav::from_message(s);
+        // An aided INS that fused a fix moves its solution: the jump is the position change beyond
+        // what the velocity explains, and the estimators' navigation errors move by minus that.
+        if (!navs.empty() && n.fixes_accepted != navs.back().fixes_accepted) {
+          const nav::Nav& prev = navs.back();
+          const double dt = static_cast<double>(n.stamp_ns - prev.stamp_ns) * 1e-9;
+          const terrain::NorthEast a = map->frame().to_local({prev.lat_rad, prev.lon_rad});
+          const terrain::NorthEast b = map->frame().to_local({n.lat_rad, n.lon_rad});
+          const Eigen::Vector2d jump(b.north_m - a.north_m - 0.5 * (prev.v_N_mps.x() + n.v_N_mps.x()) * dt,
+                                     b.east_m - a.east_m - 0.5 * (prev.v_N_mps.y() + n.v_N_mps.y()) * dt);
+          navigator.navigation_jump(jump);
+          ++counters.navigation_jumps;
+        }
+        navs.push_back(n);
+      }
       for (const auto& p : ping_in.samples()) {
         if (wanted(p.sensor())) pending.push_back(p);
       }

@@ -20,6 +20,8 @@ Nav from_message(const msg::NavSolution& s) {
   n.depth_std_m = s.depth_std_m();
   const auto& c = s.cov_NE_m2();
   n.cov_NE_m2 << c[0], c[1], c[2], c[3];
+  n.v_N_mps = Eigen::Vector3d(s.v_N_mps().x(), s.v_N_mps().y(), s.v_N_mps().z());
+  n.fixes_accepted = s.fixes_accepted();
   return n;
 }
 

@@ -254,6 +254,34 @@ TEST_P(EstimatorContract, BadInputIsSkippedCountedAndSurvived) {
   EXPECT_LT(err, 10.0) << "the filter keeps running after bad input";
 }
 
+TEST_P(EstimatorContract, FollowsANavigationJump) {
+  // Midway the INS takes a fix and its solution jumps by J: later Nav is p_nav + J, so the true
+  // error becomes delta - J; the engine is told and the belief must follow.
+  test::RunSpec spec;
+  spec.pings = 100;
+  EstimatorConfig cfg = dvl_config();
+  TerrainNavigator nav(cfg, rough().dtm_map);
+  const test::SensorSim s = test::dvl();
+  const Eigen::Vector2d jump(30.0, -20.0);
+  const terrain::LocalFrame& frame = rough().dtm_map->frame();
+  std::optional<Fix> last;
+  int k = 0;
+  for (test::Sample smp : test::simulate_run(rough(), s, spec, 1)) {
+    if (k == 55) nav.navigation_jump(jump);
+    if (k >= 55) {
+      const terrain::NorthEast p = frame.to_local({smp.nav.lat_rad, smp.nav.lon_rad});
+      const terrain::GeoPoint g = frame.to_geodetic({p.north_m + jump.x(), p.east_m + jump.y()});
+      smp.nav.lat_rad = g.lat_rad;
+      smp.nav.lon_rad = g.lon_rad;
+    }
+    if (auto f = nav.process(smp.nav, smp.bat, s.model)) last = f;
+    ++k;
+  }
+  ASSERT_TRUE(last.has_value());
+  EXPECT_LT((last->estimate.delta_NE_m - (spec.nav_error_NE_m - jump)).norm(), 10.0);
+  EXPECT_EQ(last->estimate.status, FixStatus::kConverged);
+}
+
 TEST_P(EstimatorContract, PriorWiderThanTheWindowIsAConfigurationError) {
   if (!GetParam().grid()) GTEST_SKIP() << "particle filters have no window";
   EstimatorConfig cfg = GetParam().config;
