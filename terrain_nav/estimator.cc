@@ -56,9 +56,9 @@ UpdateReport Estimator::update(const Meas& meas, const terrain::Map& map) {
     rep.skipped = "navigation not finite";
     return rep;
   }
-  if (has_stamp_ && meas.stamp_ns <= last_stamp_ns_) {
+  if (has_stamp_ && meas.stamp_ns < last_stamp_ns_) {
     ++counters_.skipped_out_of_order;
-    rep.skipped = "stamp not after the last update";
+    rep.skipped = "stamp before the last update";
     return rep;
   }
   bool any = false;

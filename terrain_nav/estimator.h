@@ -9,7 +9,7 @@
 ///
 /// Call order: reset(prior) once, then any sequence of predict(Q) and update(meas, map); estimate()
 /// and snapshot() at any time after reset. update() never throws on bad data: a ping that cannot
-/// be used (no valid beam, non-finite Nav, stamp not after the last one, no coverage) is skipped,
+/// be used (no valid beam, non-finite Nav, stamp before the last one, no coverage) is skipped,
 /// counted in counters() and reported in UpdateReport; the filter keeps running.
 #include <cstddef>
 #include <cstdint>

@@ -26,12 +26,15 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     ++own_.skipped_bad_nav;
     return std::nullopt;
   }
-  if (has_last_ping_ && bat.stamp_ns <= last_ping_ns_) {
+  // Older than the last ping, or the same sensor's ping again: out of order. Two sensors may ping
+  // at the same stamp.
+  if (has_last_ping_ && (bat.stamp_ns < last_ping_ns_ || (bat.stamp_ns == last_ping_ns_ && bat.sensor == last_sensor_))) {
     ++own_.skipped_out_of_order;
     return std::nullopt;
   }
   has_last_ping_ = true;
   last_ping_ns_ = bat.stamp_ns;
+  last_sensor_ = bat.sensor;
   if (!initialised_) {
     Prior prior;
     prior.cov_NE_m2 = config_.prior_from_nav ? nav.cov_NE_m2 : Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;

@@ -3,12 +3,13 @@
 /// time decimation, batching, the wild-point / decimation filter, the drift model, then the
 /// estimator's predict and update; out comes TerrLab's Pos as a geodetic fix with a 3x3 covariance.
 ///
-/// Input checks happen here and in Estimator::update: a NaN in Nav, a ping stamp not after the
-/// previous one, a ping without a valid beam, or beams all off the map are skipped and counted
+/// Input checks happen here and in Estimator::update: a NaN in Nav, a ping stamp before the
+/// previous one (or equal to it from the same sensor), a ping without a valid beam, or beams all off the map are skipped and counted
 /// (counters()); processing continues with the next ping.
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -68,6 +69,7 @@ class TerrainNavigator {
   bool initialised_ = false;
   std::int64_t last_ping_ns_ = 0;
   bool has_last_ping_ = false;
+  std::string last_sensor_;
   Nav last_nav_;
   Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
   std::size_t wild_points_ = 0;

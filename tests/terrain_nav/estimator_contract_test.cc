@@ -221,9 +221,14 @@ TEST_P(EstimatorContract, BadInputIsSkippedCountedAndSurvived) {
     } else if (k % 17 == 9) {  // NaN in Nav
       smp.nav.attitude.pitch = std::nan("");
       ++injected_nan;
-    } else if (k % 17 == 13 && k > 0) {  // stamp not after the previous ping
-      smp.nav.stamp_ns = smp.bat.stamp_ns = run_samples[k - 1].bat.stamp_ns;
+    } else if (k % 17 == 13 && k > 0) {  // the same sensor's ping again at the previous stamp, or older
+      smp.nav.stamp_ns = smp.bat.stamp_ns = run_samples[k - 1].bat.stamp_ns - (k % 2 ? 0 : 500);
       ++injected_old;
+    } else if (k % 17 == 15) {  // another sensor at the same stamp is fine
+      test::Sample other = smp;
+      other.bat.sensor = "other";
+      nav.process(smp.nav, smp.bat, s.model);
+      smp = other;
     }
     const std::optional<Fix> f = nav.process(smp.nav, smp.bat, s.model);
     if (f) last = f;
