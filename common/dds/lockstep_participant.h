@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,7 +38,9 @@ class LockstepInputBase {
  public:
   virtual ~LockstepInputBase() = default;
   /// Waits (up to timeout) until the reader holds every sample announced in counts, then moves newly
-  /// arrived samples into the pending buffer and releases those stamped <= until. Throws DdsError on timeout.
+  /// arrived samples into the pending buffer and releases those produced at earlier steps: seq below the
+  /// announced count for lockstep writers, stamp <= until for writers outside the lockstep. Throws DdsError
+  /// on timeout.
   virtual void gather(std::chrono::nanoseconds until, const std::vector<msg::WriterCount>& counts,
                       std::chrono::milliseconds timeout) = 0;
   virtual const UntypedReader& reader() const = 0;
@@ -47,7 +50,7 @@ template <class T>
 class LockstepInput : public LockstepInputBase {
  public:
   explicit LockstepInput(Participant& p) : reader_(p) {}
-  /// Samples released for the current step, ordered by (stamp, source, seq).
+  /// Samples released for the current step (produced at steps < k), ordered by (stamp, source, seq).
   const std::vector<T>& samples() const { return ready_; }
   const UntypedReader& reader() const override { return reader_; }
 
@@ -64,10 +67,19 @@ class LockstepInput : public LockstepInputBase {
       }
       reader_.wait_for_data(std::chrono::milliseconds(5));
     }
+    // Produced at steps < k: a lockstep writer's samples with seq below its announced count (whatever their
+    // stamps: a fix may be stamped at its ping, before the step that computes it); samples of writers outside
+    // the lockstep (real equipment) by their stamp.
+    std::map<std::string, uint32_t> announced;
+    for (const auto& c : counts) {
+      if (c.topic() == reader_.topic().name) announced[c.source()] = c.count();
+    }
     ready_.clear();
     std::vector<T> later;
     for (auto& s : pending_) {
-      (s.header().stamp_ns() <= until.count() ? ready_ : later).push_back(std::move(s));
+      const auto it = announced.find(s.header().source());
+      const bool ready = it != announced.end() ? s.header().seq() < it->second : s.header().stamp_ns() <= until.count();
+      (ready ? ready_ : later).push_back(std::move(s));
     }
     pending_ = std::move(later);
     std::stable_sort(ready_.begin(), ready_.end(), [](const T& a, const T& b) {

@@ -16,7 +16,7 @@ terrlab_library(terrlab_runner
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
        terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav)
 
-terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command CLI11::CLI11)
+terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command terrlab_sensor_command CLI11::CLI11)
 # `terrlab run` starts the component nodes: build them with it.
 foreach(node vehicle_sim sensor_sim ins_bridge terrain_nav)
   if(TARGET ${node})

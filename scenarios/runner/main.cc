@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "ins_bridge/depth_command.h"
+#include "sensor_sim/tools/residuals_command.h"
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/montecarlo_command.h"
 #include "scenarios/runner/replay_command.h"
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
 
   add_map_command(app, exit_code);
   add_depth_command(app, exit_code);
+  terrlab::sensor::add_sensor_command(app, exit_code);
 
   app.parse_complete_callback([&] {
     spdlog::set_level(spdlog::level::from_str(log_level));

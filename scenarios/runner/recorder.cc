@@ -68,8 +68,14 @@ void Recorder::flush_until(std::chrono::nanoseconds t, const std::vector<msg::Wr
       reader->wait_for_data(std::chrono::milliseconds(5));
     }
   }
-  auto split = std::stable_partition(pending_.begin(), pending_.end(),
-                                     [&](const Pending& p) { return p.stamp <= t.count(); });
+  // Everything produced up to this step: lockstep writers' samples below their announced counts (a sample may
+  // be stamped before the step that wrote it), other writers' samples by stamp.
+  std::map<std::pair<std::string, std::string>, uint32_t> announced;
+  for (const auto& c : counts) announced[{c.source(), c.topic()}] = c.count();
+  auto split = std::stable_partition(pending_.begin(), pending_.end(), [&](const Pending& p) {
+    const auto it = announced.find({p.source, topic_of_channel_.at(p.channel)});
+    return it != announced.end() ? p.seq < it->second : p.stamp <= t.count();
+  });
   std::sort(pending_.begin(), split, [](const Pending& a, const Pending& b) {
     if (a.stamp != b.stamp) return a.stamp < b.stamp;
     if (a.channel != b.channel) return a.channel < b.channel;

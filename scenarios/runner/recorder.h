@@ -2,9 +2,12 @@
 /// Records every sample of every topic into record.mcap: CDR payloads, the IDL text as omgidl schema,
 /// one channel per topic, log time = publish time = sample stamp (simulation time).
 ///
-/// Samples arrive in any order; at the end of each step (when every participant acknowledged, so every
-/// sample of the step is in the recorder's readers) the recorder writes the samples stamped <= t_k sorted by
-/// (stamp, channel, source, seq). Two runs of the same scenario and seed thus give the same file bytes.
+/// Samples arrive in any order; at the end of each step k (when every participant acknowledged and the recorder's
+/// readers hold every announced sample) the recorder writes what was produced up to step k -- seq below the
+/// announced count per lockstep writer, stamp <= t_k for others -- sorted by (stamp, channel, source, seq).
+/// Two runs of the same scenario and seed thus give the same file bytes. (Log times are then non-decreasing
+/// within a step's batch; a sample stamped before the step that wrote it, such as a fix stamped at its ping,
+/// comes after later-stamped samples of earlier steps. MCAP readers order by log time.)
 /// Chunks are flushed as they fill: when the run dies, what was recorded stays readable.
 #include <chrono>
 #include <filesystem>

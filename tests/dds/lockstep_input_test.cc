@@ -30,7 +30,7 @@ msg::WriterCount count(const std::string& source, uint32_t n) {
   return c;
 }
 
-TEST(LockstepInput, ReleasesByStampThenSourceThenSeqWhateverTheArrivalOrder) {
+TEST(LockstepInput, ReleasesAnnouncedSamplesByStampThenSourceThenSeqWhateverTheArrivalOrder) {
   Participant pa({test_domain(), "zeta", Transport::Shm});
   Participant pb({test_domain(), "alpha", Transport::Shm});
   Participant pc({test_domain(), "reader", Transport::Shm});
@@ -39,24 +39,47 @@ TEST(LockstepInput, ReleasesByStampThenSourceThenSeqWhateverTheArrivalOrder) {
   LockstepInput<msg::VehicleTruth> in(pc);
   wait_matched(wa, in.reader());
   wait_matched(wb, in.reader());
-  // zeta writes first, alpha second, stamps interleaved; one sample is for a later step.
-  for (int64_t stamp : {20, 10, 30}) {
+  auto write = [](Writer<msg::VehicleTruth>& w, int64_t stamp) {
     msg::VehicleTruth s;
     s.header().stamp_ns(stamp);
-    wa.write(s);
-  }
-  for (int64_t stamp : {10, 20}) {
-    msg::VehicleTruth s;
-    s.header().stamp_ns(stamp);
-    wb.write(s);
-  }
-  in.gather(std::chrono::nanoseconds(20), {count("zeta", 3), count("alpha", 2)}, 5000ms);
+    w.write(s);
+  };
+  // Step 1: zeta writes first, alpha second, stamps interleaved.
+  write(wa, 20);
+  write(wa, 10);
+  write(wb, 10);
+  write(wb, 20);
+  // Step 2 (written before the reader gathers step 2): a sample stamped in the past, as a fix stamped at
+  // its ping. It belongs to step 2, not to step 1, though its stamp is old.
+  write(wa, 5);
+  in.gather(std::chrono::nanoseconds(20), {count("zeta", 2), count("alpha", 2)}, 5000ms);
   std::vector<std::pair<int64_t, std::string>> order;
   for (const auto& s : in.samples()) order.emplace_back(s.header().stamp_ns(), s.header().source());
   EXPECT_EQ(order, (std::vector<std::pair<int64_t, std::string>>{{10, "alpha"}, {10, "zeta"}, {20, "alpha"}, {20, "zeta"}}));
   in.gather(std::chrono::nanoseconds(30), {count("zeta", 3), count("alpha", 2)}, 5000ms);
   ASSERT_EQ(in.samples().size(), 1u);
-  EXPECT_EQ(in.samples()[0].header().stamp_ns(), 30);
+  EXPECT_EQ(in.samples()[0].header().stamp_ns(), 5);
+}
+
+TEST(LockstepInput, WritersOutsideTheLockstepAreReleasedByStamp) {
+  Participant pw({test_domain(), "real_dvl", Transport::Shm});
+  Participant pr({test_domain(), "reader", Transport::Shm});
+  Writer<msg::VehicleTruth> w(pw);
+  LockstepInput<msg::VehicleTruth> in(pr);
+  wait_matched(w, in.reader());
+  for (int64_t stamp : {10, 40}) {
+    msg::VehicleTruth s;
+    s.header().stamp_ns(stamp);
+    w.write(s);
+  }
+  for (int i = 0; i < 200 && in.reader().received("real_dvl") < 2; ++i) {
+    in.gather(std::chrono::nanoseconds(20), {}, 10ms);
+    if (in.reader().received("real_dvl") < 2) std::this_thread::sleep_for(5ms);
+  }
+  in.gather(std::chrono::nanoseconds(20), {}, 10ms);  // nothing announced: by stamp only
+  in.gather(std::chrono::nanoseconds(50), {}, 10ms);
+  ASSERT_EQ(in.samples().size(), 1u);
+  EXPECT_EQ(in.samples()[0].header().stamp_ns(), 40);
 }
 
 TEST(LockstepInput, MissingAnnouncedSamplesTimeOutNamingTheSource) {

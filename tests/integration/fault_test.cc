@@ -16,6 +16,20 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+/// The scenario's arguments of each test participant (four_participants.yaml), by index.
+const std::vector<std::string> kArgs = {"[--publish, VehicleTruth, --samples-per-step, '10']",
+                                        "[--subscribe, VehicleTruth, --publish, NavSolution]",
+                                        "[--subscribe, 'VehicleTruth,NavSolution', --publish, BathyPing, --beams, '64']",
+                                        "[--subscribe, 'VehicleTruth,NavSolution,BathyPing']"};
+
+/// --set that makes participant `index` create out/<marker> when it starts step 200 (well into the run).
+std::vector<std::string> mark_step(const fs::path& out, int index) {
+  std::string args = kArgs[static_cast<std::size_t>(index)];
+  args.pop_back();
+  args += ", --touch-at, '200', --touch-file, '" + (out / "marker").string() + "']";
+  return {"--set", "participants." + std::to_string(index) + ".args=" + args};
+}
+
 /// A long run (6000 steps) of the four test participants, started in the background.
 std::unique_ptr<Command> start_long_run(const fs::path& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv = {bin("terrlab"), "run", scenario("four_participants.yaml"), "--out", out.string(),
@@ -24,18 +38,15 @@ std::unique_ptr<Command> start_long_run(const fs::path& out, std::vector<std::st
   return std::make_unique<Command>(argv);
 }
 
-/// Waits until the participant runs (its process exists and the clock has started) and returns its pid.
+/// Waits until the run reached step 200 (the marker of mark_step) and returns the participant's pid.
 pid_t wait_running(const Command& c, const fs::path& out, const std::string& name) {
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
   while (Clock::now() < deadline) {
     auto pids = find_processes({"test_participant", "--name " + name + " ", out.string()});
-    if (!pids.empty() && fs::exists(out / "record.mcap") && fs::file_size(out / "record.mcap") > 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // well into the run
-      return pids.front();
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!pids.empty() && fs::exists(out / "marker")) return pids.front();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ADD_FAILURE() << "participant " << name << " never ran:\n" << c.output_so_far();
+  ADD_FAILURE() << "participant " << name << " never reached step 200:\n" << c.output_so_far();
   return -1;
 }
 
@@ -61,13 +72,13 @@ void expect_readable_recording(const fs::path& out) {
   mcap::Reader reader(file);
   uint64_t n = 0;
   reader.for_each_message([&](const mcap::Message&) { ++n; });
-  EXPECT_GT(n, 100u);
+  EXPECT_GT(n, 400u);  // at least step 200 of the four participants' samples
   EXPECT_NO_THROW(parse_mcap(read_file(file)));
 }
 
 TEST(Faults, KilledParticipantIsNamedWithinTwoSeconds) {
   const auto out = fresh_dir();
-  auto run = start_long_run(out);
+  auto run = start_long_run(out, mark_step(out, 3));
   const pid_t pid = wait_running(*run, out, "p2");
   ASSERT_GT(pid, 0);
   const auto killed_at = Clock::now();
@@ -96,7 +107,7 @@ TEST(Faults, HungParticipantIsNamedByTheStepTimeout) {
 TEST(Faults, StoppedProcessIsNamedWithinTwoSeconds) {
   // SIGSTOP: the process is frozen, not dead: its liveliness or the step timeout gives it away.
   const auto out = fresh_dir();
-  auto run = start_long_run(out);
+  auto run = start_long_run(out, mark_step(out, 3));
   const pid_t pid = wait_running(*run, out, "p3");
   ASSERT_GT(pid, 0);
   const auto stopped_at = Clock::now();
@@ -124,7 +135,7 @@ TEST(Faults, FailingParticipantReportsWhy) {
 
 TEST(Faults, CtrlCStopsEverythingCleanly) {
   const auto out = fresh_dir();
-  auto run = start_long_run(out);
+  auto run = start_long_run(out, mark_step(out, 3));
   ASSERT_GT(wait_running(*run, out, "p4"), 0);
   ASSERT_EQ(kill(run->pid(), SIGINT), 0);
   const auto r = run->wait(std::chrono::seconds(30));
@@ -138,7 +149,7 @@ TEST(Faults, CtrlCStopsEverythingCleanly) {
 
 TEST(Faults, KilledCoordinatorLeavesNoOrphansAndARecoverableRecording) {
   const auto out = fresh_dir();
-  auto run = start_long_run(out);
+  auto run = start_long_run(out, mark_step(out, 0));
   ASSERT_GT(wait_running(*run, out, "p1"), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // let a few chunks reach the disk
   ASSERT_EQ(kill(run->pid(), SIGKILL), 0);

@@ -4,6 +4,7 @@
 ///   test_participant --name N --domain D [--publish VehicleTruth,BathyPing] [--subscribe NavSolution]
 ///                    [--samples-per-step 1] [--beams 16] [--crash-at K] [--hang-at K] [--fail-at K]
 #include <csignal>
+#include <fstream>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   int beams = 16;
   long long crash_at = -1, hang_at = -1, fail_at = -1;
   int corrupt_every = 0;
+  long long touch_at = -1;
+  std::string touch_file;
   app.add_option("--publish", publish, "topics to publish")->delimiter(',');
   app.add_option("--subscribe", subscribe, "topics to consume")->delimiter(',');
   app.add_option("--samples-per-step", samples_per_step)->check(CLI::Range(1, 1000));
@@ -51,6 +54,8 @@ int main(int argc, char** argv) {
   app.add_option("--crash-at", crash_at, "abort() at this step");
   app.add_option("--hang-at", hang_at, "stop responding at this step");
   app.add_option("--fail-at", fail_at, "throw (report FAILED) at this step");
+  app.add_option("--touch-at", touch_at, "create --touch-file when this step starts (tests wait for it)");
+  app.add_option("--touch-file", touch_file);
   app.add_option("--corrupt-every", corrupt_every,
                  "make every Nth step's samples invalid: NaN, out-of-range enum, beams over the bound (in turn)");
   CLI11_PARSE(app, argc, argv);
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
     for (char c : node.participant.name) acc = mix(acc, static_cast<unsigned char>(c));
     lockstep.run([&](const StepContext& ctx) {
       const auto k = static_cast<long long>(ctx.step);
+      if (k == touch_at && !touch_file.empty()) std::ofstream(touch_file) << k << "\n";
       if (k == crash_at) std::abort();
       if (k == hang_at) {
         for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
