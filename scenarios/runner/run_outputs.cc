@@ -1,5 +1,6 @@
 #include "scenarios/runner/run_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -211,6 +212,28 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
     estimators[name] = j;
   }
   metrics["estimators"] = estimators;
+
+  // What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed
+  // contacts, skipped pings, ...), under their names.
+  ordered_json components = ordered_json::object();
+  if (fs::is_directory(run_dir / "config")) {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(run_dir / "config")) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 13 && name.compare(name.size() - 13, 13, ".metrics.json") == 0) files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      const std::string name = f.filename().string();
+      try {
+        components[name.substr(0, name.size() - 13)] = ordered_json::parse(in);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(f.string() + ": not valid JSON: " + e.what());
+      }
+    }
+  }
+  if (!components.empty()) metrics["components"] = components;
 
   std::ofstream out(run_dir / "metrics.json");
   out << metrics.dump(2) << '\n';
