@@ -64,6 +64,7 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
                                                     config_.decimation.min_spacing_m > 0 ? &decimator_ : nullptr);
   }
+  if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
   estimator_->predict(pending_Q_);
   pending_Q_.setZero();
   const UpdateReport rep = estimator_->update(*meas, *map_);

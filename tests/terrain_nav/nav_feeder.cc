@@ -3,12 +3,14 @@
 /// and publishes SensorInfo (step 0), then VehicleTruth, NavSolution and BathyPing at each ping's
 /// exact stamp in the step that covers it. Reads `terrain:` and `scenario:` from --config.
 ///   nav_feeder --name N --domain D --config FILE [--sensor dvl|multibeam] [--error-north-m 60] [--error-east-m -70]
+///              [--heading-deg 45] [--depth-m 55] [--speed-mps 2] [--start-north-m -300] [--start-east-m -300]
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include "common/config/config.h"
+#include "common/core/rotations.h"
 #include "common/dds/lockstep_participant.h"
 #include "common/dds/node_options.h"
 #include "common/terrain/make_map.h"
@@ -30,6 +32,12 @@ int main(int argc, char** argv) {
   app.add_option("--sensor", sensor_kind);
   app.add_option("--error-north-m", en);
   app.add_option("--error-east-m", ee);
+  double heading_deg = 45.0, depth_m = 55.0, speed = 2.0, north0 = -300, east0 = -300;
+  app.add_option("--heading-deg", heading_deg);
+  app.add_option("--depth-m", depth_m);
+  app.add_option("--speed-mps", speed);
+  app.add_option("--start-north-m", north0);
+  app.add_option("--start-east-m", east0);
   CLI11_PARSE(app, argc, argv);
   terrlab::dds::start_node(node);
 
@@ -55,6 +63,10 @@ int main(int argc, char** argv) {
     w.dtm_map = w.truth_map;  // only its frame is used by the simulation
     spec.pings = static_cast<int>(duration_s * spec.rate_hz) - 2;
     spec.nav_error_NE_m = Eigen::Vector2d(en, ee);
+    spec.heading_rad = heading_deg * kDegToRad;
+    spec.depth_m = depth_m;
+    spec.speed_mps = speed;
+    spec.start_NE_m = Eigen::Vector2d(north0, east0);
     samples = nav::test::simulate_run(w, sensor, spec, seed);
     for (const auto& smp : samples) {
       const terrain::NorthEast p = w.truth->frame().to_local({smp.nav.lat_rad, smp.nav.lon_rad});
