@@ -141,13 +141,42 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
   }
   std::vector<double> chi2(np, 0.0);
   const double nu = config_.student_nu;
-  for (std::size_t i = 0; i < np; ++i) {
+  const bool fused = !three_d_ && config_.pdf == MeasurementPdf::kGaussian && config_.profile != ProfileMode::kRelativeMedian;
+  for (std::size_t i = 0; fused && i < np; ++i) {
+    // Gaussian 2D, absolute or relative mean: sufficient sums in one pass (the hot path).
+    double missing = 0, sw = 0, swe = 0, swee = 0, sl = 0;
+    std::size_t n = 0;
+    const std::size_t k0 = i * nb;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (samples_.status[k0 + b] != terrain::MapStatus::kOk) {
+        missing += 1.0 + logv[b];
+        continue;
+      }
+      const double e = z[b] - samples_.depth_m[k0 + b];
+      const double vm = samples_.std_m[k0 + b] * samples_.std_m[k0 + b];
+      const double iv = 1.0 / (vb[b] + vm);
+      sw += iv;
+      swe += e * iv;
+      swee += e * e * iv;
+      sl += logv[b] + (vm - vbar) * wbar[b];
+      ++n;
+    }
+    double c2 = swee;
+    if (n > 0) {
+      level_[i] = swe / sw;
+      level_var_[i] = 1.0 / sw;
+      if (config_.profile == ProfileMode::kRelativeMean) c2 = std::max(0.0, swee - swe * swe / sw);
+    }
+    chi2[i] = n ? c2 / static_cast<double>(n) : 0.0;
+    ll[i] = -0.5 * (c2 + sl + missing);
+  }
+  for (std::size_t i = 0; !fused && i < np; ++i) {
     std::size_t n = 0;
     double missing = 0, sw = 0, swe = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t k = i * nb + b;
       if (samples_.status[k] != terrain::MapStatus::kOk) {
-        missing += 1.0 + std::log(vb[b] + vbar);
+        missing += 1.0 + logv[b];
         continue;
       }
       ee[n] = z[b] - samples_.depth_m[k];
