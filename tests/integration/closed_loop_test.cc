@@ -1,5 +1,5 @@
-/// The closed loop end to end through the real terrlab command and every component process: vehicle_sim,
-/// sensor_sim, ins_bridge and one terrain_nav per estimator, shortened to 60 s (issue 8 acceptance).
+/// The closed loop end to end (scenarios/default.yaml) through the real terrlab command and every component
+/// process: vehicle_sim, sensor_sim, ins_bridge and one terrain_nav per estimator (issue 8 acceptance).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string closed_loop() { return std::string(TERRLAB_SOURCE_DIR) + "/scenarios/closed_loop.yaml"; }
+std::string closed_loop() { return std::string(TERRLAB_SOURCE_DIR) + "/scenarios/default.yaml"; }
 
 CommandResult run_short(const fs::path& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv = {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--set", "duration_s=60",
@@ -60,6 +60,33 @@ TEST(ClosedLoop, SameSeedGivesIdenticalFiles) {
   mb["run"].erase("wall_s");
   mb["run"].erase("rtf");
   EXPECT_EQ(ma, mb);
+}
+
+TEST(ClosedLoop, TrnAidingBeatsOpenLoopFiveTimesAndKeepsTheTrackOnTheLines) {
+  // The whole default scenario (15 minutes simulated), with PMF aiding and open loop.
+  const auto aided = fresh_dir("aided");
+  const auto open = fresh_dir("open");
+  auto r = run({bin("terrlab"), "run", closed_loop(), "--out", aided.string(), "--set", "output.report=false"},
+               std::chrono::seconds(400));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run({bin("terrlab"), "run", closed_loop(), "--out", open.string(), "--set", "output.report=false", "--set",
+           "ins.aiding=[]"},
+          std::chrono::seconds(400));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto ma = nlohmann::json::parse(read_file(aided / "metrics.json"));
+  const auto mo = nlohmann::json::parse(read_file(open / "metrics.json"));
+  const double aided_final = ma["ins"]["final_horizontal_error_m"].get<double>();
+  const double open_final = mo["ins"]["final_horizontal_error_m"].get<double>();
+  std::cout << "final INS error: aided " << aided_final << " m, open loop " << open_final << " m\n";
+  EXPECT_LT(5.0 * aided_final, open_final);
+  EXPECT_GT(ma["ins"]["final_fixes_accepted"].get<int>(), 10);
+  EXPECT_EQ(mo["ins"]["final_fixes_accepted"].get<int>(), 0);
+  // Steering on what the vehicle believes: the true track follows the survey lines only when aided.
+  const double aided_xt = ma["components"]["vehicle_sim"]["vehicle"]["cross_track"]["rms_m"].get<double>();
+  const double open_xt = mo["components"]["vehicle_sim"]["vehicle"]["cross_track"]["rms_m"].get<double>();
+  std::cout << "cross-track rms of the true track: aided " << aided_xt << " m, open loop " << open_xt << " m\n";
+  EXPECT_LT(aided_xt, 15.0);
+  EXPECT_LT(aided_xt, open_xt);
 }
 
 }  // namespace
