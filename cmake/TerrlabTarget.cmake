@@ -35,10 +35,16 @@ function(terrlab_test name)
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
 endfunction()
 
-# terrlab_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable (not run by ctest).
+# terrlab_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable, not run by ctest and not built
+# by default (the test command stays fast): `cmake --build build/release --target benchmarks` or `./terrlab bench`.
+if(NOT TARGET benchmarks)
+  add_custom_target(benchmarks)
+endif()
 function(terrlab_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   terrlab_executable(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
+  set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_dependencies(benchmarks ${name})
   target_compile_definitions(${name} PRIVATE
     TERRLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TERRLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
