@@ -96,15 +96,15 @@ double turning_diameter_m(VehicleParams params) {
 }
 
 TEST(Autopilot, TurningCircleAtFullRudderIsThatOfARemus100) {
-  // About 6.5 body lengths; the order for REMUS 100 class vehicles is 10-20 m (see README).
+  // REMUS 100 class vehicles turn in circles of the order of 10-20 m (see vehicle_sim/README.md).
   const double d = turning_diameter_m(remus());
-  EXPECT_GT(d, 7.0);
+  EXPECT_GT(d, 10.0);
   EXPECT_LT(d, 20.0);
-  // Sensitivity to the disputed sway drag (Prestero's printed Y_vv = -1310 kg/m).
-  VehicleParams printed = remus();
-  printed.hydro.Y_vv = -1310;
-  std::cout << "  with Y_vv = -1310 kg/m: ";
-  turning_diameter_m(printed);
+  // Sensitivity to the disputed sway drag (the axisymmetric Y_vv = Z_ww = -131 kg/m instead of the printed -1310).
+  VehicleParams symmetric = remus();
+  symmetric.hydro.Y_vv = -131;
+  std::cout << "  with Y_vv = -131 kg/m: ";
+  turning_diameter_m(symmetric);
 }
 
 TEST(Autopilot, HeadingStepSettlesWithoutSustainedOscillation) {

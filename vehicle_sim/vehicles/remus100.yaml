@@ -5,9 +5,10 @@ source: >-
   Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
   autonomous underwater vehicle. MSc thesis, MIT/WHOI: mass properties, added mass and combined
   nonlinear coefficients, Xprop 3.86 N and Kprop -0.543 N m at 1500 rpm,
-  fin limit 13.6 deg. Where values differ: Y_vv is printed as -1.31e3 kg/m in Prestero's table but
-  the body is axisymmetric, Z_ww is -131 kg/m and a cross-flow drag estimate gives that order, so
-  Y_vv = -131 is used (a factor-10 typo). Inertia is taken about CG (Prestero gives it at the
+  fin limit 13.6 deg. Where values differ: Y_vv is printed as -1.31e3 kg/m in Prestero's table while
+  Z_ww is -131 kg/m on an axisymmetric body; the printed -1310 is used (it is the source's value, and it
+  gives a 12.1 m turning circle at full rudder, inside the 10-20 m order of REMUS 100 class vehicles;
+  the symmetric -131 would give 8.7 m). Inertia is taken about CG (Prestero gives it at the
   origin; with zg = 1.96 cm the difference m zg^2 = 0.012 kg m^2 is below the table's precision
   for Iyy, Izz and 7 % of Ixx). The propeller is reduced to thrust = kt n|n| with kt chosen so that
   1500 rpm gives Prestero's 3.86 N (and torque likewise -0.543 N m); max_rpm 2000 is ours (2.06 m/s
@@ -36,7 +37,7 @@ hydrodynamics:
   X_qq: -1.93
   X_vr: 35.5
   X_rr: -1.93
-  Y_vv: -131.0            # see source: Prestero's table prints -1.31e3
+  Y_vv: -1310.0           # as printed by Prestero (see source: the symmetric value would be -131)
   Y_rr: 0.632
   Y_uv: -28.6
   Y_wp: 35.5
