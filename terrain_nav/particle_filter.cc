@@ -158,7 +158,8 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
       sw += iv;
       swe += e * iv;
       swee += e * e * iv;
-      sl += logv[b] + (vm - vbar) * wbar[b];
+      const double x = (vm - vbar) * wbar[b];  // log(var) to second order about the mean map variance
+      sl += logv[b] + x - 0.5 * x * x;
       ++n;
     }
     double c2 = swee;
@@ -183,8 +184,9 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
       const double vm = samples_.std_m[k] * samples_.std_m[k];
       vv[n] = vb[b] + vm;
       iv_[n] = 1.0 / vv[n];
-      // log(var) to first order about the mean map variance (one log a beam, not a beam-particle).
-      lv_[n] = logv[b] + (vm - vbar) * wbar[b];
+      // log(var) to second order about the mean map variance (one log a beam, not a beam-particle).
+      const double x = (vm - vbar) * wbar[b];
+      lv_[n] = logv[b] + x - 0.5 * x * x;
       sw += iv_[n];
       swe += ee[n] * iv_[n];
       ++n;

@@ -39,7 +39,8 @@ void accumulate_row_unit(const float* __restrict dA, const float* __restrict dB,
     s1[j] += we;
     s2[j] += we * e;
     cnt[j] += ok;
-    ld[j] += ok * ((vm - vbar) * bw.wbar - 1.0F);
+    const float x = ok * (vm - vbar) * bw.wbar;  // log(var) = log(var_b + vbar) + log(1 + x), 2nd order
+    ld[j] += ok * (x - 0.5F * x * x - 1.0F);
   }
 }
 
@@ -58,7 +59,8 @@ void accumulate_row_strided(const float* dA, const float* dB, const float* vA, c
     s1[j] += we;
     s2[j] += we * e;
     cnt[j] += ok;
-    ld[j] += ok * ((vm - vbar) * bw.wbar - 1.0F);
+    const float x = ok * (vm - vbar) * bw.wbar;  // log(var) = log(var_b + vbar) + log(1 + x), 2nd order
+    ld[j] += ok * (x - 0.5F * x * x - 1.0F);
   }
 }
 
@@ -251,8 +253,8 @@ void GridLikelihood::stats(const terrain::Map& map, const terrain::NorthEast& ce
   }
   // logdet = sum_valid log(var) + sum_missing (1 + log(var_b + vbar)) (see CellStats).
   // Exact: ld = sum_valid (log var - pen_b), pen_b = 1 + log(var_b + vbar): add sum_all pen_b.
-  // Lattice: ld = sum_valid ((vm - vbar) wbar_b - 1), log var to first order about vbar:
-  // add sum_all log(var_b + vbar) + nb.
+  // Lattice: ld = sum_valid (x - x^2/2 - 1), x = (vm - vbar) wbar_b, log var to second order about
+  // vbar (error |x|^3 / 3): add sum_all log(var_b + vbar) + nb.
   double logs = 0.0;
   for (std::size_t b = 0; b < nb; ++b) logs += std::log(beams.var_m2[b] + vbar);
   const float add = static_cast<float>(logs + static_cast<double>(nb));

@@ -11,7 +11,9 @@
 ///   offset is the same for every cell), so the inner loop streams through contiguous floats with
 ///   no call per lookup (< 1 ns a cell-beam). A second bilinear interpolation on top of the Map's:
 ///   exact where the beam offsets fall on the lattice, otherwise the difference is of the order of
-///   the DTM curvature times the lattice spacing squared (tests bound it against exact).
+///   the DTM curvature times the lattice spacing squared (tests bound it against exact). log(var)
+///   is taken to second order about the beam's mean variance (no log per cell-beam; error |x|^3/3,
+///   x the relative deviation of the variance, 0.012 at x = 0.33).
 ///
 /// Gaussian beams reduce to per-cell sufficient statistics (CellStats), from which the absolute,
 /// relative-mean (paper §V.D) and depth-bias (3D) likelihoods all follow; the median profile and
