@@ -38,9 +38,12 @@ sensors:
   - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 120, beam_width_deg: 1.5,
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
+  # Decimation and 1 m of extra measurement noise (DTM interpolation, unmodelled correlation) keep the PMF
+  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom).
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, decimation: {min_interval_s: 1, min_spacing_m: 10}}
+     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
+     decimation: {min_interval_s: 2, min_spacing_m: 20}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     particles: {count: 5000}, decimation: {min_interval_s: 1, min_spacing_m: 10}}
-  - {name: tercom, algorithm: tercom, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 101}, batch_pings: 10}
+     particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
+  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
+     grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}
