@@ -90,6 +90,19 @@ void Recorder::flush_until(std::chrono::nanoseconds t, const std::vector<msg::Wr
   pending_.erase(pending_.begin(), split);
 }
 
+void Recorder::on_step_sent(const msg::ClockStep& step) { record(dds::topic_info("ClockStep"), &step); }
+
+void Recorder::on_step_done(const msg::ClockStep& step, const std::vector<msg::ClockAck>& acks,
+                            const std::vector<msg::WriterCount>& counts) {
+  for (const auto& a : acks) record(dds::topic_info("ClockAck"), &a);
+  flush_until(std::chrono::nanoseconds(step.t_ns()), counts);
+}
+
+void Recorder::on_status(const msg::ParticipantStatus& status) {
+  if (status.state() == msg::ParticipantState::STARTING || status.state() == msg::ParticipantState::READY) return;
+  record(dds::topic_info("ParticipantStatus"), &status);
+}
+
 void Recorder::close() {
   if (closed_) return;
   flush_until(std::chrono::nanoseconds::max());

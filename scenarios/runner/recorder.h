@@ -17,6 +17,7 @@
 
 #include "common/dds/endpoints.h"
 #include "common/mcap/writer.h"
+#include "terrlab_msgs/participant_status.h"
 
 namespace terrlab::runner {
 
@@ -36,6 +37,14 @@ class Recorder {
   /// missing after timeout), then writes every buffered sample stamped <= t, in the deterministic order.
   void flush_until(std::chrono::nanoseconds t, const std::vector<msg::WriterCount>& counts = {},
                    std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
+  /// The coordinator's own traffic, recorded the same way by every command that coordinates:
+  /// ClockStep k as it is sent; at the end of step k the acknowledgements, then everything produced up to k;
+  /// participant statuses of the run (RUNNING, FINISHED, FAILED) but not the discovery-time STARTING/READY
+  /// announcements, whose number depends on timing.
+  void on_step_sent(const msg::ClockStep& step);
+  void on_step_done(const msg::ClockStep& step, const std::vector<msg::ClockAck>& acks,
+                    const std::vector<msg::WriterCount>& counts);
+  void on_status(const msg::ParticipantStatus& status);
   /// Writes everything still buffered and closes the file (summary and footer).
   void close();
 

@@ -102,7 +102,7 @@ int replay_recording(const ReplayOptions& options) {
       if (interrupted()) throw dds::RunAborted("interrupted");
     };
     hooks.step_sent = [&](const msg::ClockStep& s) {
-      if (recorder) recorder->record(dds::topic_info("ClockStep"), &s);
+      if (recorder) recorder->on_step_sent(s);
       // Publish what the recording holds for (t_{k-1}, t_k], as the original participants did at step k.
       while (next < samples.size() && samples[next].stamp <= s.t_ns()) {
         writers.at(samples[next].topic)->write_raw(samples[next].sample.get());
@@ -110,14 +110,10 @@ int replay_recording(const ReplayOptions& options) {
       }
     };
     hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
-      if (!recorder) return;
-      for (const auto& a : acks) recorder->record(dds::topic_info("ClockAck"), &a);
-      recorder->flush_until(std::chrono::nanoseconds(s.t_ns()), coordinator_ptr->written_counts());
+      if (recorder) recorder->on_step_done(s, acks, coordinator_ptr->written_counts());
     };
     hooks.status = [&](const msg::ParticipantStatus& s) {
-      if (recorder && s.state() != msg::ParticipantState::STARTING && s.state() != msg::ParticipantState::READY) {
-        recorder->record(dds::topic_info("ParticipantStatus"), &s);
-      }
+      if (recorder) recorder->on_status(s);
     };
     dds::CoordinatorOptions copt;
     copt.step_length = std::chrono::nanoseconds(step_ns);
@@ -132,7 +128,7 @@ int replay_recording(const ReplayOptions& options) {
       coordinator.run();
       coordinator.stop();
     } catch (const dds::RunAborted& e) {
-      coordinator.stop();
+      coordinator.stop(e.participant());
       if (recorder) recorder->close();
       std::cerr << "terrlab replay: " << e.what() << "\n";
       return interrupted() ? kInterrupted : kRunFailed;

@@ -159,19 +159,13 @@ int run_scenario(const RunOptions& options) {
                               e.name);
       }
     };
-    hooks.step_sent = [&](const msg::ClockStep& s) { recorder.record(dds::topic_info("ClockStep"), &s); };
+    hooks.step_sent = [&](const msg::ClockStep& s) { recorder.on_step_sent(s); };
     hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
-      for (const auto& a : acks) recorder.record(dds::topic_info("ClockAck"), &a);
-      recorder.flush_until(std::chrono::nanoseconds(s.t_ns()), coordinator_ptr->written_counts());
+      recorder.on_step_done(s, acks, coordinator_ptr->written_counts());
       steps_done = s.step() + 1;
       progress.update(static_cast<double>(s.t_ns()) * 1e-9);
     };
-    hooks.status = [&](const msg::ParticipantStatus& s) {
-      // Discovery-time announcements depend on timing; the run's own states are recorded.
-      if (s.state() != msg::ParticipantState::STARTING && s.state() != msg::ParticipantState::READY) {
-        recorder.record(dds::topic_info("ParticipantStatus"), &s);
-      }
-    };
+    hooks.status = [&](const msg::ParticipantStatus& s) { recorder.on_status(s); };
     dds::CoordinatorOptions copt;
     copt.step_length = sc.step();
     copt.steps = sc.steps();
