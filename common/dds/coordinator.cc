@@ -167,7 +167,9 @@ void Coordinator::run() {
 void Coordinator::run_step(uint64_t k) {
   step_ = k;
   publish_step(k, msg::ClockCommand::STEP);
-  const auto deadline = Clock::now() + options_.step_timeout;
+  // Step 0 is the first exchange of data (shared-memory segments, first samples of every writer) and can take
+  // long on a loaded machine; it gets the ready timeout, every later step the step timeout.
+  const auto deadline = Clock::now() + (k == 0 ? options_.ready_timeout : options_.step_timeout);
   std::map<std::string, msg::ClockAck> acked;
   while (acked.size() < expected_.size()) {
     for (auto& ack : acks_->take()) {
@@ -183,9 +185,10 @@ void Coordinator::run_step(uint64_t k) {
           late += (late.empty() ? "'" : ", '") + name + "'";
           if (first_late.empty()) first_late = name;
         }
+        const auto timeout = k == 0 ? options_.ready_timeout : options_.step_timeout;
         throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
                          std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
-                             std::to_string(options_.step_timeout.count() / 1000.0) + " s (hung?)",
+                             std::to_string(timeout.count() / 1000.0) + " s (hung?)",
                          first_late);
       }
     }

@@ -37,7 +37,7 @@ struct CoordinatorOptions {
   uint64_t steps = 0;                          ///< last step index (steps + 1 clock ticks including step 0)
   std::vector<std::string> expected;           ///< participant names that must join
   std::chrono::milliseconds ready_timeout{30000};
-  std::chrono::milliseconds step_timeout{1500};
+  std::chrono::milliseconds step_timeout{1500};   ///< steps >= 1; step 0 gets ready_timeout
   std::chrono::milliseconds finish_timeout{3000};
 };
 

@@ -118,7 +118,7 @@ struct BadScenario {
 class ScenarioErrors : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(ScenarioErrors, OneLineNamingKeyAndPlaceExitTwo) {
-  const auto dir = fresh_dir("_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const auto dir = fresh_dir();
   const auto file = dir / "bad.yaml";
   std::ofstream(file) << GetParam().yaml;
   std::vector<std::string> argv = {bin("terrlab"), "run", file.string(), "--out", (dir / "out").string()};
