@@ -85,7 +85,6 @@ void Recorder::flush_until(std::chrono::nanoseconds t, const std::vector<msg::Wr
   for (auto it = pending_.begin(); it != split; ++it) {
     const auto time = static_cast<uint64_t>(it->stamp);
     writer_->write(it->channel, channel_sequence_[it->channel]++, time, time, it->payload.data(), it->payload.size());
-    ++counts_[topic_of_channel_.at(it->channel)];
   }
   pending_.erase(pending_.begin(), split);
 }

@@ -48,8 +48,6 @@ class Recorder {
   /// Writes everything still buffered and closes the file (summary and footer).
   void close();
 
-  /// Messages written per topic.
-  const std::map<std::string, uint64_t>& counts() const { return counts_; }
   uint64_t rejected() const;
 
  private:
@@ -66,7 +64,6 @@ class Recorder {
   std::map<std::string, uint16_t> channel_of_;
   std::vector<std::unique_ptr<dds::UntypedReader>> readers_;
   std::vector<Pending> pending_;
-  std::map<std::string, uint64_t> counts_;
   std::map<uint16_t, std::string> topic_of_channel_;
   std::map<uint16_t, uint32_t> channel_sequence_;
   bool closed_ = false;
