@@ -7,14 +7,14 @@
 #include <string>
 
 #include "common/dds/coordinator.h"
-#include "scenarios/runner/domain_lock.h"
+#include "common/dds/domain_lock.h"
 #include "scenarios/runner/process_group.h"
 
 namespace terrlab {
 namespace {
 
 void run_barrier(benchmark::State& state, int participants, bool with_data, dds::Transport transport) {
-  auto domain = runner::DomainLock::claim();
+  auto domain = dds::DomainLock::claim();
   runner::ProcessGroup children;
   std::vector<std::string> names;
   for (int i = 0; i < participants; ++i) {

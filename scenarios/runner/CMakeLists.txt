@@ -3,7 +3,6 @@ terrlab_library(terrlab_runner
   SOURCES
     scenario.cc
     process_group.cc
-    domain_lock.cc
     progress.cc
     recorder.cc
     run_command.cc

@@ -8,7 +8,7 @@
 
 #include "common/dds/coordinator.h"
 #include "common/mcap/reader.h"
-#include "scenarios/runner/domain_lock.h"
+#include "common/dds/domain_lock.h"
 #include "scenarios/runner/recorder.h"
 #include "scenarios/runner/run_command.h"
 
@@ -77,7 +77,7 @@ int replay_recording(const ReplayOptions& options) {
   for (const auto& s : samples) topics.insert(s.topic);
 
   install_interrupt_handlers();
-  auto domain = options.domain ? DomainLock::fixed(*options.domain) : DomainLock::claim();
+  auto domain = options.domain ? dds::DomainLock::fixed(*options.domain) : dds::DomainLock::claim();
   spdlog::info("replaying {} ({} samples, {} steps of {} s) on DDS domain {}", options.file.string(), samples.size(),
                last_step, static_cast<double>(step_ns) * 1e-9, domain.id());
   try {

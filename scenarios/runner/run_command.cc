@@ -13,7 +13,7 @@
 
 #include "common/config/config.h"
 #include "common/dds/coordinator.h"
-#include "scenarios/runner/domain_lock.h"
+#include "common/dds/domain_lock.h"
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
@@ -101,7 +101,7 @@ int run_scenario(const RunOptions& options) {
     write_text(out_dir / "scenario.yaml", std::string(out.c_str()) + "\n");
   }
   install_interrupt_handlers();
-  auto domain = options.domain ? DomainLock::fixed(*options.domain) : DomainLock::claim();
+  auto domain = options.domain ? dds::DomainLock::fixed(*options.domain) : dds::DomainLock::claim();
   spdlog::info("run '{}' seed {} on DDS domain {} ({}), output {}", sc.name, sc.seed, domain.id(),
                dds::to_string(options.transport), out_dir.string());
 

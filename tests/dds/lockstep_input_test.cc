@@ -1,6 +1,7 @@
 /// In one process over real DDS: typed endpoints, rejection counting, and the deterministic release order
 /// of LockstepInput whatever the arrival order.
 #include "common/dds/lockstep_participant.h"
+#include "common/dds/domain_lock.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,11 @@ namespace {
 
 using namespace std::chrono_literals;
 
-int test_domain() { return 200 + static_cast<int>(getpid() % 29); }
+/// A domain no run or other test uses meanwhile (the same lock `terrlab run` takes).
+int test_domain() {
+  static const DomainLock lock = DomainLock::claim();
+  return lock.id();
+}
 
 template <class W, class R>
 void wait_matched(const W& w, const R& r) {

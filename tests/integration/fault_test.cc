@@ -112,7 +112,8 @@ TEST(Faults, StoppedProcessIsNamedWithinTwoSeconds) {
   ASSERT_GT(pid, 0);
   const auto stopped_at = Clock::now();
   ASSERT_EQ(kill(pid, SIGSTOP), 0);
-  const double reported_after = seconds_until_output(*run, "participant 'p3'", stopped_at);
+  // The frozen p3 may hold up p1 and p2 (their writers wait for its reader): the report names them all.
+  const double reported_after = seconds_until_output(*run, "'p3'", stopped_at);
   kill(pid, SIGCONT);
   const auto r = run->wait(std::chrono::seconds(30));
   EXPECT_EQ(r.exit_code, 1) << r.output;

@@ -1,4 +1,4 @@
-#include "scenarios/runner/domain_lock.h"
+#include "common/dds/domain_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace terrlab::runner {
+namespace terrlab::dds {
 
 namespace {
 const char* kDir = "/tmp/terrlab-domains";
@@ -46,4 +46,4 @@ DomainLock::~DomainLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-}  // namespace terrlab::runner
+}  // namespace terrlab::dds

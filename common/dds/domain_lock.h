@@ -3,7 +3,7 @@
 /// Ids are claimed with flock() on /tmp/terrlab-domains/<id>.lock (released by the kernel if we die).
 #include <optional>
 
-namespace terrlab::runner {
+namespace terrlab::dds {
 
 class DomainLock {
  public:
@@ -23,4 +23,4 @@ class DomainLock {
   int fd_;
 };
 
-}  // namespace terrlab::runner
+}  // namespace terrlab::dds
