@@ -38,7 +38,7 @@ struct CoordinatorOptions {
   std::vector<std::string> expected;           ///< participant names that must join
   std::chrono::milliseconds ready_timeout{30000};
   std::chrono::milliseconds step_timeout{1500};   ///< steps >= 1; step 0 gets ready_timeout
-  std::chrono::milliseconds finish_timeout{3000};
+  std::chrono::milliseconds finish_timeout{10000};
 };
 
 struct CoordinatorHooks {

@@ -16,7 +16,10 @@ const char* kDir = "/tmp/terrlab-domains";
 int open_lock(int id) {
   ::mkdir(kDir, 01777);
   const std::string path = std::string(kDir) + "/" + std::to_string(id) + ".lock";
-  return ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  // Not O_CLOEXEC on purpose: the participants the run starts inherit the descriptor, so the domain stays
+  // claimed until the last of them has exited -- a run started right after a killed coordinator would
+  // otherwise share the domain with its dying participants.
+  return ::open(path.c_str(), O_RDWR | O_CREAT, 0666);
 }
 }  // namespace
 

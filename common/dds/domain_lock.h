@@ -1,6 +1,7 @@
 #pragma once
 /// A DDS domain id held for the duration of a run, so parallel runs on one host never cross-talk.
-/// Ids are claimed with flock() on /tmp/terrlab-domains/<id>.lock (released by the kernel if we die).
+/// Ids are claimed with flock() on /tmp/terrlab-domains/<id>.lock, released by the kernel when the run and
+/// every participant process it started (they inherit the descriptor) have exited.
 #include <optional>
 
 namespace terrlab::dds {
