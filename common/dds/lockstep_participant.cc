@@ -64,7 +64,11 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
 
   for (;;) {
     if (options_.stop_requested && options_.stop_requested->load()) return false;
-    if (!clock_->wait_for_data(started ? 100ms : 20ms)) {
+    // Take whatever is there even when the wait reports nothing: a wake-up can be missed (data arriving
+    // between a take and the next wait), and the coordinator sends the next step only after our ack.
+    clock_->wait_for_data(started ? 100ms : 20ms);
+    auto steps = clock_->take();
+    if (steps.empty()) {
       if (!started) {
         auto now = match_signature();
         if (now != announced) {
@@ -80,7 +84,7 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
       continue;
     }
     last_clock = std::chrono::steady_clock::now();
-    for (const auto& step : clock_->take()) {
+    for (const auto& step : steps) {
       const nanoseconds t(step.t_ns());
       if (step.command() == msg::ClockCommand::STOP) {
         publish_status(static_cast<int>(msg::ParticipantState::FINISHED), "", t);
