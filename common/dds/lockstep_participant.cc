@@ -36,6 +36,14 @@ void LockstepParticipant::publish_status(int state, const std::string& message, 
     m.matched(static_cast<uint32_t>(matched));
     list.push_back(m);
   };
+  // Match counts are for the discovery check only (READY); they depend on timing, and the run's own states
+  // (RUNNING, FINISHED, FAILED) are recorded, so those carry none.
+  if (state != static_cast<int>(msg::ParticipantState::READY)) {
+    s.header().source(participant_.name());
+    s.header().seq(++status_seq_);
+    status_->write_raw(&s);
+    return;
+  }
   add(s.reads(), clock_->topic().name, clock_->matched_writers());
   for (const auto& in : inputs_) add(s.reads(), in->reader().topic().name, in->reader().matched_writers());
   add(s.writes(), ack_->topic().name, ack_->matched_readers());
