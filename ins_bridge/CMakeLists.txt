@@ -12,6 +12,7 @@ terrlab_library(terrlab_ins
     imu_simulator.cc
     ins_config.cc
     make_nav_model.cc
+    translation_model.cc
     so3.cc
     strapdown.cc
   DEPS terrlab_core terrlab_config Eigen3::Eigen)

@@ -62,10 +62,15 @@ void read_imu(config::Section imu, InsConfig& cfg) {
 InsConfig read_ins_config(config::Section ins) {
   InsConfig cfg;
   std::string model = "strapdown";
-  ins.get("model", model, Check::choices({"bias", "strapdown", "external"}));
-  cfg.model = model == "bias" ? InsModelKind::kBias : model == "external" ? InsModelKind::kExternal
-                                                                          : InsModelKind::kStrapdown;
+  ins.get("model", model, Check::choices({"bias", "strapdown", "external", "translation"}));
+  cfg.model = model == "bias"          ? InsModelKind::kBias
+              : model == "external"    ? InsModelKind::kExternal
+              : model == "translation" ? InsModelKind::kTranslation
+                                       : InsModelKind::kStrapdown;
   ins.get("aiding", cfg.aiding);
+  if (cfg.model == InsModelKind::kTranslation && !cfg.aiding.empty()) {
+    ins.fail("aiding", "model: translation fuses no fixes (it is the truth moved by a constant offset); use aiding: []");
+  }
   ins.get("rate_hz", cfg.rate_hz, Check::range(10, 100));
   double gate = cfg.strapdown.gate_probability;
   ins.get("gate_probability", gate, Check{0.5, 1.0 - 1e-12, false, false, {}});
@@ -132,6 +137,17 @@ InsConfig read_ins_config(config::Section ins) {
   bias.get("depth_std_m", b.depth_std_m, Check::range(0, 1000));
   bias.get("initial_std_m", b.initial_std_m, Check::range(0, 1e5));
   bias.finish();
+
+  auto translation = ins.section("translation");
+  TranslationOptions& tr = cfg.translation;
+  translation.get("north_m", tr.north_m, Check::range(-1e5, 1e5));
+  translation.get("east_m", tr.east_m, Check::range(-1e5, 1e5));
+  translation.get("down_m", tr.down_m, Check::range(-1e4, 1e4));
+  translation.get("horizontal_std_m", tr.horizontal_std_m, Check::range(0, 1e5));
+  translation.get("depth_std_m", tr.depth_std_m, Check::range(0, 1e4));
+  get_deg(translation, "attitude_std_deg", tr.attitude_std_rad, Check::range(0, 180));
+  tr.history_s = history;
+  translation.finish();
 
   auto external = ins.section("external");
   std::string csv;

@@ -4,7 +4,7 @@
 /// in one place (common/config: every error names the key and its file:line).
 ///
 ///   ins:
-///     model: strapdown            # bias | strapdown | external
+///     model: strapdown            # bias | strapdown | external | translation
 ///     aiding: [pmf]               # estimators whose PositionFix is fused; [] = open loop
 ///     rate_hz: 10                 # NavSolution rate, 10..100
 ///     gate_probability: 0.999     # NIS gate of the fixes (χ², 2 dof)
@@ -23,6 +23,9 @@
 ///     bias:    {heading_bias_deg: 0.5, surge_scale: 0.002, depth_bias_m: 0.2, random_walk_m_per_sqrt_s: 0.01,
 ///               heading_std_deg: 1, surge_scale_std: 0.005, depth_std_m: 0.3, initial_std_m: 1}
 ///     external: {csv: nav.csv}    # model: external (format in external_nav.h); relative to the scenario
+///     translation: {north_m: 0, east_m: 0, down_m: 0, horizontal_std_m: 10, depth_std_m: 0.5,
+///                   attitude_std_deg: 0.1}   # model: translation: the truth moved by a constant offset
+///                                            # (TerrLab's simulator 2; aiding must be [])
 
 #include <filesystem>
 #include <string>
@@ -31,10 +34,11 @@
 #include "common/config/config.h"
 #include "ins_bridge/aided_ins.h"
 #include "ins_bridge/bias_model.h"
+#include "ins_bridge/translation_model.h"
 
 namespace terrlab::ins {
 
-enum class InsModelKind { kBias, kStrapdown, kExternal };
+enum class InsModelKind { kBias, kStrapdown, kExternal, kTranslation };
 
 struct InsConfig {
   InsModelKind model = InsModelKind::kStrapdown;
@@ -43,6 +47,7 @@ struct InsConfig {
   std::string imu_grade = "tactical";
   AidedInsOptions strapdown;           ///< imu filled from the grade and the explicit keys
   BiasModelOptions bias;
+  TranslationOptions translation;
   std::filesystem::path external_csv;  ///< required for model: external
 };
 

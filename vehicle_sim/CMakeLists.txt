@@ -13,6 +13,7 @@ terrlab_library(terrlab_vehicle
     cross_track.cc
     vehicle_config.cc
     vehicle_simulator.cc
+    trajectory_file.cc
   DEPS
     terrlab_core
     terrlab_config

@@ -144,6 +144,30 @@ VehicleConfig read_vehicle_config(Section v) {
     }
     s.finish();
   }
+  if (v.has("trajectory")) {
+    auto s = v.section("trajectory");
+    TrajectoryFiles f;
+    f.where = s.where();
+    for (auto [key, path] : {std::pair{"position_csv", &f.position_csv}, std::pair{"attitude_csv", &f.attitude_csv}}) {
+      std::string value;
+      s.require(key, value);
+      std::filesystem::path p(value);
+      if (p.is_relative()) p = folder_of(s.where(key)) / p;
+      if (!std::filesystem::exists(p)) s.fail(key, "no such trajectory file: " + p.string());
+      *path = std::filesystem::absolute(p).lexically_normal();
+    }
+    if (s.has("start_time_s")) {
+      double t = 0;
+      s.get("start_time_s", t, Check::range(-1e12, 1e12));
+      f.start_time_s = t;
+    }
+    s.get("max_gap_s", f.max_gap_s, Check::positive());
+    s.finish();
+    if (!c.guidance.waypoints.empty() || c.guidance.lawnmower) {
+      v.fail("trajectory", "the trajectory file gives the true motion: waypoints and lawnmower do not apply");
+    }
+    c.trajectory = f;
+  }
   v.finish();
   return c;
 }

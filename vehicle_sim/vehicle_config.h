@@ -19,6 +19,9 @@
 ///       altitude_filter_s: 2.0        # time constant of the seabed-depth filter in altitude mode
 ///     current: {north_mps: 0, east_mps: 0, profile: [{depth_m, north_mps, east_mps}, ...]}
 ///     dynamics: {rate_hz: 100}
+///     trajectory: {position_csv: nav_pos.csv, attitude_csv: nav_att.csv,   # instead of the dynamics:
+///                  start_time_s: .., max_gap_s: 5}   # the true motion read from files (trajectory_file.h);
+///                                                    # relative to the YAML file; guidance must be empty
 ///
 /// Without waypoints or lawnmower the vehicle holds its start heading.
 
@@ -73,6 +76,15 @@ struct CurrentConfig {
   OceanCurrent make() const { return profile.empty() ? OceanCurrent(north_mps, east_mps) : OceanCurrent(profile); }
 };
 
+/// `vehicle.trajectory`: the truth read from files (TerrLab's simulator 2, trajectory_file.h).
+struct TrajectoryFiles {
+  std::filesystem::path position_csv;  ///< absolute
+  std::filesystem::path attitude_csv;  ///< absolute
+  std::optional<double> start_time_s;  ///< trajectory time of simulation time 0 (default: where both files begin)
+  double max_gap_s = 5.0;
+  std::string where;                   ///< "file:line" of the section, for errors found reading the files
+};
+
 struct VehicleConfig {
   std::string model = "remus100";
   std::string model_where;  ///< "file:line: key 'vehicle.model'", for vehicle_file() errors
@@ -81,6 +93,7 @@ struct VehicleConfig {
   GuidanceConfig guidance;
   CurrentConfig current;
   double rate_hz = 100;
+  std::optional<TrajectoryFiles> trajectory;  ///< set: no dynamics, the truth comes from the files
 
   /// Dynamics period [ns] (1e9 / rate_hz, validated to be whole).
   std::int64_t period_ns() const;

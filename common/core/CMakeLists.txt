@@ -1,7 +1,8 @@
-# common/core: simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
+# common/core: numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
 # Pure: Eigen and GeographicLib only.
 terrlab_library(terrlab_core
   SOURCES
+    csv_table.cc
     random_stream.cc
     rotations.cc
     sim_time.cc

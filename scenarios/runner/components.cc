@@ -6,6 +6,7 @@
 #include "ins_bridge/ins_config.h"
 #include "sensor_sim/sensor_config.h"
 #include "terrain_nav/estimator_config.h"
+#include "vehicle_sim/trajectory_file.h"
 #include "vehicle_sim/vehicle_config.h"
 
 namespace terrlab::runner {
@@ -42,6 +43,8 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
   absolutize(holder, {key, "dtm", "path"}, dir);
   absolutize(holder, {key, "file"}, dir);
   absolutize(holder, {key, "external", "csv"}, dir);
+  absolutize(holder, {key, "trajectory", "position_csv"}, dir);
+  absolutize(holder, {key, "trajectory", "attitude_csv"}, dir);
   return holder[key];
 }
 
@@ -49,7 +52,14 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
 
 void read_component_sections(config::Section root, const fs::path& scenario_dir) {
   if (root.has("terrain")) terrain::read_terrain_config(root.section("terrain"), scenario_dir);
-  if (root.has("vehicle")) vehicle::read_vehicle_config(root.section("vehicle"));
+  if (root.has("vehicle")) {
+    const auto v = vehicle::read_vehicle_config(root.section("vehicle"));
+    if (v.trajectory) {
+      double duration_s = 0;
+      root.get("duration_s", duration_s);
+      vehicle::check_trajectory_files(*v.trajectory, duration_s);
+    }
+  }
   if (root.has("ins")) ins::read_ins_config(root.section("ins"));
   if (root.has("sensors")) sensor::read_sensors_config(root);
   std::set<std::string> names;

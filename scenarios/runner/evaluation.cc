@@ -38,6 +38,11 @@ std::vector<ErrorSample> errors_against_truth(const std::vector<TruthSample>& tr
     s.down_m = e.depth_m - t->depth_m;
     s.horizontal_m = std::hypot(s.north_m, s.east_m);
     s.sigma_horizontal_m = std::sqrt(std::max(0.0, e.cov_NE_m2.trace()));
+    // Largest eigenvalue of the symmetric 2x2 covariance, in closed form.
+    const double half_trace = 0.5 * e.cov_NE_m2.trace();
+    const double half_diff = 0.5 * (e.cov_NE_m2(0, 0) - e.cov_NE_m2(1, 1));
+    const double off = 0.5 * (e.cov_NE_m2(0, 1) + e.cov_NE_m2(1, 0));
+    s.sigma_major_m = std::sqrt(std::max(0.0, half_trace + std::hypot(half_diff, off)));
     const Eigen::Vector2d err(s.north_m, s.east_m);
     Eigen::FullPivLU<Eigen::Matrix2d> lu(e.cov_NE_m2);
     s.nees = lu.isInvertible() ? err.dot(lu.solve(err)) : std::nan("");
@@ -83,6 +88,9 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, double converg
   m.cep95_m = percentile(h, 0.95);
   m.nees_mean = nees_n ? nees_sum / static_cast<double>(nees_n) : std::nan("");
   m.nees_within_95_pct = nees_n ? 100.0 * static_cast<double>(inside) / static_cast<double>(nees_n) : 0.0;
+  for (const auto& e : errors) {
+    if (e.sigma_major_m < kOverconfidentSigmaM && e.horizontal_m > kOverconfidentErrorM) ++m.overconfident_fixes;
+  }
   // Convergence: the earliest fix after which every error stays below the threshold.
   std::optional<int64_t> since;
   for (const auto& e : errors) {
@@ -92,7 +100,18 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, double converg
       since.reset();
     }
   }
-  if (since) m.convergence_time_s = static_cast<double>(*since) * 1e-9;
+  m.rms_after_convergence_m = std::nan("");
+  if (since) {
+    m.convergence_time_s = static_cast<double>(*since) * 1e-9;
+    double sq = 0;
+    std::size_t n = 0;
+    for (const auto& e : errors) {
+      if (e.t_ns < *since) continue;
+      sq += e.horizontal_m * e.horizontal_m;
+      ++n;
+    }
+    m.rms_after_convergence_m = std::sqrt(sq / static_cast<double>(n));
+  }
   return m;
 }
 

@@ -26,6 +26,7 @@ struct ErrorSample {
   double horizontal_m = 0;
   double sigma_horizontal_m = 0;  ///< sqrt(trace of the horizontal covariance)
   double nees = 0;                ///< e^T P^-1 e over north/east; NaN when P is singular
+  double sigma_major_m = 0;       ///< sqrt(largest eigenvalue of the horizontal covariance)
 };
 
 struct EstimateMetrics {
@@ -37,7 +38,16 @@ struct EstimateMetrics {
   double nees_mean = 0;
   double nees_within_95_pct = 0;              ///< share of fixes with NEES inside chi-square(2) 2.5-97.5 %, in percent
   std::optional<double> convergence_time_s;   ///< first time after which the error stays below the threshold
+  /// RMS horizontal error of the fixes from convergence on (NaN when it never converged): the figure
+  /// published TRN accuracies (e.g. Anonsen et al.'s 10-15 m) are comparable with.
+  double rms_after_convergence_m = 0;
+  /// Fixes claiming a 1-sigma (largest axis) under kOverconfidentSigmaM while the error exceeds
+  /// kOverconfidentErrorM: false fixes the estimator did not warn about (flat or self-similar terrain).
+  uint64_t overconfident_fixes = 0;
 };
+
+inline constexpr double kOverconfidentSigmaM = 5.0;
+inline constexpr double kOverconfidentErrorM = 20.0;
 
 /// Two-sided 95 % interval of a chi-square with 2 degrees of freedom: [-2 ln 0.975, -2 ln 0.025].
 inline constexpr double kNees2Low = 0.050635615968579795;

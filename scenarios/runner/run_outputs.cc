@@ -38,6 +38,8 @@ ordered_json to_json(const eval::EstimateMetrics& m) {
   j["nees_mean"] = json_number(m.nees_mean);
   j["nees_within_95_pct"] = m.nees_within_95_pct;
   j["convergence_time_s"] = m.convergence_time_s ? ordered_json(*m.convergence_time_s) : ordered_json(nullptr);
+  j["rms_after_convergence_m"] = json_number(m.rms_after_convergence_m);
+  j["overconfident_fixes"] = m.overconfident_fixes;
   return j;
 }
 

@@ -56,6 +56,30 @@ TEST(Evaluation, ErrorsAndNeesOfKnownOffsets) {
   EXPECT_NEAR(errors[0].horizontal_m, 5.0, 1e-4);
   EXPECT_NEAR(errors[0].nees, 1.0, 1e-4);
   EXPECT_NEAR(errors[0].sigma_horizontal_m, std::sqrt(50.0), 1e-12);
+  EXPECT_NEAR(errors[0].sigma_major_m, 5.0, 1e-12);
+}
+
+TEST(Evaluation, MajorAxisOfACorrelatedCovariance) {
+  const auto truth = straight_north();
+  auto e = estimate_at(20.0, 20.0, 0.0, 0.0);
+  e.cov_NE_m2 << 5.0, 4.0, 4.0, 5.0;  // eigenvalues 9 and 1
+  const auto errors = errors_against_truth(truth, {e});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NEAR(errors[0].sigma_major_m, 3.0, 1e-12);
+}
+
+TEST(Evaluation, OverconfidentFixesAndRmsAfterConvergence) {
+  std::vector<ErrorSample> errors;
+  // 30 m off claiming 3 m (overconfident), 30 m off claiming 10 m (honest), then 2 m errors from t = 2 s.
+  errors.push_back({0, 0, 0, 0, 30.0, 0, 1, 3.0});
+  errors.push_back({1'000'000'000, 0, 0, 0, 30.0, 0, 1, 10.0});
+  errors.push_back({2'000'000'000, 0, 0, 0, 2.0, 0, 1, 1.0});
+  errors.push_back({3'000'000'000, 0, 0, 0, 4.0, 0, 1, 1.0});
+  const auto m = summarize(errors, 20.0);
+  EXPECT_EQ(m.overconfident_fixes, 1u);
+  ASSERT_TRUE(m.convergence_time_s.has_value());
+  EXPECT_NEAR(*m.convergence_time_s, 2.0, 1e-12);
+  EXPECT_NEAR(m.rms_after_convergence_m, std::sqrt((4.0 + 16.0) / 2.0), 1e-12);
 }
 
 TEST(Evaluation, SummaryStatistics) {
@@ -79,6 +103,7 @@ TEST(Evaluation, SummaryStatistics) {
 TEST(Evaluation, NeverConvergedAndNoFixes) {
   std::vector<ErrorSample> errors = {{0, 0, 0, 0, 50.0, 1, 1}, {1, 0, 0, 0, 5.0, 1, 1}, {2, 0, 0, 0, 60.0, 1, 1}};
   EXPECT_FALSE(summarize(errors, 20.0).convergence_time_s.has_value());
+  EXPECT_TRUE(std::isnan(summarize(errors, 20.0).rms_after_convergence_m));
   const auto empty = summarize({}, 20.0);
   EXPECT_EQ(empty.fixes, 0u);
   EXPECT_TRUE(std::isnan(empty.rms_horizontal_error_m));

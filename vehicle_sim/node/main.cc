@@ -19,6 +19,7 @@
 #include "common/dds/node_options.h"
 #include "common/terrain/terrain_config.h"
 #include "vehicle_sim/node/truth_messages.h"
+#include "vehicle_sim/trajectory_file.h"
 #include "vehicle_sim/vehicle_config.h"
 #include "vehicle_sim/vehicle_simulator.h"
 
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double step_s = 0.1;
   std::unique_ptr<vehicle::VehicleSimulator> sim;
+  std::unique_ptr<vehicle::TrueTrajectory> trajectory;
   try {
     if (node.config_file.empty()) throw config::Error("vehicle_sim: --config FILE is required");
     auto doc = config::Document::from_file(node.config_file);
@@ -70,6 +72,8 @@ int main(int argc, char** argv) {
     scenario.get("seed", seed);
     scenario.get("step_s", step_s, config::Check::positive());
     scenario.get("dir", dir);
+    double duration_s = 0;
+    scenario.get("duration_s", duration_s);
     config = vehicle::read_vehicle_config(root.section("vehicle"));
     // Relative terrain paths are relative to the scenario file's folder when the runner names it.
     terrain_config = dir.empty() ? terrain::read_terrain_config(root.section("terrain"))
@@ -81,17 +85,56 @@ int main(int argc, char** argv) {
                           std::to_string(config.period_ns()) + " ns) must divide the macro step (" +
                           std::to_string(step_ns) + " ns)");
     }
-    const auto params = vehicle::load_vehicle_params(vehicle::vehicle_file(config, executable_dir()));
     auto truth = terrain::build_truth(terrain_config, seed);
-    sim = std::make_unique<vehicle::VehicleSimulator>(config, params, truth, seed);
-    spdlog::info("{}: {} ({}), dynamics at {} Hz, steering on {}, {} waypoints, terrain {}", node.participant.name,
-                 params.name, vehicle::vehicle_file(config, executable_dir()).string(), config.rate_hz,
-                 sim->steers_on_nav() ? "nav" : "truth", sim->path().size(), truth->source());
+    if (config.trajectory) {
+      try {
+        trajectory = std::make_unique<vehicle::TrueTrajectory>(*config.trajectory, truth);
+      } catch (const CsvError& e) {
+        throw config::Error(config.trajectory->where + ": key 'vehicle.trajectory': " + e.what());
+      }
+      if (duration_s > trajectory->end_s() + 1e-9) {
+        throw config::Error(config.trajectory->where + ": key 'vehicle.trajectory': the files cover " +
+                            std::to_string(trajectory->end_s()) + " s from start_time_s, the run lasts " +
+                            std::to_string(duration_s) + " s");
+      }
+      spdlog::info("{}: true trajectory from {} ({} records) and {} ({} records), {:.1f} s from trajectory time {:.3f} s",
+                   node.participant.name, config.trajectory->position_csv.string(), trajectory->position_records(),
+                   config.trajectory->attitude_csv.string(), trajectory->attitude_records(), trajectory->end_s(),
+                   trajectory->start_time_s());
+    } else {
+      const auto params = vehicle::load_vehicle_params(vehicle::vehicle_file(config, executable_dir()));
+      sim = std::make_unique<vehicle::VehicleSimulator>(config, params, truth, seed);
+      spdlog::info("{}: {} ({}), dynamics at {} Hz, steering on {}, {} waypoints, terrain {}", node.participant.name,
+                   params.name, vehicle::vehicle_file(config, executable_dir()).string(), config.rate_hz,
+                   sim->steers_on_nav() ? "nav" : "truth", sim->path().size(), truth->source());
+    }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
-
+  if (trajectory) {
+    // Simulator 2: publish the file's truth at the dynamics rate; nothing steers.
+    try {
+      terrlab::dds::Participant participant(node.participant);
+      terrlab::dds::LockstepParticipant lockstep(participant, {"vehicle_sim", std::chrono::milliseconds(10000),
+                                                      std::chrono::milliseconds(600000), &terrlab::dds::stop_requested()});
+      auto& truth_out = lockstep.publish<msg::VehicleTruth>();
+      const SimTime period(config.period_ns());
+      SimTime next(0);
+      lockstep.run([&](const terrlab::dds::StepContext& step) {
+        while (next <= step.t && to_seconds(next) <= trajectory->end_s() + 1e-9) {
+          auto m = vehicle::to_message(trajectory->at(next));
+          truth_out.write(m);
+          next += period;
+        }
+      });
+      write_metrics(fs::path(node.config_file).replace_extension(".metrics.json"), std::nullopt, 0, true);
+      return 0;
+    } catch (const std::exception& e) {
+      spdlog::error("{}: {}", node.participant.name, e.what());
+      return 1;
+    }
+  }
   try {
     terrlab::dds::Participant participant(node.participant);
     terrlab::dds::LockstepParticipant lockstep(participant, {"vehicle_sim", std::chrono::milliseconds(10000),

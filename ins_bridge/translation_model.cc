@@ -1,0 +1,80 @@
+#include "ins_bridge/translation_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/core/rotations.h"
+#include "common/core/wgs84.h"
+
+namespace terrlab::ins {
+
+TranslationModel::TranslationModel(const TranslationOptions& o) : options_(o) {
+  for (double v : {o.north_m, o.east_m, o.down_m}) {
+    if (!std::isfinite(v)) throw std::invalid_argument("translation model: the translation must be finite");
+  }
+  for (double v : {o.horizontal_std_m, o.depth_std_m, o.attitude_std_rad}) {
+    if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("translation model: standard deviations must be >= 0");
+  }
+  if (!(o.history_s > 0)) throw std::invalid_argument("translation model: history_s must be > 0");
+}
+
+void TranslationModel::add_truth(const TruthSample& truth) {
+  if (!history_.empty() && truth.t <= history_.back().t) return;
+  history_.push_back(truth);
+  const SimTime keep = from_seconds(options_.history_s);
+  while (history_.size() > 1 && truth.t - history_.front().t > keep) history_.pop_front();
+}
+
+FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
+  ++rejected_;
+  return FixOutcome::kRejectedInvalid;
+}
+
+NavOutput TranslationModel::translated(const TruthSample& truth) const {
+  NavOutput o;
+  o.t = truth.t;
+  // The offset is applied at the truth's own depth, so the translation is the same metres everywhere.
+  const auto p = geo::offset({truth.lat_rad, truth.lon_rad}, options_.north_m, options_.east_m, -truth.depth_m);
+  o.lat_rad = p.lat;
+  o.lon_rad = p.lon;
+  o.depth_m = truth.depth_m + options_.down_m;
+  o.roll_rad = truth.roll_rad;
+  o.pitch_rad = truth.pitch_rad;
+  o.heading_rad = truth.heading_rad;
+  o.north_std_m = o.east_std_m = options_.horizontal_std_m;
+  o.depth_std_m = options_.depth_std_m;
+  o.roll_std_rad = o.pitch_std_rad = o.heading_std_rad = options_.attitude_std_rad;
+  o.cov_NE_m2 = Eigen::Matrix2d::Identity() * options_.horizontal_std_m * options_.horizontal_std_m;
+  o.v_N_mps = truth.v_N_mps;
+  o.fixes_rejected = rejected_;
+  return o;
+}
+
+bool TranslationModel::is_epoch(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const TruthSample& s, SimTime x) { return s.t < x; });
+  return it != history_.end() && it->t == t;
+}
+
+std::optional<NavOutput> TranslationModel::nav_at(SimTime t) const {
+  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const TruthSample& s, SimTime x) { return s.t < x; });
+  if (it == history_.end() || it->t != t) return std::nullopt;
+  return translated(*it);
+}
+
+std::optional<NavOutput> TranslationModel::predict(SimTime t) const {
+  if (history_.empty() || t < history_.back().t) return std::nullopt;
+  TruthSample moved = history_.back();
+  const double dt_s = to_seconds(t - moved.t);
+  if (dt_s > 0) {
+    const auto p = geo::offset({moved.lat_rad, moved.lon_rad}, moved.v_N_mps.x() * dt_s, moved.v_N_mps.y() * dt_s,
+                               -moved.depth_m);
+    moved.lat_rad = p.lat;
+    moved.lon_rad = p.lon;
+    moved.depth_m += moved.v_N_mps.z() * dt_s;
+    moved.t = t;
+  }
+  return translated(moved);
+}
+
+}  // namespace terrlab::ins

@@ -1,0 +1,47 @@
+#pragma once
+
+/// TerrLab's second simulator's navigation (paper section IV, simulator 2): the true trajectory (a
+/// post-processed real one) moved by a pure, constant 3D translation. It stands for a real-time
+/// solution that is off by an unknown but fixed amount, which the terrain navigation must find. The
+/// reported covariance is what the configuration declares (the user's belief about the offset); fixes
+/// are not fused (a translated truth has nothing to correct: aiding is a configuration error).
+
+#include <cstdint>
+#include <deque>
+
+#include "ins_bridge/nav_model.h"
+
+namespace terrlab::ins {
+
+struct TranslationOptions {
+  double north_m = 0, east_m = 0, down_m = 0;  ///< the translation, local level frame at the truth
+  double horizontal_std_m = 10;                ///< declared 1-sigma of the north and east offsets
+  double depth_std_m = 0.5;
+  double attitude_std_rad = 0.0017;            ///< declared roll/pitch/heading 1-sigma (attitude is the truth's)
+  double history_s = 30;
+};
+
+class TranslationModel final : public NavModel {
+ public:
+  /// Throws std::invalid_argument for non-finite values, negative standard deviations or history_s <= 0.
+  explicit TranslationModel(const TranslationOptions& options);
+
+  void add_truth(const TruthSample& truth) override;
+  /// Counted as rejected: there is no filter to fuse it into.
+  FixOutcome add_fix(const PositionFixSample& fix) override;
+  std::optional<NavOutput> nav_at(SimTime t) const override;
+  /// The latest truth moved on by its velocity to t, then translated.
+  std::optional<NavOutput> predict(SimTime t) const override;
+  bool is_epoch(SimTime t) const override;
+  std::uint32_t fixes_accepted() const override { return 0; }
+  std::uint32_t fixes_rejected() const override { return rejected_; }
+
+ private:
+  NavOutput translated(const TruthSample& truth) const;
+
+  TranslationOptions options_;
+  std::deque<TruthSample> history_;
+  std::uint32_t rejected_ = 0;
+};
+
+}  // namespace terrlab::ins
