@@ -73,7 +73,7 @@ TEST(InsConfig, EmptyAidingIsOpenLoop) {
 
 TEST(InsConfig, ErrorsNameKeyAndLine) {
   EXPECT_EQ(error_of("ins:\n  model: kalman\n"),
-            "scenario.yaml:2: key 'ins.model': must be one of [bias, strapdown, external], got 'kalman'");
+            "scenario.yaml:2: key 'ins.model': must be one of [bias, strapdown, external, translation], got 'kalman'");
   EXPECT_NE(error_of("ins:\n  rate_hz: 5\n").find("scenario.yaml:2: key 'ins.rate_hz': must be"), std::string::npos);
   EXPECT_NE(error_of("ins:\n  imu:\n    grade: military\n").find("scenario.yaml:3: key 'ins.imu.grade'"),
             std::string::npos);
