@@ -9,11 +9,12 @@ terrlab_library(terrlab_runner
     replay_command.cc
     evaluation.cc
     run_outputs.cc
+    report_data.cc
     report_command.cc
     montecarlo_command.cc
     components.cc
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
-       terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav)
+       terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav terrlab_nav_node)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command terrlab_sensor_command CLI11::CLI11)
 # `terrlab run` starts the component nodes: build them with it.

@@ -67,6 +67,119 @@ def hillshade_image(run_dir, lat0, lon0):
     return shade, (e.min(), e.max(), n.min(), n.max())
 
 
+def interp(rows, t, key):
+    """Linear interpolation of column key of rows (sorted by t_s) at time t; NaN outside."""
+    ts = col(rows, "t_s")
+    vs = col(rows, key)
+    import bisect
+    i = bisect.bisect_left(ts, t)
+    if i < len(ts) and ts[i] == t:
+        return vs[i]
+    if i == 0 or i >= len(ts):
+        return math.nan
+    a = (t - ts[i - 1]) / (ts[i] - ts[i - 1])
+    return vs[i - 1] + a * (vs[i] - vs[i - 1])
+
+
+def snapshot_figure(run_dir, truth, nav, fixes):
+    """The estimators' beliefs at a few times (PMF density cells, PF particles), centred on the true
+    position, with the navigation (a priori) and the estimator's fix: like the TerrLab paper's Figures 3-4."""
+    snaps = {}
+    for name in sorted(os.listdir(run_dir)):
+        if name.startswith("snapshot_") and name.endswith(".csv"):
+            rows = read_csv(os.path.join(run_dir, name))
+            if rows:
+                snaps[name[9:-4]] = rows
+    if not snaps or not truth:
+        return None
+    times = {n: sorted({float(r["t_s"]) for r in rows}) for n, rows in snaps.items()}
+    ncols = max(len(t) for t in times.values())
+    fig, axes = plt.subplots(len(snaps), ncols, figsize=(3.2 * ncols, 3.1 * len(snaps)), squeeze=False)
+    for row, (name, rows) in enumerate(snaps.items()):
+        for c in range(ncols):
+            ax = axes[row, c]
+            if c >= len(times[name]):
+                ax.axis("off")
+                continue
+            t = times[name][c]
+            lat0, lon0 = interp(truth, t, "lat_deg"), interp(truth, t, "lon_deg")
+            sel = [r for r in rows if float(r["t_s"]) == t]
+            n, e = local_ne(sel, lat0, lon0)
+            v = col(sel, "value")
+            kind = sel[0]["kind"]
+            if kind == "pdf":
+                sc = ax.scatter(e, n, c=v, s=4, marker="s", cmap="viridis", linewidths=0)
+            else:
+                sc = ax.scatter(e, n, c=v, s=2, cmap="viridis", linewidths=0)
+            ax.plot([0], [0], "k+", ms=12, mew=2, label="truth")
+            if nav:
+                nn, ne = local_ne([{"lat_deg": interp(nav, t, "lat_deg"), "lon_deg": interp(nav, t, "lon_deg")}], lat0, lon0)
+                ax.plot(ne, nn, "rx", ms=9, mew=2, label="navigation")
+            fx = fixes.get(name, [])
+            if fx:
+                fn, fe = local_ne([{"lat_deg": interp(fx, t, "lat_deg"), "lon_deg": interp(fx, t, "lon_deg")}], lat0, lon0)
+                ax.plot(fe, fn, "o", mfc="none", color="cyan", ms=9, mew=2, label="estimate")
+            ax.set_aspect("equal")
+            ax.set_title(f"{name} ({'density' if kind == 'pdf' else 'particles'}) t = {t:.0f} s", fontsize=8)
+            ax.tick_params(labelsize=7)
+            if c == 0:
+                ax.set_ylabel("north of truth [m]", fontsize=7)
+            if row == len(snaps) - 1:
+                ax.set_xlabel("east of truth [m]", fontsize=7)
+            if row == 0 and c == 0:
+                ax.legend(loc="lower left", fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "snapshots.png"), dpi=90)
+    plt.close(fig)
+    return ("snapshots.png", "Estimator beliefs at a few times (PMF density, particle cloud), centred on the truth: "
+            "+ truth, x navigation, o estimate")
+
+
+def residual_figure(run_dir):
+    """Each beam's measured depth minus the DTM at its footprint, placed by the true pose and by the
+    navigation, over time and as histograms, one row per sensor."""
+    sensors = {}
+    for name in sorted(os.listdir(run_dir)):
+        if name.startswith("residuals_") and name.endswith(".csv"):
+            rows = read_csv(os.path.join(run_dir, name))
+            if rows:
+                sensors[name[10:-4]] = rows
+    if not sensors:
+        return None
+    fig, axes = plt.subplots(len(sensors), 2, figsize=(10, 2.8 * len(sensors)), squeeze=False,
+                             gridspec_kw={"width_ratios": [3, 1]})
+    for row, (name, rows) in enumerate(sensors.items()):
+        t = col(rows, "t_s")
+        rt = col(rows, "residual_truth_m")
+        rn = col(rows, "residual_nav_m")
+        ax = axes[row, 0]
+        ax.plot(t, rn, ".", ms=1, color="tab:red", alpha=0.5, label="footprint by navigation")
+        ax.plot(t, rt, ".", ms=1, color="k", alpha=0.5, label="footprint by truth")
+        ax.set_ylabel("measured - DTM [m]", fontsize=8)
+        ax.set_title(name, fontsize=9)
+        ax.legend(loc="upper right", fontsize=7, markerscale=6)
+        good_t = [x for x in rt if not math.isnan(x)]
+        good_n = [x for x in rn if not math.isnan(x)]
+        ax2 = axes[row, 1]
+        if good_t:
+            lim = max(1.0, sorted(abs(x) for x in good_t)[int(0.99 * (len(good_t) - 1))] * 1.5)
+            ax.set_ylim(-4 * lim, 4 * lim)
+            bins = [(-lim + 2 * lim * k / 40) for k in range(41)]
+            ax2.hist(good_t, bins=bins, color="k", alpha=0.6, label="truth")
+            if good_n:
+                ax2.hist(good_n, bins=bins, color="tab:red", alpha=0.4, label="navigation")
+            mean = sum(good_t) / len(good_t)
+            std = math.sqrt(sum((x - mean) ** 2 for x in good_t) / max(1, len(good_t) - 1))
+            ax2.set_title(f"by truth: mean {mean:.2f} m, std {std:.2f} m", fontsize=8)
+        ax2.tick_params(labelsize=7)
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "residuals.png"), dpi=90)
+    plt.close(fig)
+    return ("residuals.png", "Sensor residuals against the DTM: measured bottom depth minus the DTM at the footprint "
+            "(by truth: sensor and DTM errors; by navigation: also the navigation error)")
+
+
 def campaign_page(out_dir):
     """campaign.html: the Monte Carlo summary of campaign.json with box plots of the per-run figures."""
     with open(os.path.join(out_dir, "campaign.json")) as f:
@@ -189,10 +302,17 @@ def main(run_dir):
         plt.close(fig)
         images.append(("nees.png", "Horizontal NEES with the chi-square 95 % band"))
 
+    snap_image = snapshot_figure(run_dir, truth, nav, fixes)
+    if snap_image:
+        images.append(snap_image)
+    resid_image = residual_figure(run_dir)
+    if resid_image:
+        images.append(resid_image)
+
     run = metrics.get("run", {})
     rows_html = []
     keys = ["fixes", "rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean",
-            "nees_within_95_pct", "convergence_time_s"]
+            "nees_within_95_pct", "convergence_time_s", "rms_after_convergence_m", "overconfident_fixes"]
 
     def fmt(v):
         if v is None:
@@ -216,9 +336,9 @@ td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}} img{{max-width:1
 {fmt(run.get('steps'))} steps, {fmt(run.get('rejected_samples'))} samples rejected.</p>
 <h2>Estimators</h2>
 <table><tr><th></th>{''.join(f'<th>{k}</th>' for k in keys)}</tr>
-{''.join(rows_html) if rows_html else '<tr><td colspan="9">no navigation in this run</td></tr>'}</table>
+{''.join(rows_html) if rows_html else '<tr><td colspan="11">no navigation in this run</td></tr>'}</table>
 {''.join(f'<h2>{html.escape(c)}</h2><img src="{f}" alt="{html.escape(c)}">' for f, c in images)}
-<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv.</p>
+<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv, snapshot_*.csv, residuals_*.csv, dtm_grid.csv.</p>
 </body></html>
 """
     with open(os.path.join(run_dir, "report.html"), "w") as f:

@@ -18,6 +18,7 @@
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
 #include "scenarios/runner/report_command.h"
+#include "scenarios/runner/report_data.h"
 #include "scenarios/runner/run_outputs.h"
 #include "scenarios/runner/scenario.h"
 
@@ -212,7 +213,7 @@ int run_scenario(const RunOptions& options) {
   info.rejected_samples = rejected;
   try {
     write_run_outputs(out_dir, info);
-    if (sc.report) write_dtm_grid(out_dir, out_dir / "scenario.yaml", scenario_dir);
+    if (sc.report) write_report_data(out_dir, out_dir / "scenario.yaml", scenario_dir);
     if (sc.report && make_report(out_dir) != 0 && exit_code == kOk) exit_code = kRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "terrlab: evaluating the run: " << e.what() << "\n";

@@ -242,27 +242,6 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
   if (!out) throw std::runtime_error("cannot write " + (run_dir / "metrics.json").string());
 }
 
-void write_dtm_grid(const fs::path& run_dir, const fs::path& scenario_file, const fs::path& base_dir) {
-  auto doc = config::Document::from_file(scenario_file);
-  auto root = doc.root();
-  if (!root.has("terrain")) return;
-  uint64_t seed = 1;
-  root.get("seed", seed);
-  const auto cfg = terrain::read_terrain_config(root.section("terrain"), base_dir);
-  const auto truth = terrain::build_truth(cfg, seed);
-  const auto dtm = terrain::build_dtm(cfg, *truth, seed);
-  const int step = std::max(1, std::max(dtm->rows(), dtm->cols()) / 300);
-  Csv csv(run_dir / "dtm_grid.csv", "lat_deg,lon_deg,depth_m,row,col");
-  for (int r = 0; r < dtm->rows(); r += step) {
-    for (int c = 0; c < dtm->cols(); c += step) {
-      const auto p = dtm->frame().to_geodetic(dtm->node_position(r, c));
-      csv.row() << num(p.lat_rad * kDeg) << ',' << num(p.lon_rad * kDeg) << ',' << num(dtm->depth_m(r, c)) << ',' << r / step
-                << ',' << c / step << '\n';
-    }
-  }
-  csv.check();
-}
-
 int evaluate_run(const fs::path& run_dir) {
   RunInfo info;
   try {

@@ -23,12 +23,6 @@ struct RunInfo {
 /// estimators). Throws std::runtime_error naming the file on an unreadable recording.
 void write_run_outputs(const std::filesystem::path& run_dir, const RunInfo& info, double convergence_threshold_m = 20.0);
 
-/// Writes dtm_grid.csv (lat_deg, lon_deg, depth_m; at most about 300 x 300 nodes) of the DTM the scenario's
-/// terrain section gives (relative paths against base_dir), for the report's hillshade. Does nothing
-/// without a terrain section.
-void write_dtm_grid(const std::filesystem::path& run_dir, const std::filesystem::path& scenario_file,
-                    const std::filesystem::path& base_dir);
-
 /// `terrlab evaluate RUN_DIR`: recomputes the CSV files and metrics.json, keeping metrics.json's run section.
 int evaluate_run(const std::filesystem::path& run_dir);
 
