@@ -7,6 +7,7 @@ terrlab_library(terrlab_runner
     recorder.cc
     run_command.cc
     replay_command.cc
+    recording_source.cc
     evaluation.cc
     run_outputs.cc
     report_data.cc

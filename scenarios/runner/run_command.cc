@@ -17,6 +17,7 @@
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
+#include "scenarios/runner/recording_source.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/report_data.h"
 #include "scenarios/runner/run_outputs.h"
@@ -89,6 +90,31 @@ int run_scenario(const RunOptions& options) {
   }
   const fs::path out_dir = options.out_dir ? *options.out_dir : fs::path(sc.output_dir);
   const fs::path scenario_dir = fs::absolute(options.scenario).parent_path();
+  std::unique_ptr<RecordingSource> replay;
+  if (sc.replay) {
+    // Loaded and checked before anything starts: its step must be the run's, and it must last the run.
+    try {
+      replay = std::make_unique<RecordingSource>(sc.replay->recording, sc.replay->topics);
+    } catch (const std::exception& e) {
+      std::cerr << "terrlab: " << sc.replay->where << ": " << e.what() << "\n";
+      return kBadInput;
+    }
+    if (replay->step_ns() != sc.step().count()) {
+      std::cerr << "terrlab: " << sc.replay->where << ": the recording's step is " << replay->step_ns() * 1e-9
+                << " s, the scenario's step_s " << sc.step_s << " s\n";
+      return kBadInput;
+    }
+    if (replay->last_step() < sc.steps()) {
+      std::cerr << "terrlab: " << sc.replay->where << ": the recording lasts " << static_cast<double>(replay->last_step()) * sc.step_s
+                << " s, the scenario's duration_s " << sc.duration_s << " s\n";
+      return kBadInput;
+    }
+    if (fs::exists(out_dir) && fs::equivalent(sc.replay->recording.parent_path(), out_dir)) {
+      std::cerr << "terrlab: " << sc.replay->where << ": the run would overwrite the recording it replays (output "
+                << out_dir.string() << ")\n";
+      return kBadInput;
+    }
+  }
   try {
     fs::create_directories(out_dir / "logs");
     fs::create_directories(out_dir / "config");
@@ -136,6 +162,14 @@ int run_scenario(const RunOptions& options) {
 
     dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file()});
     Recorder recorder(participant, out_dir / "record.mcap");
+    if (replay) replay->open(participant);
+    // The replay's writers belong to `participant` and must go before it, however this block is left.
+    struct CloseReplay {
+      RecordingSource* source;
+      ~CloseReplay() {
+        if (source) source->close();
+      }
+    } close_replay{replay.get()};
     dds::Writer<msg::ScenarioConfig> config_writer(participant);
     {
       msg::ScenarioConfig cfg;
@@ -159,7 +193,10 @@ int run_scenario(const RunOptions& options) {
                               e.name);
       }
     };
-    hooks.step_sent = [&](const msg::ClockStep& s) { recorder.on_step_sent(s); };
+    hooks.step_sent = [&](const msg::ClockStep& s) {
+      recorder.on_step_sent(s);
+      if (replay) replay->publish_until(s.t_ns());
+    };
     hooks.step_done = [&](const msg::ClockStep& s, const std::vector<msg::ClockAck>& acks) {
       recorder.on_step_done(s, acks, coordinator_ptr->written_counts());
       steps_done = s.step() + 1;
@@ -173,7 +210,8 @@ int run_scenario(const RunOptions& options) {
     copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.ready_timeout_s * 1000));
     copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.step_timeout_s * 1000));
     copt.finish_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
-    dds::Coordinator coordinator(participant, copt, hooks, recorder.readers());
+    dds::Coordinator coordinator(participant, copt, hooks, recorder.readers(),
+                                 replay ? replay->writers() : std::vector<const dds::UntypedWriter*>{});
     coordinator_ptr = &coordinator;
     try {
       coordinator.wait_ready();

@@ -1,5 +1,6 @@
 #include "scenarios/runner/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -59,6 +60,31 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     sc.participants.push_back(std::move(spec));
   }
   const auto scenario_dir = std::filesystem::absolute(file).parent_path();
+  if (root.has("replay")) {
+    auto r = root.section("replay");
+    ReplaySettings rs;
+    std::string recording;
+    r.require("recording", recording);
+    rs.where = r.where("recording") + ": key 'replay.recording'";
+    rs.recording = std::filesystem::path(recording).is_absolute() ? std::filesystem::path(recording)
+                                                                  : (scenario_dir / recording).lexically_normal();
+    if (!std::filesystem::is_regular_file(rs.recording)) r.fail("recording", "no such recording: " + rs.recording.string());
+    rs.topics = {"VehicleTruth", "NavSolution", "BathyPing", "SensorInfo"};
+    r.get("topics", rs.topics);
+    // A replayed topic must not also come from a simulated component.
+    auto has = [&](const std::string& t) { return std::find(rs.topics.begin(), rs.topics.end(), t) != rs.topics.end(); };
+    if (has("VehicleTruth") && root.has("vehicle")) r.fail("topics", "VehicleTruth is replayed: remove the vehicle: section (or the topic)");
+    if (has("NavSolution") && root.has("ins")) r.fail("topics", "NavSolution is replayed: remove the ins: section (or the topic)");
+    if (has("BathyPing") && root.has("sensors")) {
+      for (auto sensor : root.list("sensors")) {
+        std::string source = "simulated";
+        if (sensor.has("source")) sensor.get("source", source);
+        if (source == "simulated") sensor.fail("source", "BathyPing is replayed: set source: replay for every sensor");
+      }
+    }
+    r.finish();
+    sc.replay = rs;
+  }
   read_component_sections(root, scenario_dir);
   root.finish();
   sc.resolved = doc.resolved();

@@ -3,6 +3,7 @@
 /// have not landed yet are not accepted: an unknown key is an error naming it and its line.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,15 @@ struct RunSettings {
   double finish_timeout_s = 10.0;    ///< participants must report FINISHED within this after STOP (they take ms; the margin is for loaded machines, where a late FINISHED would be missing from the recording)
 };
 
+/// `replay:`: data topics of a recording fed into the run in place of their publishers (real navigation
+/// and pings recorded on a mission, or an earlier run), see recording_source.h.
+///   replay: {recording: RUN/record.mcap, topics: [VehicleTruth, NavSolution, BathyPing, SensorInfo]}
+struct ReplaySettings {
+  std::filesystem::path recording;   ///< absolute (relative to the scenario file's folder in the file)
+  std::vector<std::string> topics;
+  std::string where;                 ///< "FILE:LINE: key 'replay.recording'" for errors found loading it
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name = "scenario";
@@ -40,6 +50,7 @@ struct Scenario {
   bool report = true;                ///< output.report: make report.html after the run
   RunSettings run;
   std::vector<ParticipantSpec> participants;
+  std::optional<ReplaySettings> replay;
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
