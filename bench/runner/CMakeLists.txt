@@ -1,0 +1,2 @@
+terrlab_benchmark(closed_loop_bench SOURCES closed_loop_bench.cc DEPS terrlab_test_command)
+add_dependencies(closed_loop_bench terrlab vehicle_sim sensor_sim ins_bridge terrain_nav)
