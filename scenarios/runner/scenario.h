@@ -27,7 +27,7 @@ struct ParticipantSpec {
 
 struct RunSettings {
   double ready_timeout_s = 30.0;     ///< every participant must be READY (and matched) within this
-  double step_timeout_s = 1.5;       ///< a step (after step 0, which gets ready_timeout_s) not acknowledged within this aborts the run
+  double step_timeout_s = 5.0;       ///< a step (after step 0, which gets ready_timeout_s) not acknowledged within this aborts the run (5 s: a loaded 2-core machine once took over 1.5 s for a step)
   double finish_timeout_s = 10.0;    ///< participants must report FINISHED within this after STOP (they take ms; the margin is for loaded machines, where a late FINISHED would be missing from the recording)
 };
 

@@ -33,7 +33,7 @@ std::vector<std::string> mark_step(const fs::path& out, int index) {
 /// A long run (6000 steps) of the four test participants, started in the background.
 std::unique_ptr<Command> start_long_run(const fs::path& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv = {bin("terrlab"), "run", scenario("four_participants.yaml"), "--out", out.string(),
-                                   "--set", "duration_s=600"};
+                                   "--set", "duration_s=600", "--set", "run.step_timeout_s=1.5"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return std::make_unique<Command>(argv);
 }
