@@ -13,6 +13,7 @@ terrlab_library(terrlab_nav
     pmf_3d.cc
     tercom.cc
     particle_filter.cc
+    ziggurat_normal.cc
     decimation.cc
     batch_processor.cc
     terrain_navigator.cc

@@ -38,6 +38,7 @@ class ParticleFilter final : public Estimator {
 
  private:
   void resample();
+  void diffuse();
   bool three_d_;
   RandomStream prior_rng_, process_rng_, resample_rng_;
   std::vector<double> n_, e_, b_, w_;  ///< north, east, depth bias (3D) per particle; weights
@@ -45,8 +46,11 @@ class ParticleFilter final : public Estimator {
   std::vector<double> level_var_;
   std::vector<double> bias_var_;       ///< 3D Rao-Blackwellised: variance of b_ per particle
   Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
-  std::vector<terrain::NorthEast> pts_;
-  std::vector<double> lv_, iv_;  ///< per valid beam of a particle: log var, 1 / var
+  // Scratch of an update, kept between calls (no allocation in the hot path).
+  std::vector<terrain::NorthEast> pts_;        ///< footprints, beam-major: [b * N + i]
+  std::vector<double> z_, vb_, logv_, wbar_;   ///< per beam: bottom depth, variance without the DTM, ...
+  std::vector<double> ll_, chi2_;              ///< per particle: log-likelihood, chi2 per beam
+  std::vector<double> ee_, vv_, lv_, iv_, tmp_;  ///< per valid beam of a particle (general path)
   terrain::MapSamples samples_;
   std::size_t beams_used_ = 0;
 };

@@ -4,32 +4,26 @@
 /// grid is laid out over the mean +- sigma_span sigma per axis (refined around the mass when it
 /// contracts, widened when it spreads or touches the border), never finer than min_cell_m nor
 /// wider than the prior window, and the density is resampled onto it (bilinear).
-#include "terrain_nav/estimator.h"
-#include "terrain_nav/pmf_likelihood.h"
-#include "terrain_nav/point_mass_grid.h"
+#include "terrain_nav/pmf_2d.h"
 
 namespace terrlab::nav {
 
 class Pmf2dAdaptive final : public Estimator {
  public:
   explicit Pmf2dAdaptive(EstimatorConfig config) : Estimator(std::move(config)) {}
-  Snapshot snapshot() const override { return grid_.snapshot(); }
-  const PointMassGrid& grid() const { return grid_; }
+  Snapshot snapshot() const override { return f_.grid.snapshot(); }
+  const PointMassGrid& grid() const { return f_.grid; }
 
  protected:
   void do_reset(const Prior& prior) override;
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
-  Estimate do_estimate() const override;
-  void do_shift(const Eigen::Vector2d& d) override { grid_.translate(d); }
+  Estimate do_estimate() const override { return f_.estimate(config_.estimate); }
+  void do_shift(const Eigen::Vector2d& d) override { f_.grid.translate(d); }
 
  private:
   void adapt();
-  PointMassGrid grid_;
-  GridLikelihood lik_;
-  GridMeasurement gm_;
-  double bias_m_ = 0.0, bias_var_m2_ = 0.0;
-  std::size_t beams_used_ = 0;
+  Grid2dFilter f_;
 };
 
 }  // namespace terrlab::nav
