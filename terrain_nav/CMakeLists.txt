@@ -12,6 +12,7 @@ terrlab_library(terrlab_nav
     pmf_2d_adaptive.cc
     pmf_3d.cc
     tercom.cc
+    dtm_gradient_noise.cc
     particle_filter.cc
     ziggurat_normal.cc
     decimation.cc

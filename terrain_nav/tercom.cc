@@ -1,8 +1,11 @@
 #include "terrain_nav/tercom.h"
 
+#include "terrain_nav/dtm_gradient_noise.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -109,12 +112,21 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
       wsum += w[b];
     }
     if (config_.profile == ProfileMode::kAbsolute || wsum == 0) gbar.setZero(); else gbar /= wsum;
+    // Fisher information sum w (g g^T - C): C the covariance of the DTM error's gradient, which
+    // a DTM gradient carries on top of the terrain's (the node errors are already in var_b, so
+    // their gradients are no information; measured: without C the sigma came out 0.48-0.65x the
+    // PMF's). The expected Hessian of the PMF's log-likelihood has the same -C from the residuals
+    // times the DTM error's curvature.
     Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
     for (std::size_t b = 0; b < beams.size(); ++b) {
       if (w[b] == 0) continue;
       const Eigen::Vector2d g = Eigen::Vector2d(s.ddepth_dnorth[b], s.ddepth_deast[b]) - gbar;
       info += w[b] * g * g.transpose();
+      if (const std::optional<Eigen::Matrix2d> C = dtm_gradient_noise_cov(map, pts[b])) info -= w[b] * *C;
     }
+    // The debiased sum can lose definiteness where the terrain is flatter than the DTM's noise.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+    info = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
     // Information no better than the window allows (uniform prior over the search area).
     const double hw = config_.half_width_m;
     info += Eigen::Matrix2d::Identity() * 3.0 / (hw * hw);
@@ -122,8 +134,7 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     // The large-batch assumption fails when the surface has other minima or a long valley (flat or
     // self-similar terrain): then the surface spreads far wider than the ML theory says. Where the
     // surface's covariance exceeds 9x (3x in sigma) the theoretical one in some direction, report
-    // the surface's. (The theory also counts the DTM node-noise gradients as information, so even
-    // where it holds it is somewhat optimistic.)
+    // the surface's.
     const Eigen::Matrix2d excess = cov_pdf - 9.0 * cov_;
     if (excess.eigenvalues().real().maxCoeff() > 0.0) cov_ = cov_pdf;
   }

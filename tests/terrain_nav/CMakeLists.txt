@@ -9,6 +9,7 @@ terrlab_test(terrain_nav_tercom_test SOURCES tercom_test.cc DEPS terrlab_nav_tes
 terrlab_test(terrain_nav_decimation_test SOURCES decimation_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
 terrlab_test(terrain_nav_estimator_config_test SOURCES estimator_config_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_ziggurat_normal_test SOURCES ziggurat_normal_test.cc DEPS terrlab_nav LABELS terrain_nav)
+terrlab_test(terrain_nav_dtm_gradient_noise_test SOURCES dtm_gradient_noise_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_nees_monte_carlo_test SOURCES nees_monte_carlo_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav slow TIMEOUT 120)
 
 # The node end to end (needs the terrlab runner and the DDS runtime).

@@ -28,7 +28,11 @@ EstimatorConfig small(const std::string& name, Algorithm a) {
   c.depth_cells = 9;
   c.depth_half_width_m = 2.0;
   c.prior_depth_std_m = 0.5;
-  c.particles = 2000;
+  // 5000 particles: the 25 m prior must leave enough of them inside the 2-3 m posterior of the first
+  // informative updates. With 2000 (one a 3.4 m square of the prior) the PF's NEES on the three
+  // relief realisations was 2.24 / 3.06 / 1.38 against the PMF's 1.69 / 2.30 / 1.26 (sample
+  // impoverishment: few distinct survivors understate the spread); with 5000 it is 2.00 / 2.30 / 1.27.
+  c.particles = 5000;
   c.extra_std_m = 0.2;  // representation error of a 10 m DTM of a rough 5 m truth (not in the Map's std)
   c.decimation = {0.0, 10.0, 60.0};  // one footprint per DTM cell
   return c;
