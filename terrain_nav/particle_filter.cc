@@ -60,9 +60,9 @@ double ParticleFilter::effective_sample_size() const {
 void ParticleFilter::resample() {
   const std::vector<std::size_t> idx = systematic_resample(w_, resample_rng_.uniform01() / static_cast<double>(w_.size()));
   auto pick = [&](std::vector<double>& v) {
-    std::vector<double> o(v.size());
-    for (std::size_t j = 0; j < idx.size(); ++j) o[j] = v[idx[j]];
-    v.swap(o);
+    tmp_.resize(v.size());
+    for (std::size_t j = 0; j < idx.size(); ++j) tmp_[j] = v[idx[j]];
+    v.swap(tmp_);
   };
   pick(n_);
   pick(e_);

@@ -9,7 +9,11 @@
 /// particle carries it as a mean and variance updated by a scalar Kalman filter and weighted by the
 /// marginal likelihood (Rao-Blackwellised; far fewer particles than a sampled third axis needs).
 /// With the Student-t PDF the depth error is sampled per particle (plain bootstrap).
-/// Random draws: RandomStream(seed, "nav/<name>/prior" | ".../process" | ".../resample").
+/// Random draws: RandomStream(seed, "nav/<name>/prior" | ".../process" | ".../resample"); the
+/// diffusion and roughening normals by the ziggurat on the streams' raw outputs (ziggurat_normal.h).
+/// Enough particles for the prior: the first informative updates must leave many distinct ones
+/// inside the posterior (e.g. 5000 for a 25 m prior and a 2-3 m posterior), or their spread
+/// understates it.
 #include <vector>
 
 #include "common/core/random_stream.h"
@@ -50,7 +54,8 @@ class ParticleFilter final : public Estimator {
   std::vector<terrain::NorthEast> pts_;        ///< footprints, beam-major: [b * N + i]
   std::vector<double> z_, vb_, logv_, wbar_;   ///< per beam: bottom depth, variance without the DTM, ...
   std::vector<double> ll_, chi2_;              ///< per particle: log-likelihood, chi2 per beam
-  std::vector<double> ee_, vv_, lv_, iv_, tmp_;  ///< per valid beam of a particle (general path)
+  std::vector<double> ee_, vv_, lv_, iv_;      ///< per valid beam of a particle (general path)
+  std::vector<double> tmp_;                    ///< median scratch; resampling's gather
   terrain::MapSamples samples_;
   std::size_t beams_used_ = 0;
 };

@@ -114,7 +114,7 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     if (config_.profile == ProfileMode::kAbsolute || wsum == 0) gbar.setZero(); else gbar /= wsum;
     // Fisher information sum w (g g^T - C): C the covariance of the DTM error's gradient, which
     // a DTM gradient carries on top of the terrain's (the node errors are already in var_b, so
-    // their gradients are no information; measured: without C the sigma came out 0.48-0.65x the
+    // their gradients are no information; measured: without C the sigma came out 0.48-0.64x the
     // PMF's). The expected Hessian of the PMF's log-likelihood has the same -C from the residuals
     // times the DTM error's curvature.
     Eigen::Matrix2d info = Eigen::Matrix2d::Zero();

@@ -7,8 +7,11 @@
 ///   prior over the search area, uncorrelated Gaussian errors, no drift, ML; covariance of that
 ///   PDF about the fix.
 /// - kMlTheory: the theoretical accuracy of an ML estimator for large batches ([16]): the inverse
-///   Fisher information sum_b g_b g_b^T / var_b with the DTM gradients g_b at the fix's footprints
-///   (gradients about their weighted mean in a relative profile mode). Where the surface is 3x
+///   Fisher information sum_b (g_b g_b^T - C_b) / var_b with the DTM gradients g_b at the fix's
+///   footprints (about their weighted mean in a relative profile mode) and C_b the covariance of
+///   the DTM error's gradient there (dtm_gradient_noise.h), which is noise, not terrain, and is
+///   already in var_b. Optimistic for small batches, a posterior wider than the DTM's cells
+///   (nonlinearity), beams sharing DTM nodes (correlated). Where the surface is 3x
 ///   wider (in sigma) than that in some direction, the assumption has failed (flat or self-similar
 ///   terrain, several minima) and the surface's covariance is reported instead.
 #include "terrain_nav/estimator.h"

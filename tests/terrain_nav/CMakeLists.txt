@@ -11,6 +11,13 @@ terrlab_test(terrain_nav_estimator_config_test SOURCES estimator_config_test.cc 
 terrlab_test(terrain_nav_ziggurat_normal_test SOURCES ziggurat_normal_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_dtm_gradient_noise_test SOURCES dtm_gradient_noise_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_nees_monte_carlo_test SOURCES nees_monte_carlo_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav slow TIMEOUT 120)
+# The decimated PMF and PF must also be consistent on two other relief realisations.
+foreach(relief 8 9)
+  add_test(NAME NeesMonteCarlo.PmfAndPfOnRelief${relief}
+           COMMAND terrain_nav_nees_monte_carlo_test --gtest_filter=NeesMonteCarlo.P*WithDecimationIsConsistent)
+  set_tests_properties(NeesMonteCarlo.PmfAndPfOnRelief${relief} PROPERTIES
+                       ENVIRONMENT TERRLAB_NAV_SIM_TERRAIN_SEED=${relief} LABELS "terrain_nav;slow" TIMEOUT 120)
+endforeach()
 
 # The node end to end (needs the terrlab runner and the DDS runtime).
 terrlab_executable(nav_feeder SOURCES nav_feeder.cc DEPS terrlab_nav_test_sim terrlab_dds CLI11::CLI11 spdlog::spdlog)
