@@ -12,7 +12,9 @@ terrlab_library(terrlab_nav
     pmf_2d_adaptive.cc
     pmf_3d.cc
     tercom.cc
+    dtm_gradient_noise.cc
     particle_filter.cc
+    ziggurat_normal.cc
     decimation.cc
     batch_processor.cc
     terrain_navigator.cc
