@@ -22,6 +22,8 @@ void add_node_options(CLI::App& app, NodeOptions& options) {
   app.add_option("--config", options.config_file, "this participant's configuration (YAML)")->check(CLI::ExistingFile);
   app.add_option("--qos", options.participant.qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error");
+  app.add_option("--security-dir", options.participant.security_dir, "DDS Security: folder made by `terrlab certs`")
+      ->check(CLI::ExistingDirectory);
 }
 
 void start_node(NodeOptions& options) {

@@ -1,6 +1,7 @@
 #pragma once
 /// What every participant process is told by the launcher (or by a user starting it by hand):
 ///   NODE --name NAME --domain ID [--transport shm|udp] [--config FILE.yaml] [--qos FILE.xml] [--log-level L]
+///        [--security-dir DIR]   (DDS Security with the files `terrlab certs` made for NAME)
 /// plus SIGINT/SIGTERM turned into a stop request that LockstepParticipant::run() honours.
 #include <atomic>
 #include <filesystem>

@@ -7,6 +7,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "common/dds/security.h"
+
 namespace terrlab::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -63,8 +65,14 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     throw DdsError("participant profile '" + profile + "' missing in " + options.qos_file.string());
   }
   qos.name(name_);
+  if (!options.security_dir.empty()) add_security_properties(qos.properties(), SecurityFiles::in(options.security_dir, name_));
   participant_ = factory->create_participant(options.domain_id, qos);
-  if (!participant_) throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_));
+  if (!participant_) {
+    throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_) +
+                   (options.security_dir.empty() ? std::string()
+                                                 : " with DDS Security from " + options.security_dir.string() +
+                                                       " (its certificate, key, governance or permissions were refused; the log above says which)"));
+  }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) {

@@ -36,6 +36,8 @@ struct ParticipantOptions {
   std::string name;  ///< participant name; also the header.source of everything it writes
   Transport transport = Transport::Shm;
   std::filesystem::path qos_file = default_qos_file();
+  /// Empty: no DDS Security. Else a `terrlab certs` folder holding this participant's files (common/dds/security.h).
+  std::filesystem::path security_dir = {};
 };
 
 class Participant {

@@ -131,6 +131,7 @@ int run_scenario(const RunOptions& options) {
   auto domain = options.domain ? dds::DomainLock::fixed(*options.domain) : dds::DomainLock::claim();
   spdlog::info("run '{}' seed {} on DDS domain {} ({}), output {}", sc.name, sc.seed, domain.id(),
                dds::to_string(options.transport), out_dir.string());
+  if (sc.security.enabled) spdlog::info("DDS Security on (PKI-DH, access control, AES-GCM), files in {}", sc.security.dir.string());
 
   const auto wall_start = Clock::now();
   ProcessGroup children;
@@ -148,6 +149,7 @@ int run_scenario(const RunOptions& options) {
                       dds::to_string(options.transport), "--config", config_file.string(), "--qos",
                       dds::default_qos_file().string()},
                      out_dir / "logs" / (p.name + ".log")};
+      if (sc.security.enabled) spec.args.insert(spec.args.end(), {"--security-dir", sc.security.dir.string()});
       for (const auto& a : p.args) spec.args.push_back(a);
       if (!p.launch_prefix.empty()) {
         std::vector<std::string> args(p.launch_prefix.begin() + 1, p.launch_prefix.end());
@@ -160,7 +162,8 @@ int run_scenario(const RunOptions& options) {
       expected.push_back(p.name);
     }
 
-    dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file()});
+    dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file(),
+                                  sc.security.enabled ? sc.security.dir : std::filesystem::path()});
     Recorder recorder(participant, out_dir / "record.mcap");
     if (replay) replay->open(participant);
     // The replay's writers belong to `participant` and must go before it, however this block is left.

@@ -14,7 +14,8 @@ uint64_t Scenario::steps() const {
   return static_cast<uint64_t>(std::llround(duration_s / step_s));
 }
 
-Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets,
+                       bool check_security) {
   auto doc = config::Document::from_file(file);
   for (const auto& s : sets) doc.set(s);
   Scenario sc;
@@ -43,6 +44,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   run.get("step_timeout_s", sc.run.step_timeout_s, config::Check::range(0.05, 3600));
   run.get("finish_timeout_s", sc.run.finish_timeout_s, config::Check::range(0.05, 600));
   run.finish();
+  auto security = root.section("security");
+  sc.security = read_security_config(security, std::filesystem::absolute(file).parent_path());
   std::set<std::string> names;
   for (auto p : root.list("participants")) {
     ParticipantSpec spec;
@@ -94,12 +97,18 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     }
     sc.participants.push_back(std::move(p));
   }
+  if (check_security) {
+    std::vector<std::string> secured = {"terrlab"};
+    for (const auto& p : sc.participants) secured.push_back(p.name);
+    check_security_files(security, sc.security, secured);
+  }
   return sc;
 }
 
 std::string config_text(const Scenario& scenario) {
   YAML::Node copy = YAML::Clone(scenario.resolved);
   copy.remove("output");
+  copy.remove("security");  // where this host keeps its certificates: not part of what is simulated
   YAML::Emitter out;
   out << copy;
   return out.c_str();

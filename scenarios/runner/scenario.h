@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/core/sim_time.h"
+#include "scenarios/runner/security_config.h"
 
 namespace terrlab::runner {
 
@@ -51,6 +52,7 @@ struct Scenario {
   RunSettings run;
   std::vector<ParticipantSpec> participants;
   std::optional<ReplaySettings> replay;
+  SecuritySettings security;         ///< security: DDS Security for every participant and the coordinator
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
@@ -58,8 +60,10 @@ struct Scenario {
 };
 
 /// Loads FILE, applies the --set assignments in order, validates. Throws config::Error (one line naming
-/// the key and FILE:LINE or the --set argument).
-Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets);
+/// the key and FILE:LINE or the --set argument). check_security: with security enabled, the folder must
+/// hold every participant's files (false for `terrlab certs`, which makes them).
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets,
+                       bool check_security = true);
 
 /// The resolved scenario as YAML text, without the run location (output), as published in ScenarioConfig.
 std::string config_text(const Scenario& scenario);

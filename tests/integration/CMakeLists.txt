@@ -1,5 +1,6 @@
 # Integration tests: real processes over real DDS, through the real terrlab command.
 terrlab_executable(test_participant SOURCES test_participant.cc DEPS terrlab_dds)
+terrlab_executable(injector SOURCES injector.cc DEPS terrlab_dds)
 
 add_library(terrlab_test_command STATIC command.cc)
 target_include_directories(terrlab_test_command PUBLIC ${PROJECT_SOURCE_DIR})
@@ -23,3 +24,5 @@ terrlab_integration_test(report_test)
 terrlab_integration_test(montecarlo_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(closed_loop_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(scenario_files_test nlohmann_json::nlohmann_json)
+terrlab_integration_test(security_test terrlab_dds)
+add_dependencies(security_test injector)

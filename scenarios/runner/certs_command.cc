@@ -1,0 +1,291 @@
+#include "scenarios/runner/certs_command.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "common/config/config.h"
+#include "common/dds/security.h"
+#include "common/dds/topics.h"
+#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/scenario.h"
+#include "scenarios/runner/security_documents.h"
+
+extern char** environ;
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Bad input: exit 2.
+class BadInput : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string read_text(const fs::path& f) {
+  std::ifstream in(f);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& f, const std::string& text) {
+  std::ofstream out(f);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + f.string());
+}
+
+/// Runs `openssl ARGS...` with its output in a scratch file; throws with openssl's own message on failure.
+class Openssl {
+ public:
+  explicit Openssl(fs::path scratch) : scratch_(std::move(scratch)) {}
+
+  void operator()(const std::vector<std::string>& args) const {
+    std::vector<std::string> argv = {"openssl"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    const fs::path log = scratch_ / "openssl.log";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, "openssl", &actions, nullptr, cargv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc == ENOENT) {
+      throw std::runtime_error("the openssl command is not on PATH (Debian: apt-get install openssl)");
+    }
+    if (rc != 0) throw std::runtime_error(std::string("cannot start openssl: ") + std::strerror(rc));
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      std::string cmd;
+      for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+      std::string text = read_text(log);
+      while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+      throw std::runtime_error("`" + cmd + "` failed" +
+                               (WIFEXITED(status) ? " (status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
+                               (text.empty() ? std::string() : ":\n" + text));
+    }
+  }
+
+ private:
+  fs::path scratch_;
+};
+
+/// A scratch folder removed on scope exit.
+struct Scratch {
+  fs::path dir;
+  Scratch() {
+    std::string pattern = (fs::temp_directory_path() / "terrlab-certs-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch folder in " + fs::temp_directory_path().string());
+    dir = pattern;
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+/// The openssl configuration: our own, so the system's openssl.cnf cannot add or conflict with extensions.
+const char* kOpensslConfig =
+    "[req]\n"
+    "distinguished_name = dn\n"
+    "prompt = no\n"
+    "[dn]\n"
+    "[v3_ca]\n"
+    "basicConstraints = critical, CA:TRUE\n"
+    "keyUsage = critical, keyCertSign, cRLSign, digitalSignature\n"
+    "subjectKeyIdentifier = hash\n"
+    "[v3_participant]\n"
+    "basicConstraints = critical, CA:FALSE\n"
+    "keyUsage = critical, digitalSignature, keyAgreement\n"
+    "subjectKeyIdentifier = hash\n"
+    "authorityKeyIdentifier = keyid\n";
+
+std::string utc(std::chrono::system_clock::time_point t) {
+  const std::time_t tt = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&tt, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  return buf;
+}
+
+/// openssl -subj form of common/dds/security.h's subject_name.
+std::string openssl_subject(const std::string& name) { return "/O=TerrLab/CN=" + name; }
+
+std::map<std::string, std::vector<std::string>> parse_grants(const std::vector<std::string>& grants) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const auto& g : grants) {
+    const auto eq = g.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+      throw BadInput("--grant " + g + ": expected NAME=Topic[+Topic...]");
+    }
+    std::stringstream topics(g.substr(eq + 1));
+    std::string t;
+    while (std::getline(topics, t, '+')) {
+      try {
+        dds::topic_info(t);
+      } catch (const std::exception&) {
+        throw BadInput("--grant " + g + ": '" + t + "' is not a topic of the DDS contract");
+      }
+      out[g.substr(0, eq)].push_back(t);
+    }
+  }
+  return out;
+}
+
+void restrict_to_owner(const fs::path& f) {
+  fs::permissions(f, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+}
+
+}  // namespace
+
+int make_certs(const CertsOptions& options) {
+  try {
+    // Who needs files.
+    std::vector<std::string> names;
+    auto add_name = [&](const std::string& n) {
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+    };
+    if (options.scenario) {
+      try {
+        const Scenario sc = load_scenario(*options.scenario, {}, false);
+        add_name("terrlab");
+        for (const auto& p : sc.participants) add_name(p.name);
+      } catch (const config::Error& e) {
+        throw BadInput(e.what());
+      }
+    }
+    for (const auto& n : options.participants) {
+      if (n.empty() || n.find_first_of("/ \t") != std::string::npos) throw BadInput("--participants: bad name '" + n + "'");
+      add_name(n);
+    }
+    if (names.empty()) throw BadInput("certs: give --participants a,b,... or --scenario FILE");
+    const auto grants = parse_grants(options.grants);
+    for (const auto& [name, topics] : grants) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        throw BadInput("--grant " + name + "=...: '" + name + "' is not among the participants");
+      }
+    }
+
+    const fs::path dir = fs::absolute(options.dir).lexically_normal();
+    fs::create_directories(dir);
+    if (std::find(names.begin(), names.end(), "terrlab") == names.end() &&
+        !dds::SecurityFiles::in(dir, "terrlab").missing().empty()) {
+      names.insert(names.begin(), "terrlab");  // the coordinator takes part in every run
+    }
+    const auto ca_cert = dds::SecurityFiles::in(dir, "x").identity_ca;
+    const fs::path ca_key = dir / "ca.key.pem";
+    const fs::path governance = dds::SecurityFiles::in(dir, "x").governance;
+    const bool new_ca = !fs::exists(ca_cert) || !fs::exists(ca_key);
+    if (new_ca && (fs::exists(ca_cert) || fs::exists(ca_key))) {
+      throw BadInput(dir.string() + " holds only half a CA (ca.cert.pem and ca.key.pem go together); remove it or use another folder");
+    }
+    // Nothing is overwritten without --force; a new CA makes an old governance useless, so it counts too.
+    std::vector<fs::path> targets;
+    for (const auto& n : names) {
+      const auto f = dds::SecurityFiles::in(dir, n);
+      targets.insert(targets.end(), {f.identity_certificate, f.private_key, f.permissions, dir / (n + ".permissions.xml")});
+    }
+    if (new_ca) targets.insert(targets.end(), {governance, dir / "governance.xml"});
+    if (!options.force) {
+      for (const auto& t : targets) {
+        if (fs::exists(t)) throw BadInput(t.string() + " exists; not overwritten (--force re-issues it)");
+      }
+    }
+
+    Scratch scratch;
+    const Openssl openssl(scratch.dir);
+    const fs::path cnf = scratch.dir / "openssl.cnf";
+    write_text(cnf, kOpensslConfig);
+    const auto now = std::chrono::system_clock::now();
+    // A day of slack before now: hosts' clocks differ.
+    const std::string not_before = utc(now - std::chrono::hours(24));
+    const std::string not_after = utc(now + std::chrono::hours(24) * options.days);
+    const std::string days = std::to_string(options.days);
+
+    if (new_ca) {
+      openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", ca_key.string()});
+      restrict_to_owner(ca_key);
+      openssl({"req", "-config", cnf.string(), "-x509", "-new", "-sha256", "-key", ca_key.string(), "-days", days,
+               "-subj", "/O=TerrLab/CN=TerrLab CA", "-extensions", "v3_ca", "-out", ca_cert.string()});
+      std::cout << "made CA " << ca_cert.string() << "\n";
+    } else {
+      std::cout << "using the CA in " << ca_cert.string() << "\n";
+    }
+    auto sign = [&](const fs::path& xml, const fs::path& p7s) {
+      openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca_cert.string(), "-inkey",
+               ca_key.string()});
+    };
+    if (new_ca || !fs::exists(governance)) {
+      write_text(dir / "governance.xml", governance_xml());
+      sign(dir / "governance.xml", governance);
+      std::cout << "made " << governance.string() << "\n";
+    }
+    for (const auto& n : names) {
+      const auto f = dds::SecurityFiles::in(dir, n);
+      const fs::path csr = scratch.dir / (n + ".csr");
+      openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", f.private_key.string()});
+      restrict_to_owner(f.private_key);
+      openssl({"req", "-config", cnf.string(), "-new", "-sha256", "-key", f.private_key.string(), "-subj",
+               openssl_subject(n), "-out", csr.string()});
+      openssl({"x509", "-req", "-sha256", "-in", csr.string(), "-CA", ca_cert.string(), "-CAkey", ca_key.string(),
+               "-CAcreateserial", "-CAserial", (scratch.dir / "ca.srl").string(), "-days", days, "-extfile",
+               cnf.string(), "-extensions", "v3_participant", "-out", f.identity_certificate.string()});
+      const auto g = grants.find(n);
+      const TopicGrant grant = grant_for(n, g == grants.end() ? std::vector<std::string>{} : g->second);
+      const fs::path xml = dir / (n + ".permissions.xml");
+      write_text(xml, permissions_xml(n, grant, not_before, not_after));
+      sign(xml, f.permissions);
+      std::string pub;
+      for (const auto& t : grant.publish) pub += (pub.empty() ? "" : ", ") + t;
+      std::cout << "made " << n << ": certificate, key, permissions (publishes " << pub << ")\n";
+    }
+    std::cout << "scenario key: security: {enabled: true, dir: " << dir.string() << "}\n";
+    return kOk;
+  } catch (const BadInput& e) {
+    std::cerr << "terrlab certs: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab certs: " << e.what() << "\n";
+    return kRunFailed;
+  }
+}
+
+void add_certs_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<CertsOptions>();
+  auto* cmd = app.add_subcommand("certs", "make the CA, certificates, governance and permissions for DDS Security");
+  cmd->add_option("dir", options->dir, "folder to write (the scenario's security.dir)")->required();
+  cmd->add_option("--participants", options->participants, "participant names (the coordinator terrlab is added)")
+      ->delimiter(',');
+  cmd->add_option("--scenario", options->scenario, "make files for every participant this scenario starts")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--grant", options->grants, "NAME=Topic+Topic: let NAME also publish these topics")->take_all();
+  cmd->add_option("--days", options->days, "validity of new certificates and permissions")->check(CLI::Range(1, 36500));
+  cmd->add_flag("--force", options->force, "re-issue participants' files that exist");
+  cmd->callback([options, &exit_code] { exit_code = make_certs(*options); });
+}
+
+}  // namespace terrlab::runner

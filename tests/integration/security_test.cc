@@ -1,0 +1,317 @@
+/// DDS Security end to end (issue 9 part 3): `terrlab certs`, the scenario's security section, and attackers
+/// that try to inject samples into a running secured closed loop (scenarios/default.yaml, 20 s simulated).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <fstream>
+#include <map>
+
+#include "common/dds/domain_lock.h"
+#include "tests/integration/command.h"
+#include "tests/integration/mcap_check.h"
+
+namespace terrlab::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kIntruder = "intruder_x9";
+
+std::string closed_loop() { return std::string(TERRLAB_SOURCE_DIR) + "/scenarios/default.yaml"; }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+CommandResult certs(std::vector<std::string> args, std::vector<std::string> env = {}) {
+  args.insert(args.begin(), {bin("terrlab"), "certs"});
+  Command c(args, env);
+  return c.wait(std::chrono::seconds(120));
+}
+
+/// openssl's verdict on a file, for checks independent of terrlab.
+CommandResult openssl(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {"/usr/bin/openssl"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run(argv, std::chrono::seconds(60));
+}
+
+/// Every CSV file of a run folder by name.
+std::map<std::string, std::string> csv_files(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".csv") out[e.path().filename().string()] = read_file(e.path());
+  }
+  return out;
+}
+
+/// Recorded samples (any topic) whose payload carries the intruder's name as header.source.
+int intruder_samples(const fs::path& mcap) {
+  const auto content = parse_mcap(read_file(mcap));
+  int n = 0;
+  for (const auto& m : content.messages) n += contains(m.payload, kIntruder) ? 1 : 0;
+  return n;
+}
+
+TEST(Certs, MakesFilesOpensslVerifiesAndNeverOverwritesWithoutForce) {
+  const auto dir = fresh_dir() / "certs";
+  auto r = certs({dir.string(), "--participants", "p1,p2", "--grant", "p1=VehicleTruth+SensorInfo"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"ca.cert.pem", "ca.key.pem", "governance.xml", "governance.p7s"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* n : {"terrlab", "p1", "p2"}) {
+    for (const char* suffix : {".cert.pem", ".key.pem", ".permissions.xml", ".permissions.p7s"}) {
+      EXPECT_TRUE(fs::exists(dir / (std::string(n) + suffix))) << n << suffix;
+    }
+    const auto verify = openssl({"verify", "-CAfile", (dir / "ca.cert.pem").string(), (dir / (std::string(n) + ".cert.pem")).string()});
+    EXPECT_EQ(verify.exit_code, 0) << verify.output;
+    struct stat st {};
+    ASSERT_EQ(::stat((dir / (std::string(n) + ".key.pem")).c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 077, 0u) << n << ": private key readable by others";
+  }
+  // The signed documents verify against the CA and carry the grants.
+  const auto gov = openssl({"smime", "-verify", "-text", "-CAfile", (dir / "ca.cert.pem").string(), "-in", (dir / "governance.p7s").string()});
+  ASSERT_EQ(gov.exit_code, 0) << gov.output;
+  EXPECT_TRUE(contains(gov.output, "<rtps_protection_kind>ENCRYPT</rtps_protection_kind>"));
+  EXPECT_TRUE(contains(gov.output, "<enable_join_access_control>true</enable_join_access_control>"));
+  EXPECT_TRUE(contains(gov.output, "<allow_unauthenticated_participants>false</allow_unauthenticated_participants>"));
+  const auto p1 = openssl({"smime", "-verify", "-text", "-CAfile", (dir / "ca.cert.pem").string(), "-in", (dir / "p1.permissions.p7s").string()});
+  ASSERT_EQ(p1.exit_code, 0) << p1.output;
+  EXPECT_TRUE(contains(p1.output, "<publish><topics><topic>ClockAck</topic><topic>ParticipantStatus</topic><topic>VehicleTruth</topic><topic>SensorInfo</topic></topics></publish>")) << p1.output;
+  EXPECT_TRUE(contains(p1.output, "<subject_name>CN=p1,O=TerrLab</subject_name>"));
+  const auto p2 = read_file(dir / "p2.permissions.xml");
+  EXPECT_TRUE(contains(p2, "<publish><topics><topic>ClockAck</topic><topic>ParticipantStatus</topic></topics></publish>")) << p2;
+  const auto coordinator = read_file(dir / "terrlab.permissions.xml");
+  EXPECT_TRUE(contains(coordinator, "<publish><topics><topic>ClockStep</topic><topic>ScenarioConfig</topic></topics></publish>"));
+
+  // Again: refused, nothing touched.
+  const auto cert_before = read_file(dir / "p1.cert.pem");
+  r = certs({dir.string(), "--participants", "p1"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, (dir / "p1.cert.pem").string() + " exists; not overwritten (--force re-issues it)")) << r.output;
+  EXPECT_EQ(read_file(dir / "p1.cert.pem"), cert_before);
+  // --force re-issues p1 with the same CA; a new participant joins the same CA.
+  const auto ca_before = read_file(dir / "ca.cert.pem");
+  r = certs({dir.string(), "--participants", "p1", "--force"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read_file(dir / "p1.cert.pem"), cert_before);
+  r = certs({dir.string(), "--participants", "p3"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "using the CA in")) << r.output;
+  EXPECT_EQ(read_file(dir / "ca.cert.pem"), ca_before);
+  for (const char* n : {"p1", "p3"}) {
+    EXPECT_EQ(openssl({"verify", "-CAfile", (dir / "ca.cert.pem").string(), (dir / (std::string(n) + ".cert.pem")).string()}).exit_code, 0) << n;
+  }
+}
+
+TEST(Certs, ClearErrors) {
+  const auto dir = fresh_dir();
+  auto r = certs({(dir / "a").string(), "--participants", "p1"}, {"PATH=/nonexistent"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "terrlab certs: the openssl command is not on PATH (Debian: apt-get install openssl)")) << r.output;
+  r = certs({(dir / "b").string(), "--participants", "p1", "--grant", "p1=BathyPings"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--grant p1=BathyPings: 'BathyPings' is not a topic of the DDS contract")) << r.output;
+  r = certs({(dir / "c").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "give --participants a,b,... or --scenario FILE")) << r.output;
+  // openssl itself failing is shown with its own words.
+  fs::create_directories(dir / "d");
+  std::ofstream(dir / "d" / "ca.cert.pem") << "not a certificate\n";
+  std::ofstream(dir / "d" / "ca.key.pem") << "not a key\n";
+  r = certs({(dir / "d").string(), "--participants", "p1"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "`openssl req -config")) << r.output;
+  EXPECT_TRUE(contains(r.output, "failed (status 1):")) << r.output;
+}
+
+TEST(Certs, ForAScenarioCoversEveryParticipantOfTheRun) {
+  const auto dir = fresh_dir() / "certs";
+  const auto r = certs({dir.string(), "--scenario", closed_loop()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* n : {"terrlab", "vehicle_sim", "sensor_sim", "ins_bridge", "nav_pmf", "nav_pf", "nav_tercom"}) {
+    EXPECT_TRUE(fs::exists(dir / (std::string(n) + ".permissions.p7s"))) << n;
+  }
+  EXPECT_TRUE(contains(read_file(dir / "sensor_sim.permissions.xml"),
+                       "<publish><topics><topic>ClockAck</topic><topic>ParticipantStatus</topic><topic>BathyPing</topic><topic>SensorInfo</topic></topics></publish>"));
+  EXPECT_TRUE(contains(read_file(dir / "nav_pf.permissions.xml"),
+                       "<publish><topics><topic>ClockAck</topic><topic>ParticipantStatus</topic><topic>PositionFix</topic><topic>FilterSnapshot</topic></topics></publish>"));
+}
+
+/// four_participants.yaml with a security section; returns the scenario file.
+fs::path secured_four(const fs::path& dir, const std::string& certs_dir) {
+  const fs::path file = dir / "secured_four.yaml";
+  std::ofstream out(file);
+  out << "name: secured_four\nseed: 7\nduration_s: 5\nstep_s: 0.1\noutput: {report: false}\n"
+         "participants:\n"
+         "  - {name: p1, executable: test_participant, args: [--publish, VehicleTruth, --samples-per-step, \"10\"]}\n"
+         "  - {name: p2, executable: test_participant, args: [--subscribe, VehicleTruth, --publish, NavSolution]}\n"
+         "  - {name: p3, executable: test_participant, args: [--subscribe, \"VehicleTruth,NavSolution\", --publish, BathyPing]}\n"
+         "  - {name: p4, executable: test_participant, args: [--subscribe, \"VehicleTruth,NavSolution,BathyPing\"]}\n"
+         "security:\n"
+         "  enabled: true\n"
+         "  dir: " << certs_dir << "\n";  // line 12
+  return file;
+}
+
+TEST(SecurityScenario, MissingFilesAreNamedWithKeyAndLine) {
+  const auto dir = fresh_dir();
+  ASSERT_EQ(certs({(dir / "certs").string(), "--participants", "p1,p2,p3"}).exit_code, 0);
+  const auto file = secured_four(dir, "certs");
+  auto r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "run").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, file.string() + ":12: key 'security.dir': missing " + (dir / "certs" / "p4.cert.pem").string() +
+                                     " (participant 'p4'; `terrlab certs " + (dir / "certs").string() + " --participants p4` adds it)"))
+      << r.output;
+  r = run({bin("terrlab"), "run", secured_four(dir, "elsewhere").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, ":12: key 'security.dir': folder " + (dir / "elsewhere").string() + " does not exist")) << r.output;
+  r = run({bin("terrlab"), "run", file.string(), "--set", "security.dir=\"\""});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "key 'security.dir': required when security.enabled is true")) << r.output;
+}
+
+TEST(SecurityScenario, SecuredRunRecordsWhatTheUnsecuredOneDoesAndEnforcesPermissions) {
+  const auto dir = fresh_dir();
+  ASSERT_EQ(certs({(dir / "certs").string(), "--participants", "p1,p2,p3,p4", "--grant", "p1=VehicleTruth", "--grant",
+                   "p2=NavSolution", "--grant", "p3=BathyPing"})
+                .exit_code,
+            0);
+  const auto file = secured_four(dir, "certs");
+  auto r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "secured").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "DDS Security on")) << r.output;
+  r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "plain").string(), "--set", "security.enabled=false"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(read_file(dir / "secured" / "record.mcap") == read_file(dir / "plain" / "record.mcap"))
+      << "security changed the recording";
+  EXPECT_TRUE(contains(read_file(dir / "secured" / "logs" / "p1.log"), "finished"));
+
+  // p3 without the right to publish BathyPing: its writer is refused and the run fails naming it.
+  ASSERT_EQ(certs({(dir / "certs").string(), "--participants", "p3", "--force"}).exit_code, 0);
+  r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "denied").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "participant 'p3'")) << r.output;
+  EXPECT_TRUE(contains(read_file(dir / "denied" / "logs" / "p3.log"), "BathyPing")) << read_file(dir / "denied" / "logs" / "p3.log");
+}
+
+/// The closed loop secured, and attackers on its domain. Certificates and the reference runs are made once.
+class SecureClosedLoop : public ::testing::Test {
+ protected:
+  static fs::path base() { return fs::path(TERRLAB_BINARY_DIR) / "test-runs" / "SecureClosedLoop"; }
+  static fs::path run_certs() { return base() / "certs"; }
+  static fs::path foreign_certs() { return base() / "foreign"; }
+
+  static CommandResult run_loop(const fs::path& out, int domain, bool secured) {
+    std::vector<std::string> argv = {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--domain",
+                                     std::to_string(domain), "--set", "duration_s=20", "--set", "output.report=false"};
+    if (secured) argv.insert(argv.end(), {"--set", "security.enabled=true", "--set", "security.dir=" + run_certs().string()});
+    return run(argv, std::chrono::seconds(240));
+  }
+
+  static void SetUpTestSuite() {
+    fs::remove_all(base());
+    fs::create_directories(base());
+    std::string log;
+    auto step = [&](const CommandResult& r, const std::string& what) {
+      if (r.exit_code != 0) log += what + " failed:\n" + r.output + "\n";
+      return r.exit_code == 0;
+    };
+    bool ok = step(certs({run_certs().string(), "--scenario", closed_loop()}), "certs for the run") &&
+              step(certs({run_certs().string(), "--participants", kIntruder}), "certs for the intruder") &&
+              step(certs({foreign_certs().string(), "--participants", "sensor_sim," + kIntruder, "--grant",
+                          kIntruder + "=BathyPing+PositionFix"}),
+                   "foreign certs");
+    if (ok) {
+      auto domain = dds::DomainLock::claim();
+      ok = step(run_loop(base() / "plain", domain.id(), false), "unsecured run") &&
+           step(run_loop(base() / "secured", domain.id(), true), "secured run");
+    }
+    setup_ok_ = ok;
+    setup_log_ = log;
+  }
+
+  /// Runs the secured loop with an injector started with `injector_args` on its domain; returns the
+  /// injector's log. The run must succeed, record nothing of the intruder, and give the reference CSVs.
+  std::string attack(const std::string& tag, const std::vector<std::string>& injector_args, bool secured = true) {
+    auto domain = dds::DomainLock::claim();
+    std::vector<std::string> argv = {bin("injector"), "--name", kIntruder, "--domain", std::to_string(domain.id()),
+                                     "--topics", "BathyPing,PositionFix"};
+    argv.insert(argv.end(), injector_args.begin(), injector_args.end());
+    Command injector(argv);
+    const auto out = base() / tag;
+    const auto r = run_loop(out, domain.id(), secured);
+    ::kill(injector.pid(), SIGTERM);
+    const auto log = injector.wait(std::chrono::seconds(30)).output;
+    if (!secured) return log;
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(intruder_samples(out / "record.mcap"), 0) << "the intruder's samples reached the recorder";
+    EXPECT_TRUE(csv_files(out) == csv_files(base() / "secured")) << "the attack changed the results";
+    EXPECT_TRUE(read_file(out / "record.mcap") == read_file(base() / "secured" / "record.mcap"));
+    return log;
+  }
+
+  static bool setup_ok_;
+  static std::string setup_log_;
+};
+bool SecureClosedLoop::setup_ok_ = false;
+std::string SecureClosedLoop::setup_log_;
+
+TEST_F(SecureClosedLoop, SecurityDoesNotChangeTheResults) {
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  const auto plain = csv_files(base() / "plain");
+  EXPECT_GE(plain.size(), 5u);
+  EXPECT_TRUE(plain == csv_files(base() / "secured"));
+  EXPECT_TRUE(read_file(base() / "plain" / "record.mcap") == read_file(base() / "secured" / "record.mcap"));
+  EXPECT_EQ(intruder_samples(base() / "plain" / "record.mcap"), 0);
+}
+
+TEST_F(SecureClosedLoop, WithoutSecurityTheInjectorGetsIn) {
+  // The control: the same attack on an unsecured run reaches the recorder, so the checks below can fail.
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  const auto log = attack("control", {}, false);
+  const int n = intruder_samples(base() / "control" / "record.mcap");
+  std::cout << "unsecured run: " << n << " intruder samples recorded\n";
+  EXPECT_GT(n, 0) << log;
+}
+
+TEST_F(SecureClosedLoop, InjectorWithoutCertificateIsIgnored) {
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  const auto log = attack("no_certificate", {});
+  EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
+  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+}
+
+TEST_F(SecureClosedLoop, InjectorWithCertificateFromAnotherCaIsIgnored) {
+  // A complete, self-consistent set from another CA, even one impersonating sensor_sim.
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  auto log = attack("foreign_ca", {"--security-dir", foreign_certs().string()});
+  EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
+  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+}
+
+TEST_F(SecureClosedLoop, InjectorWithValidCertificateButNoPermissionIsRefused) {
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  const auto log = attack("no_permission", {"--security-dir", run_certs().string()});
+  EXPECT_TRUE(contains(log, "writer for BathyPing refused")) << log;
+  EXPECT_TRUE(contains(log, "writer for PositionFix refused")) << log;
+}
+
+TEST_F(SecureClosedLoop, InjectorWithValidCertificateAndForgedPermissionsIsIgnored) {
+  // The run's CA vouches for the intruder's identity, but its permissions (allowing BathyPing) are signed by
+  // another permissions CA: its own checks pass, the run's participants reject them.
+  ASSERT_TRUE(setup_ok_) << setup_log_;
+  const auto forged = base() / "forged";
+  fs::create_directories(forged);
+  for (const auto& f : {std::string("ca.cert.pem"), kIntruder + ".cert.pem", kIntruder + ".key.pem"}) {
+    fs::copy_file(run_certs() / f, forged / f, fs::copy_options::overwrite_existing);
+  }
+  fs::copy_file(foreign_certs() / "ca.cert.pem", forged / "permissions_ca.cert.pem", fs::copy_options::overwrite_existing);
+  for (const auto& f : {std::string("governance.p7s"), kIntruder + ".permissions.p7s"}) {
+    fs::copy_file(foreign_certs() / f, forged / f, fs::copy_options::overwrite_existing);
+  }
+  const auto log = attack("forged_permissions", {"--security-dir", forged.string()});
+  EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
+  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+}
+
+}  // namespace
+}  // namespace terrlab::testing
