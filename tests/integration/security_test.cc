@@ -1,11 +1,22 @@
 /// DDS Security end to end (issue 9 part 3): `terrlab certs`, the scenario's security section, and attackers
-/// that try to inject samples into a running secured closed loop (scenarios/default.yaml, 20 s simulated).
+/// that try to inject samples into a running secured closed loop (scenarios/default.yaml, 20 s simulated),
+/// and a look at the wire (loopback) for plaintext.
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <linux/if_packet.h>
+#include <net/ethernet.h>
+#include <net/if.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <map>
+#include <string_view>
+#include <thread>
 
 #include "common/dds/domain_lock.h"
 #include "tests/integration/command.h"
@@ -119,8 +130,8 @@ TEST(Certs, ClearErrors) {
   std::ofstream(dir / "d" / "ca.key.pem") << "not a key\n";
   r = certs({(dir / "d").string(), "--participants", "p1"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "`openssl req -config")) << r.output;
-  EXPECT_TRUE(contains(r.output, "failed (status 1):")) << r.output;
+  EXPECT_TRUE(contains(r.output, "`openssl smime -sign")) << r.output;
+  EXPECT_TRUE(contains(r.output, "failed (status 3):\nCould not read signer certificate from " + (dir / "d" / "ca.cert.pem").string())) << r.output;
 }
 
 TEST(Certs, ForAScenarioCoversEveryParticipantOfTheRun) {
@@ -137,18 +148,18 @@ TEST(Certs, ForAScenarioCoversEveryParticipantOfTheRun) {
 }
 
 /// four_participants.yaml with a security section; returns the scenario file.
-fs::path secured_four(const fs::path& dir, const std::string& certs_dir) {
+fs::path secured_four(const fs::path& dir, const std::string& certs_dir, const std::string& p3_extra = "") {
   const fs::path file = dir / "secured_four.yaml";
   std::ofstream out(file);
   out << "name: secured_four\nseed: 7\nduration_s: 5\nstep_s: 0.1\noutput: {report: false}\n"
          "participants:\n"
          "  - {name: p1, executable: test_participant, args: [--publish, VehicleTruth, --samples-per-step, \"10\"]}\n"
          "  - {name: p2, executable: test_participant, args: [--subscribe, VehicleTruth, --publish, NavSolution]}\n"
-         "  - {name: p3, executable: test_participant, args: [--subscribe, \"VehicleTruth,NavSolution\", --publish, BathyPing]}\n"
+         "  - {name: p3, executable: test_participant, args: [--subscribe, \"VehicleTruth,NavSolution\", --publish, BathyPing" << p3_extra << "]}\n"
          "  - {name: p4, executable: test_participant, args: [--subscribe, \"VehicleTruth,NavSolution,BathyPing\"]}\n"
          "security:\n"
          "  enabled: true\n"
-         "  dir: " << certs_dir << "\n";  // line 12
+         "  dir: " << certs_dir << "\n";  // line 13
   return file;
 }
 
@@ -158,12 +169,12 @@ TEST(SecurityScenario, MissingFilesAreNamedWithKeyAndLine) {
   const auto file = secured_four(dir, "certs");
   auto r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "run").string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, file.string() + ":12: key 'security.dir': missing " + (dir / "certs" / "p4.cert.pem").string() +
+  EXPECT_TRUE(contains(r.output, file.string() + ":13: key 'security.dir': missing " + (dir / "certs" / "p4.cert.pem").string() +
                                      " (participant 'p4'; `terrlab certs " + (dir / "certs").string() + " --participants p4` adds it)"))
       << r.output;
   r = run({bin("terrlab"), "run", secured_four(dir, "elsewhere").string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, ":12: key 'security.dir': folder " + (dir / "elsewhere").string() + " does not exist")) << r.output;
+  EXPECT_TRUE(contains(r.output, ":13: key 'security.dir': folder " + (dir / "elsewhere").string() + " does not exist")) << r.output;
   r = run({bin("terrlab"), "run", file.string(), "--set", "security.dir=\"\""});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "key 'security.dir': required when security.enabled is true")) << r.output;
@@ -191,6 +202,78 @@ TEST(SecurityScenario, SecuredRunRecordsWhatTheUnsecuredOneDoesAndEnforcesPermis
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "participant 'p3'")) << r.output;
   EXPECT_TRUE(contains(read_file(dir / "denied" / "logs" / "p3.log"), "BathyPing")) << read_file(dir / "denied" / "logs" / "p3.log");
+}
+
+/// Watches every packet on the loopback interface (a raw AF_PACKET socket: needs CAP_NET_RAW) for a marker.
+class LoopbackSniffer {
+ public:
+  explicit LoopbackSniffer(std::string marker) : marker_(std::move(marker)) {
+    fd_ = ::socket(AF_PACKET, SOCK_RAW, htons(ETH_P_ALL));
+    if (fd_ < 0) return;
+    sockaddr_ll addr{};
+    addr.sll_family = AF_PACKET;
+    addr.sll_protocol = htons(ETH_P_ALL);
+    addr.sll_ifindex = static_cast<int>(if_nametoindex("lo"));
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      return;
+    }
+    thread_ = std::thread([this] {
+      std::string buf(65536, '\0');
+      while (!stop_) {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, 50) <= 0) continue;
+        const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+        if (n <= 0) continue;
+        bytes_ += static_cast<uint64_t>(n);
+        if (std::string_view(buf.data(), static_cast<size_t>(n)).find(marker_) != std::string_view::npos) ++hits_;
+      }
+    });
+  }
+  ~LoopbackSniffer() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool ok() const { return fd_ >= 0; }
+  uint64_t bytes() const { return bytes_; }
+  int hits() const { return hits_; }
+
+ private:
+  std::string marker_;
+  int fd_ = -1;
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> bytes_{0};
+  std::atomic<int> hits_{0};
+  std::thread thread_;
+};
+
+TEST(SecurityScenario, NoPlaintextOnTheWire) {
+  // UDP only, so every sample crosses the loopback interface; p3's pings carry a marker in their sensor name.
+  const auto dir = fresh_dir();
+  const std::string marker = "plaintext-marker-" + std::to_string(::getpid());
+  ASSERT_EQ(certs({(dir / "certs").string(), "--participants", "p1,p2,p3,p4", "--grant", "p1=VehicleTruth", "--grant",
+                   "p2=NavSolution", "--grant", "p3=BathyPing"})
+                .exit_code,
+            0);
+  const auto file = secured_four(dir, "certs", ", --sensor, " + marker);
+  for (const bool secured : {false, true}) {
+    LoopbackSniffer sniffer(marker);
+    if (!sniffer.ok()) GTEST_SKIP() << "no raw socket on lo here (needs CAP_NET_RAW): the wire is not checked";
+    const auto out = dir / (secured ? "secured" : "plain");
+    const auto r = run({bin("terrlab"), "run", file.string(), "--out", out.string(), "--transport", "udp", "--set",
+                        "security.enabled=" + std::string(secured ? "true" : "false")});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::cout << (secured ? "secured" : "unsecured") << " run: " << sniffer.bytes() << " bytes on lo, marker seen in "
+              << sniffer.hits() << " packets\n";
+    EXPECT_GT(sniffer.bytes(), 100000u);
+    if (secured) {
+      EXPECT_EQ(sniffer.hits(), 0) << "plaintext sample data crossed the wire";
+    } else {
+      EXPECT_GT(sniffer.hits(), 0) << "the marker should be visible without security (else this check proves nothing)";
+    }
+  }
 }
 
 /// The closed loop secured, and attackers on its domain. Certificates and the reference runs are made once.

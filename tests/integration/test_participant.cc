@@ -2,7 +2,7 @@
 /// Each step it consumes its inputs, folds them into a running checksum and publishes samples whose
 /// payload depends on that checksum, so any non-determinism in what was consumed shows in the recording.
 ///   test_participant --name N --domain D [--publish VehicleTruth,BathyPing] [--subscribe NavSolution]
-///                    [--samples-per-step 1] [--beams 16] [--crash-at K] [--hang-at K] [--fail-at K]
+///                    [--samples-per-step 1] [--beams 16] [--crash-at K] [--hang-at K] [--fail-at K] [--sensor mbes]
 #include <csignal>
 #include <fstream>
 #include <cmath>
@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   int corrupt_every = 0;
   long long touch_at = -1;
   std::string touch_file;
+  std::string sensor = "mbes";
   app.add_option("--publish", publish, "topics to publish")->delimiter(',');
   app.add_option("--subscribe", subscribe, "topics to consume")->delimiter(',');
   app.add_option("--samples-per-step", samples_per_step)->check(CLI::Range(1, 1000));
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   app.add_option("--fail-at", fail_at, "throw (report FAILED) at this step");
   app.add_option("--touch-at", touch_at, "create --touch-file when this step starts (tests wait for it)");
   app.add_option("--touch-file", touch_file);
+  app.add_option("--sensor", sensor, "BathyPing.sensor of what it publishes (a marker for wire checks)");
   app.add_option("--corrupt-every", corrupt_every,
                  "make every Nth step's samples invalid: NaN, out-of-range enum, beams over the bound (in turn)");
   CLI11_PARSE(app, argc, argv);
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
         if (out_ping) {
           msg::BathyPing s;
           s.header().stamp_ns(stamp);
-          s.sensor("mbes");
+          s.sensor(sensor);
           s.geometry(msg::BeamGeometry::RANGE_B);
           s.beams().resize(static_cast<std::size_t>(beams));
           for (int b = 0; b < beams; ++b) {
