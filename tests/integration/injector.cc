@@ -2,9 +2,11 @@
 /// publishing wild BathyPing and/or PositionFix samples on a run's domain until SIGTERM, with or without DDS
 /// Security (--security-dir, with whatever certificates and permissions it was given).
 ///   injector --name N --domain D [--security-dir DIR] [--topics BathyPing,PositionFix] [--rate-hz 50]
-/// Its log says, per topic, whether its writer could be created and how many readers it ever matched; it
-/// exits 0 after SIGTERM whatever happened (the tests judge by what reached the recorder).
+/// Its log says, per topic, whether its writer could be created and, as it happens, every change in the number of
+/// readers it matches; it exits 0 after SIGTERM whatever happened (the tests judge by what reached the recorder).
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <thread>
@@ -50,6 +52,11 @@ int main(int argc, char** argv) {
     }
   }
   std::map<std::string, int> max_matched;
+  // Logged as it happens: a test may have to kill the injector before it can summarise.
+  auto note_matched = [&](const std::string& topic, int n) {
+    if (n != max_matched[topic]) spdlog::info("injector: {} now matched by {} readers", topic, n);
+    max_matched[topic] = std::max(max_matched[topic], n);
+  };
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   int64_t k = 0;
   while (!stop_requested()) try {
@@ -66,7 +73,7 @@ int main(int argc, char** argv) {
         s.beams()[b].valid(true);
       }
       ping->write(s);
-      max_matched["BathyPing"] = std::max(max_matched["BathyPing"], ping->matched_readers());
+      note_matched("BathyPing", ping->matched_readers());
     }
     if (fix) {
       msg::PositionFix s;
@@ -77,7 +84,7 @@ int main(int argc, char** argv) {
       s.cov_NED_m2({1, 0, 0, 0, 1, 0, 0, 0, 1});
       s.status(msg::FixStatus::CONVERGED);
       fix->write(s);
-      max_matched["PositionFix"] = std::max(max_matched["PositionFix"], fix->matched_readers());
+      note_matched("PositionFix", fix->matched_readers());
     }
     ++k;
     std::this_thread::sleep_for(period);
@@ -86,5 +93,8 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(period);
   }
   for (const auto& [t, n] : max_matched) spdlog::info("injector: {} matched at most {} readers, {} samples written", t, n, k);
-  return 0;
+  // No DDS teardown: deleting a participant whose handshakes keep failing can take tens of seconds.
+  spdlog::default_logger()->flush();
+  std::fflush(nullptr);
+  std::_Exit(0);
 }

@@ -63,6 +63,22 @@ int intruder_samples(const fs::path& mcap) {
   return n;
 }
 
+/// Secured discovery sometimes never completes on a loaded machine (Fast DDS 2.9: seen with several secured runs
+/// in parallel; once logged as "Cannot find remote writer" while encrypting an ACKNACK); the run then fails
+/// before step 0, naming the unmatched endpoint. Such a run has not run anything: it is started once more.
+bool stalled_discovery(const CommandResult& r) {
+  return r.exit_code == 1 && contains(r.output, "participants not ready after");
+}
+
+CommandResult run_secured(const std::vector<std::string>& argv) {
+  auto r = run(argv, std::chrono::seconds(240));
+  if (stalled_discovery(r)) {
+    std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
+    r = run(argv, std::chrono::seconds(240));
+  }
+  return r;
+}
+
 TEST(Certs, MakesFilesOpensslVerifiesAndNeverOverwritesWithoutForce) {
   const auto dir = fresh_dir() / "certs";
   auto r = certs({dir.string(), "--participants", "p1,p2", "--grant", "p1=VehicleTruth+SensorInfo"});
@@ -187,7 +203,7 @@ TEST(SecurityScenario, SecuredRunRecordsWhatTheUnsecuredOneDoesAndEnforcesPermis
                 .exit_code,
             0);
   const auto file = secured_four(dir, "certs");
-  auto r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "secured").string()});
+  auto r = run_secured({bin("terrlab"), "run", file.string(), "--out", (dir / "secured").string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "DDS Security on")) << r.output;
   r = run({bin("terrlab"), "run", file.string(), "--out", (dir / "plain").string(), "--set", "security.enabled=false"});
@@ -262,8 +278,8 @@ TEST(SecurityScenario, NoPlaintextOnTheWire) {
     LoopbackSniffer sniffer(marker);
     if (!sniffer.ok()) GTEST_SKIP() << "no raw socket on lo here (needs CAP_NET_RAW): the wire is not checked";
     const auto out = dir / (secured ? "secured" : "plain");
-    const auto r = run({bin("terrlab"), "run", file.string(), "--out", out.string(), "--transport", "udp", "--set",
-                        "security.enabled=" + std::string(secured ? "true" : "false")});
+    const auto r = run_secured({bin("terrlab"), "run", file.string(), "--out", out.string(), "--transport", "udp",
+                                "--set", "security.enabled=" + std::string(secured ? "true" : "false")});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::cout << (secured ? "secured" : "unsecured") << " run: " << sniffer.bytes() << " bytes on lo, marker seen in "
               << sniffer.hits() << " packets\n";
@@ -276,10 +292,13 @@ TEST(SecurityScenario, NoPlaintextOnTheWire) {
   }
 }
 
-/// The closed loop secured, and attackers on its domain. Certificates and the reference runs are made once.
+/// The closed loop secured, and attackers on its domain. ctest runs each test in its own process (in
+/// parallel): each process makes its own certificates and the reference runs it needs, in its own folder.
 class SecureClosedLoop : public ::testing::Test {
  protected:
-  static fs::path base() { return fs::path(TERRLAB_BINARY_DIR) / "test-runs" / "SecureClosedLoop"; }
+  static fs::path base() {
+    return fs::path(TERRLAB_BINARY_DIR) / "test-runs" / ("SecureClosedLoop-" + std::to_string(::getpid()));
+  }
   static fs::path run_certs() { return base() / "certs"; }
   static fs::path foreign_certs() { return base() / "foreign"; }
 
@@ -293,86 +312,104 @@ class SecureClosedLoop : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(base());
     fs::create_directories(base());
-    std::string log;
-    auto step = [&](const CommandResult& r, const std::string& what) {
-      if (r.exit_code != 0) log += what + " failed:\n" + r.output + "\n";
-      return r.exit_code == 0;
-    };
-    bool ok = step(certs({run_certs().string(), "--scenario", closed_loop()}), "certs for the run") &&
-              step(certs({run_certs().string(), "--participants", kIntruder}), "certs for the intruder") &&
-              step(certs({foreign_certs().string(), "--participants", "sensor_sim," + kIntruder, "--grant",
-                          kIntruder + "=BathyPing+PositionFix"}),
-                   "foreign certs");
-    if (ok) {
-      auto domain = dds::DomainLock::claim();
-      ok = step(run_loop(base() / "plain", domain.id(), false), "unsecured run") &&
-           step(run_loop(base() / "secured", domain.id(), true), "secured run");
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {run_certs().string(), "--scenario", closed_loop()},
+             {run_certs().string(), "--participants", kIntruder},
+             {foreign_certs().string(), "--participants", "sensor_sim," + kIntruder, "--grant", kIntruder + "=BathyPing+PositionFix"}}) {
+      const auto r = certs(args);
+      if (r.exit_code != 0) setup_log_ += "terrlab certs failed:\n" + r.output + "\n";
     }
-    setup_ok_ = ok;
-    setup_log_ = log;
+  }
+  static void TearDownTestSuite() {
+    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(base());
+  }
+
+  /// A reference run without attacker (made once per process).
+  static fs::path reference(bool secured) {
+    const auto out = base() / (secured ? "secured" : "plain");
+    if (!fs::exists(out / "metrics.json")) {
+      auto domain = dds::DomainLock::claim();
+      auto r = run_loop(out, domain.id(), secured);
+      if (stalled_discovery(r)) {
+        std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
+        r = run_loop(out, domain.id(), secured);
+      }
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+    }
+    return out;
   }
 
   /// Runs the secured loop with an injector started with `injector_args` on its domain; returns the
-  /// injector's log. The run must succeed, record nothing of the intruder, and give the reference CSVs.
+  /// injector's log. The run must succeed, record nothing of the intruder, and give the reference results:
+  /// the unsecured run's, which SecurityDoesNotChangeTheResults shows equal to the secured run's (one secured
+  /// run per test instead of two: secured discovery sometimes stalls on a loaded machine, see the README).
   std::string attack(const std::string& tag, const std::vector<std::string>& injector_args, bool secured = true) {
+    const auto ref = secured ? reference(false) : fs::path();
     auto domain = dds::DomainLock::claim();
     std::vector<std::string> argv = {bin("injector"), "--name", kIntruder, "--domain", std::to_string(domain.id()),
                                      "--topics", "BathyPing,PositionFix"};
     argv.insert(argv.end(), injector_args.begin(), injector_args.end());
-    Command injector(argv);
     const auto out = base() / tag;
-    const auto r = run_loop(out, domain.id(), secured);
-    ::kill(injector.pid(), SIGTERM);
-    const auto log = injector.wait(std::chrono::seconds(30)).output;
+    CommandResult r;
+    std::string log;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      Command injector(argv);
+      r = run_loop(out, domain.id(), secured);
+      // SIGTERM, then SIGKILL: under load an injector whose handshakes keep failing was once slow to stop.
+      ::kill(injector.pid(), SIGTERM);
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      ::kill(injector.pid(), SIGKILL);
+      log = injector.wait(std::chrono::seconds(30)).output;
+      if (!stalled_discovery(r)) break;
+      std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
+    }
     if (!secured) return log;
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(intruder_samples(out / "record.mcap"), 0) << "the intruder's samples reached the recorder";
-    EXPECT_TRUE(csv_files(out) == csv_files(base() / "secured")) << "the attack changed the results";
-    EXPECT_TRUE(read_file(out / "record.mcap") == read_file(base() / "secured" / "record.mcap"));
+    EXPECT_TRUE(csv_files(out) == csv_files(ref)) << "the attack changed the results";
+    EXPECT_TRUE(read_file(out / "record.mcap") == read_file(ref / "record.mcap"));
     return log;
   }
 
-  static bool setup_ok_;
   static std::string setup_log_;
 };
-bool SecureClosedLoop::setup_ok_ = false;
 std::string SecureClosedLoop::setup_log_;
 
 TEST_F(SecureClosedLoop, SecurityDoesNotChangeTheResults) {
-  ASSERT_TRUE(setup_ok_) << setup_log_;
-  const auto plain = csv_files(base() / "plain");
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
+  const auto plain = csv_files(reference(false));
   EXPECT_GE(plain.size(), 5u);
-  EXPECT_TRUE(plain == csv_files(base() / "secured"));
-  EXPECT_TRUE(read_file(base() / "plain" / "record.mcap") == read_file(base() / "secured" / "record.mcap"));
-  EXPECT_EQ(intruder_samples(base() / "plain" / "record.mcap"), 0);
+  EXPECT_TRUE(plain == csv_files(reference(true)));
+  EXPECT_TRUE(read_file(reference(false) / "record.mcap") == read_file(reference(true) / "record.mcap"));
 }
 
 TEST_F(SecureClosedLoop, WithoutSecurityTheInjectorGetsIn) {
   // The control: the same attack on an unsecured run reaches the recorder, so the checks below can fail.
-  ASSERT_TRUE(setup_ok_) << setup_log_;
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
   const auto log = attack("control", {}, false);
   const int n = intruder_samples(base() / "control" / "record.mcap");
   std::cout << "unsecured run: " << n << " intruder samples recorded\n";
   EXPECT_GT(n, 0) << log;
+  EXPECT_TRUE(contains(log, "BathyPing now matched by")) << log;
 }
 
 TEST_F(SecureClosedLoop, InjectorWithoutCertificateIsIgnored) {
-  ASSERT_TRUE(setup_ok_) << setup_log_;
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
   const auto log = attack("no_certificate", {});
   EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
-  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+  EXPECT_FALSE(contains(log, "BathyPing now matched by")) << log;
 }
 
 TEST_F(SecureClosedLoop, InjectorWithCertificateFromAnotherCaIsIgnored) {
   // A complete, self-consistent set from another CA, even one impersonating sensor_sim.
-  ASSERT_TRUE(setup_ok_) << setup_log_;
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
   auto log = attack("foreign_ca", {"--security-dir", foreign_certs().string()});
   EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
-  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+  EXPECT_FALSE(contains(log, "BathyPing now matched by")) << log;
 }
 
 TEST_F(SecureClosedLoop, InjectorWithValidCertificateButNoPermissionIsRefused) {
-  ASSERT_TRUE(setup_ok_) << setup_log_;
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
   const auto log = attack("no_permission", {"--security-dir", run_certs().string()});
   EXPECT_TRUE(contains(log, "writer for BathyPing refused")) << log;
   EXPECT_TRUE(contains(log, "writer for PositionFix refused")) << log;
@@ -381,7 +418,7 @@ TEST_F(SecureClosedLoop, InjectorWithValidCertificateButNoPermissionIsRefused) {
 TEST_F(SecureClosedLoop, InjectorWithValidCertificateAndForgedPermissionsIsIgnored) {
   // The run's CA vouches for the intruder's identity, but its permissions (allowing BathyPing) are signed by
   // another permissions CA: its own checks pass, the run's participants reject them.
-  ASSERT_TRUE(setup_ok_) << setup_log_;
+  ASSERT_TRUE(setup_log_.empty()) << setup_log_;
   const auto forged = base() / "forged";
   fs::create_directories(forged);
   for (const auto& f : {std::string("ca.cert.pem"), kIntruder + ".cert.pem", kIntruder + ".key.pem"}) {
@@ -393,7 +430,7 @@ TEST_F(SecureClosedLoop, InjectorWithValidCertificateAndForgedPermissionsIsIgnor
   }
   const auto log = attack("forged_permissions", {"--security-dir", forged.string()});
   EXPECT_TRUE(contains(log, "writer for BathyPing created")) << log;
-  EXPECT_TRUE(contains(log, "BathyPing matched at most 0 readers")) << log;
+  EXPECT_FALSE(contains(log, "BathyPing now matched by")) << log;
 }
 
 }  // namespace
