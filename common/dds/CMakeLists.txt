@@ -9,6 +9,7 @@ terrlab_library(terrlab_dds
     coordinator.cc
     node_options.cc
     domain_lock.cc
+    discovery.cc
   DEPS terrlab_msgs fastrtps fastcdr spdlog::spdlog CLI11::CLI11)
 target_compile_definitions(terrlab_dds PRIVATE TERRLAB_QOS_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/terrlab_qos.xml")
 # The profiles travel with the executables (participant.cc looks beside the executable first).

@@ -93,12 +93,23 @@ bool Coordinator::discovery_complete(std::string* missing) const {
     }
     return true;
   };
+  // Every participant that has not announced itself is named (with where it should run), not only the first.
+  std::vector<std::string> silent;
+  for (const auto& name : options_.expected) {
+    if (statuses_.count(name)) continue;
+    auto where = options_.where.find(name);
+    silent.push_back("'" + name + "'" + (where == options_.where.end() ? "" : " (" + where->second + ")"));
+  }
+  if (!silent.empty()) {
+    if (missing) {
+      *missing = std::to_string(silent.size()) + " of " + std::to_string(options_.expected.size()) +
+                 " participants have not announced themselves: ";
+      for (std::size_t i = 0; i < silent.size(); ++i) *missing += (i ? ", " : "") + silent[i];
+    }
+    return false;
+  }
   for (const auto& name : options_.expected) {
     auto it = statuses_.find(name);
-    if (it == statuses_.end()) {
-      if (missing) *missing = "participant '" + name + "' has not announced itself";
-      return false;
-    }
     for (const auto& m : it->second.writes()) {
       if (short_of("'" + name + "'", m.topic(), "readers", static_cast<int>(m.matched()), readers[m.topic()])) return false;
     }

@@ -39,6 +39,9 @@ struct CoordinatorOptions {
   std::chrono::milliseconds ready_timeout{30000};
   std::chrono::milliseconds step_timeout{1500};   ///< steps >= 1; step 0 gets ready_timeout
   std::chrono::milliseconds finish_timeout{10000};
+  /// Where an expected participant should be running (e.g. "host navbox, started there with `terrlab node ...`"),
+  /// added to the message naming those that never announced themselves.
+  std::map<std::string, std::string> where;
 };
 
 struct CoordinatorHooks {

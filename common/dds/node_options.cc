@@ -1,6 +1,8 @@
 #include "common/dds/node_options.h"
 
 #include <csignal>
+#include <cstdlib>
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -22,10 +24,17 @@ void add_node_options(CLI::App& app, NodeOptions& options) {
   app.add_option("--config", options.config_file, "this participant's configuration (YAML)")->check(CLI::ExistingFile);
   app.add_option("--qos", options.participant.qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error");
+  add_discovery_options(app, options.participant.discovery, options.discovery);
 }
 
 void start_node(NodeOptions& options) {
   options.participant.transport = parse_transport(options.transport);
+  try {
+    finish_discovery_options(options.participant.discovery, options.discovery);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << options.participant.name << ": " << e.what() << "\n";
+    std::exit(2);
+  }
   spdlog::set_level(spdlog::level::from_str(options.log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
   std::signal(SIGINT, on_signal);

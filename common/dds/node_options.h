@@ -1,6 +1,7 @@
 #pragma once
 /// What every participant process is told by the launcher (or by a user starting it by hand):
 ///   NODE --name NAME --domain ID [--transport shm|udp] [--config FILE.yaml] [--qos FILE.xml] [--log-level L]
+///        [--discovery multicast|initial_peers|server] [--peer IP ...] [--discovery-server IP:PORT]  (discovery.h)
 /// plus SIGINT/SIGTERM turned into a stop request that LockstepParticipant::run() honours.
 #include <atomic>
 #include <filesystem>
@@ -19,6 +20,7 @@ struct NodeOptions {
   std::string transport = "shm";      ///< parsed into participant.transport by start_node()
   std::filesystem::path config_file;  ///< this participant's part of the scenario (may be empty)
   std::string log_level = "info";
+  std::string discovery = "multicast";  ///< parsed into participant.discovery by start_node()
 };
 
 /// Adds the common options to a CLI11 app (the node may add its own before parsing).

@@ -63,6 +63,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     throw DdsError("participant profile '" + profile + "' missing in " + options.qos_file.string());
   }
   qos.name(name_);
+  apply_discovery(options.discovery, qos);
   participant_ = factory->create_participant(options.domain_id, qos);
   if (!participant_) throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "common/dds/discovery.h"
 #include "common/dds/topics.h"
 
 namespace terrlab::dds {
@@ -36,6 +37,7 @@ struct ParticipantOptions {
   std::string name;  ///< participant name; also the header.source of everything it writes
   Transport transport = Transport::Shm;
   std::filesystem::path qos_file = default_qos_file();
+  DiscoveryOptions discovery;  ///< multicast unless the scenario's network: section says otherwise
 };
 
 class Participant {

@@ -172,6 +172,7 @@ std::optional<std::string> validate(const msg::ParticipantStatus& s) {
 std::optional<std::string> validate(const msg::ScenarioConfig& s) {
   Check c;
   c.header(s.header());
+  for (const auto& p : s.participants()) c.that(!p.name().empty(), "participant config without a name");
   return c.result();
 }
 

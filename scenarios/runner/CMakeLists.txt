@@ -14,6 +14,8 @@ terrlab_library(terrlab_runner
     report_command.cc
     montecarlo_command.cc
     components.cc
+    hosts.cc
+    node_command.cc
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
        terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav terrlab_nav_node)
 

@@ -1,4 +1,4 @@
-/// The terrlab command: run, replay, map. (`./terrlab` at the repository root installs, builds, then calls this.)
+/// The terrlab command: run, node, replay, map. (`./terrlab` at the repository root installs, builds, then calls this.)
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +8,7 @@
 #include "sensor_sim/tools/residuals_command.h"
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/montecarlo_command.h"
+#include "scenarios/runner/node_command.h"
 #include "scenarios/runner/replay_command.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   mc_cmd->callback([&] { exit_code = run_montecarlo(mc); });
 
   add_map_command(app, exit_code);
+  add_node_command(app, exit_code);
   add_depth_command(app, exit_code);
   terrlab::sensor::add_sensor_command(app, exit_code);
 

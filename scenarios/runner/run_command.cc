@@ -7,12 +7,15 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
 
 #include "common/config/config.h"
 #include "common/dds/coordinator.h"
+#include "common/dds/discovery.h"
 #include "common/dds/domain_lock.h"
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/progress.h"
@@ -22,6 +25,7 @@
 #include "scenarios/runner/report_data.h"
 #include "scenarios/runner/run_outputs.h"
 #include "scenarios/runner/scenario.h"
+#include "terrlab_msgs/scenario_config.h"
 
 namespace terrlab::runner {
 
@@ -49,6 +53,17 @@ std::string participant_config(const Scenario& sc, const ParticipantSpec& p) {
   YAML::Emitter out;
   out << node;
   return std::string(out.c_str()) + "\n";
+}
+
+/// What `terrlab node` needs to start the participant on another host (published in ScenarioConfig).
+msg::ParticipantConfig published_config(const ParticipantSpec& p, const std::string& config_yaml) {
+  msg::ParticipantConfig c;
+  c.name(p.name);
+  c.role(p.role);
+  c.executable(p.executable);
+  c.args(p.args);
+  c.config_yaml(config_yaml);
+  return c;
 }
 }  // namespace
 
@@ -139,15 +154,31 @@ int run_scenario(const RunOptions& options) {
   std::string failure;
   uint64_t steps_done = 0;
   uint64_t rejected = 0;
+  std::map<std::string, std::string> where;  // participants started by hand on other hosts
+  std::vector<msg::ParticipantConfig> published;
   try {
+    std::unique_ptr<dds::DiscoveryServer> discovery_server;
+    if (sc.network.discovery.mode == dds::DiscoveryMode::Server && sc.network.start_server) {
+      discovery_server = std::make_unique<dds::DiscoveryServer>(domain.id(), sc.network.discovery.server_address,
+                                                                sc.network.discovery.server_port);
+    }
     for (const auto& p : sc.participants) {
       const fs::path config_file = fs::absolute(out_dir / "config" / (p.name + ".yaml"));
       write_text(config_file, participant_config(sc, p));
+      published.push_back(published_config(p, participant_config(sc, p)));
+      if (p.by_hand) {
+        const auto command = node_command_line(p, domain.id(), sc.network.discovery);
+        spdlog::info("expecting '{}' on host {}: start it there with `{}`", p.name, p.host, command);
+        where[p.name] = "host " + p.host + ": start it there with `" + command + "`";
+        expected.push_back(p.name);
+        continue;
+      }
       ChildSpec spec{p.name, resolve_executable(p.executable, scenario_dir),
                      {"--name", p.name, "--domain", std::to_string(domain.id()), "--transport",
                       dds::to_string(options.transport), "--config", config_file.string(), "--qos",
                       dds::default_qos_file().string()},
                      out_dir / "logs" / (p.name + ".log")};
+      for (const auto& a : sc.network.discovery.args()) spec.args.push_back(a);
       for (const auto& a : p.args) spec.args.push_back(a);
       if (!p.launch_prefix.empty()) {
         std::vector<std::string> args(p.launch_prefix.begin() + 1, p.launch_prefix.end());
@@ -160,7 +191,9 @@ int run_scenario(const RunOptions& options) {
       expected.push_back(p.name);
     }
 
-    dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file()});
+    dds::ParticipantOptions coordinator_options{domain.id(), "terrlab", options.transport, dds::default_qos_file()};
+    coordinator_options.discovery = sc.network.discovery;
+    dds::Participant participant(coordinator_options);
     Recorder recorder(participant, out_dir / "record.mcap");
     if (replay) replay->open(participant);
     // The replay's writers belong to `participant` and must go before it, however this block is left.
@@ -177,6 +210,7 @@ int run_scenario(const RunOptions& options) {
       cfg.name(sc.name);
       cfg.seed(sc.seed);
       cfg.yaml(config_text(sc));
+      cfg.participants(published);
       config_writer.write(cfg);
       recorder.record(dds::topic_info("ScenarioConfig"), &cfg);
     }
@@ -207,6 +241,7 @@ int run_scenario(const RunOptions& options) {
     copt.step_length = sc.step();
     copt.steps = sc.steps();
     copt.expected = expected;
+    copt.where = where;
     copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.ready_timeout_s * 1000));
     copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.step_timeout_s * 1000));
     copt.finish_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));

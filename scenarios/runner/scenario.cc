@@ -86,6 +86,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     sc.replay = rs;
   }
   read_component_sections(root, scenario_dir);
+  sc.network = read_network_config(root);
+  const HostPlacement placement(root);
   root.finish();
   sc.resolved = doc.resolved();
   for (auto& p : component_participants(sc.resolved, scenario_dir)) {
@@ -94,12 +96,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     }
     sc.participants.push_back(std::move(p));
   }
+  placement.place(sc.participants);
+  sc.hosts = placement.hosts();
   return sc;
 }
 
 std::string config_text(const Scenario& scenario) {
   YAML::Node copy = YAML::Clone(scenario.resolved);
   copy.remove("output");
+  copy.remove("hosts");
+  copy.remove("network");
   YAML::Emitter out;
   out << copy;
   return out.c_str();

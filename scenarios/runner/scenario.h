@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/core/sim_time.h"
+#include "scenarios/runner/hosts.h"
 
 namespace terrlab::runner {
 
@@ -23,6 +24,8 @@ struct ParticipantSpec {
   /// [valgrind], [ip, netns, exec, NS] (a participant in another network namespace), [taskset, -c, 1].
   std::vector<std::string> launch_prefix;
   YAML::Node config;                 ///< written to the participant's --config file
+  std::string host;                  ///< the `hosts:` entry it is placed on (empty: this machine)
+  bool by_hand = false;              ///< on another machine: started there with `terrlab node`, not by the runner
 };
 
 struct RunSettings {
@@ -51,6 +54,8 @@ struct Scenario {
   RunSettings run;
   std::vector<ParticipantSpec> participants;
   std::optional<ReplaySettings> replay;
+  NetworkConfig network;             ///< `network:` (hosts.h)
+  std::vector<HostSpec> hosts;       ///< `hosts:` (hosts.h)
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
@@ -61,7 +66,8 @@ struct Scenario {
 /// the key and FILE:LINE or the --set argument).
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets);
 
-/// The resolved scenario as YAML text, without the run location (output), as published in ScenarioConfig.
+/// The resolved scenario as YAML text, without the run location (output, hosts, network), as published in
+/// ScenarioConfig.
 std::string config_text(const Scenario& scenario);
 
 }  // namespace terrlab::runner
