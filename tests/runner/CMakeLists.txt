@@ -1,1 +1,2 @@
 terrlab_test(evaluation_test SOURCES evaluation_test.cc DEPS terrlab_runner LABELS runner)
+terrlab_test(hosts_test SOURCES hosts_test.cc DEPS terrlab_runner LABELS runner)
