@@ -224,7 +224,7 @@ void Coordinator::stop(const std::string& gone) {
       for (const auto& name : options_.expected) {
         if (name == gone) continue;
         auto it = statuses_.find(name);
-        if (it == statuses_.end()) return false;
+        if (it == statuses_.end()) continue;  // never announced itself (not discovered): it cannot finish
         const auto state = it->second.state();
         if (state != msg::ParticipantState::FINISHED && state != msg::ParticipantState::FAILED) return false;
       }

@@ -1,6 +1,6 @@
 /// The default closed loop split over hosts (issue 9): network namespaces on one LAN (a bridge in a hub
-/// namespace, one veth per host), made and removed by the test. The coordinator (`terrlab run`) runs in the
-/// hub; vehicle_sim and sensor_sim on host `sim` (a netns host: the runner starts them with `ip netns exec`);
+/// namespace, one veth per host), made and removed by the test. The coordinator (`terrlab run`) runs on host
+/// `run`; vehicle_sim and sensor_sim on host `sim` (a netns host: the runner starts them with `ip netns exec`);
 /// ins_bridge on host `ins` and the three terrain_nav estimators on host `nav`, started by the test with
 /// `terrlab node` as a user would on other machines. Every CSV file and record.mcap must be byte-identical to
 /// the single-host run's, with multicast discovery, with multicast blocked (initial peers, Discovery Server
@@ -14,10 +14,12 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 
 #include "common/dds/domain_lock.h"
 #include "tests/integration/command.h"
+#include "tests/integration/mcap_check.h"
 
 namespace terrlab::testing {
 namespace {
@@ -32,9 +34,10 @@ const std::vector<std::string> kFiles = {"truth.csv", "nav.csv", "fix_pmf.csv", 
 
 std::string closed_loop() { return std::string(TERRLAB_SOURCE_DIR) + "/scenarios/default.yaml"; }
 
-/// Hub namespace with bridge br0 at 10.233.<n>.1; hosts sim, ins, nav at .2, .3, .4, each joined to the bridge
-/// by a veth pair. With multicast, every namespace has a multicast route; without, none has one and multicast
-/// is switched off on every link, so nothing multicast leaves a namespace.
+/// Hub namespace with bridge br0 (a switch, no address); hosts run, sim, ins, nav at 10.233.<n>.1 .. .4, each
+/// joined to the bridge by a veth pair. With multicast, every host has a multicast route; blocked, the switch
+/// floods no multicast to any port (`bridge link set ... mcast_flood off`, snooping off) and no host has a
+/// multicast route, so no multicast crosses from one host to another (the negative test below shows it).
 class Lan {
  public:
   enum class Multicast { On, Blocked };
@@ -50,8 +53,7 @@ class Lan {
     made_.push_back(hub_);
     const bool on = multicast == Multicast::On;
     bool ok = ip(hub_, "link set lo up") && ip(hub_, "link add br0 type bridge mcast_snooping 0") &&
-              ip(hub_, "addr add " + net_ + "1/24 dev br0") && ip(hub_, "link set br0 up") &&
-              (on ? ip(hub_, "route add 224.0.0.0/4 dev br0") : ip(hub_, "link set br0 multicast off"));
+              ip(hub_, "link set br0 up");
     for (std::size_t i = 0; i < kHosts.size() && ok; ++i) {
       const std::string ns = host(kHosts[i]);
       const std::string inner = "v" + std::to_string(i) + id_, outer = "b" + std::to_string(i) + id_;
@@ -63,7 +65,7 @@ class Lan {
            ip(ns, "link set lo up") && ip(ns, "addr add " + address(kHosts[i]) + "/24 dev " + inner) &&
            ip(ns, "link set " + inner + " up") &&
            (on ? ip(ns, "route add 224.0.0.0/4 dev " + inner)
-               : ip(ns, "link set " + inner + " multicast off") && ip(hub_, "link set " + outer + " multicast off"));
+               : sh(std::string(kIp) + " netns exec " + hub_ + " bridge link set dev " + outer + " mcast_flood off") == 0);
       links_.push_back({ns, inner});
       links_.push_back({hub_, outer});
     }
@@ -78,16 +80,15 @@ class Lan {
   const std::string& skip_reason() const { return skip_reason_; }
   const std::string& hub() const { return hub_; }
   std::string host(const std::string& name) const { return "tm" + name + id_; }
-  std::string hub_address() const { return net_ + "1"; }
   std::string address(const std::string& name) const {
     for (std::size_t i = 0; i < kHosts.size(); ++i) {
-      if (kHosts[i] == name) return net_ + std::to_string(2 + i);
+      if (kHosts[i] == name) return net_ + std::to_string(1 + i);
     }
     return "";
   }
   std::string all_addresses() const {
-    std::string out = hub_address();
-    for (const auto& h : kHosts) out += ", " + address(h);
+    std::string out;
+    for (const auto& h : kHosts) out += (out.empty() ? "" : ", ") + address(h);
     return out;
   }
   /// Packet loss on every link in both directions (each veth end's egress). False where netem is unavailable.
@@ -103,7 +104,7 @@ class Lan {
     return argv;
   }
 
-  static inline const std::vector<std::string> kHosts = {"sim", "ins", "nav"};
+  static inline const std::vector<std::string> kHosts = {"run", "sim", "ins", "nav"};
 
  private:
   static bool ip(const std::string& ns, const std::string& args) {
@@ -116,11 +117,12 @@ class Lan {
 };
 
 std::vector<std::string> short_run_args() {
-  return {"--set", "duration_s=60", "--set", "output.report=false"};
+  // The ready timeout leaves time for nodes started by hand on a loaded machine (it is recorded: the same for all).
+  return {"--set", "duration_s=60", "--set", "output.report=false", "--set", "run.ready_timeout_s=120"};
 }
 
 /// The single-host run all variants compare with, made once per build (shared by the test processes of this
-/// binary through a lock; remade when terrlab, a component or the scenario is newer than it).
+/// binary through a lock; remade when terrlab, a component, the scenario or this test is newer than it).
 fs::path reference_run() {
   const fs::path dir = fs::path(TERRLAB_BINARY_DIR) / "test_out" / "multihost_reference";
   fs::create_directories(dir.parent_path());
@@ -129,7 +131,7 @@ fs::path reference_run() {
   const fs::path stamp = dir / "done";
   bool fresh = fs::exists(stamp);
   for (const auto& input : {fs::path(bin("terrlab")), fs::path(bin("vehicle_sim")), fs::path(bin("sensor_sim")),
-                            fs::path(bin("ins_bridge")), fs::path(bin("terrain_nav")), fs::path(closed_loop())}) {
+                            fs::path(bin("ins_bridge")), fs::path(bin("terrain_nav")), fs::path(closed_loop()), fs::read_symlink("/proc/self/exe")}) {
     fresh = fresh && fs::last_write_time(input) < fs::last_write_time(stamp);
   }
   if (!fresh) {
@@ -156,13 +158,13 @@ struct SplitResult {
   std::vector<CommandResult> nodes;
 };
 
-/// The split run: terrlab run in the hub, terrlab node for the by-hand participants in their namespaces.
+/// The split run: terrlab run on host run, terrlab node for the by-hand participants in their namespaces.
 SplitResult split_run(const Lan& lan, const fs::path& out, const std::string& network, const std::vector<std::string>& node_discovery,
                       std::vector<std::string> extra = {}) {
   static const dds::DomainLock domain = dds::DomainLock::claim();
   const std::string d = std::to_string(domain.id());
   std::vector<std::string> argv = {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--domain", d,
-                                   "--transport", "udp", "--set", hosts_yaml(lan), "--set", "run.ready_timeout_s=120"};
+                                   "--transport", "udp", "--set", hosts_yaml(lan)};
   if (!network.empty()) {
     argv.push_back("--set");
     argv.push_back("network=" + network);
@@ -180,7 +182,7 @@ SplitResult split_run(const Lan& lan, const fs::path& out, const std::string& ne
   node("ins", "ins_bridge", "ins_bridge");
   for (const char* e : {"pmf", "pf", "tercom"}) node("nav", "terrain_nav", std::string("nav_") + e);
   SplitResult r;
-  Command coordinator(lan.in(lan.hub(), argv));
+  Command coordinator(lan.in(lan.host("run"), argv));
   r.run = coordinator.wait(seconds(300));
   for (auto& n : nodes) r.nodes.push_back(n->wait(seconds(60)));
   return r;
@@ -193,6 +195,19 @@ void expect_same_as_single_host(const SplitResult& r, const fs::path& out) {
   for (const auto& f : kFiles) {
     ASSERT_TRUE(fs::exists(out / f)) << f;
     EXPECT_TRUE(read_file(ref / f) == read_file(out / f)) << f << " differs from the single-host run's";
+  }
+  // Where record.mcap differs, say which topics do.
+  const auto a = parse_mcap(read_file(ref / "record.mcap"));
+  const auto b = parse_mcap(read_file(out / "record.mcap"));
+  EXPECT_EQ(a.count_by_topic(), b.count_by_topic());
+  for (const auto& [topic, n] : a.count_by_topic()) {
+    const auto pa = a.payloads(topic), pb = b.payloads(topic);
+    for (std::size_t i = 0; i < std::min(pa.size(), pb.size()); ++i) {
+      if (pa[i] != pb[i]) {
+        ADD_FAILURE() << topic << " message " << i << " of " << n << " differs:\n" << pa[i] << "\n---\n" << pb[i];
+        break;
+      }
+    }
   }
   // The by-hand participants really ran on their hosts: logs of the nodes, no log in the run folder.
   EXPECT_FALSE(fs::exists(out / "logs" / "ins_bridge.log"));
@@ -212,11 +227,9 @@ TEST(MultiHost, InitialPeersWorkWithMulticastBlocked) {
   Lan lan(Lan::Multicast::Blocked);
   if (!lan.ok()) GTEST_SKIP() << lan.skip_reason();
   const auto out = fresh_dir();
-  std::vector<std::string> node_args = {"--discovery", "initial_peers"};
-  for (const auto& h : {lan.hub_address(), lan.address("sim"), lan.address("ins"), lan.address("nav")}) {
-    node_args.push_back("--peer");
-    node_args.push_back(h);
-  }
+  std::string peers;  // comma-separated: the option also takes a list
+  for (const auto& h : Lan::kHosts) peers += (peers.empty() ? "" : ",") + lan.address(h);
+  const std::vector<std::string> node_args = {"--discovery", "initial_peers", "--peer", peers};
   const auto r = split_run(lan, out, "{discovery: initial_peers, peers: [" + lan.all_addresses() + "]}", node_args);
   expect_same_as_single_host(r, out);
 }
@@ -225,8 +238,8 @@ TEST(MultiHost, DiscoveryServerInTheRunnerWorksWithMulticastBlocked) {
   Lan lan(Lan::Multicast::Blocked);
   if (!lan.ok()) GTEST_SKIP() << lan.skip_reason();
   const auto out = fresh_dir();
-  const std::string server = lan.hub_address() + ":11811";
-  const auto r = split_run(lan, out, "{discovery: server, server: {address: " + lan.hub_address() + ", port: 11811}}",
+  const std::string server = lan.address("run") + ":11811";
+  const auto r = split_run(lan, out, "{discovery: server, server: {address: " + lan.address("run") + ", port: 11811}}",
                            {"--discovery", "server", "--discovery-server", server});
   expect_same_as_single_host(r, out);
 }
@@ -235,11 +248,11 @@ TEST(MultiHost, FastddsDiscoveryServerWorksWithMulticastBlocked) {
   Lan lan(Lan::Multicast::Blocked);
   if (!lan.ok()) GTEST_SKIP() << lan.skip_reason();
   if (!fs::exists("/usr/bin/fastdds")) GTEST_SKIP() << "fastdds (Debian package fastdds-tools) is not installed";
-  Command server(lan.in(lan.hub(), {"/usr/bin/fastdds", "discovery", "-i", "0", "-l", lan.hub_address(), "-p", "11812"}));
+  Command server(lan.in(lan.host("run"), {"/usr/bin/fastdds", "discovery", "-i", "0", "-l", lan.address("run"), "-p", "11812"}));
   const auto out = fresh_dir();
   const auto r = split_run(lan, out,
-                           "{discovery: server, server: {address: " + lan.hub_address() + ", port: 11812, start: false}}",
-                           {"--discovery", "server", "--discovery-server", lan.hub_address() + ":11812"});
+                           "{discovery: server, server: {address: " + lan.address("run") + ", port: 11812, start: false}}",
+                           {"--discovery", "server", "--discovery-server", lan.address("run") + ":11812"});
   expect_same_as_single_host(r, out);
 }
 
@@ -259,7 +272,7 @@ TEST(MultiHost, BlockedMulticastNamesEveryMissingParticipantAndHowToStartIt) {
   static const dds::DomainLock domain = dds::DomainLock::claim();
   const std::string d = std::to_string(domain.id());
   // Multicast discovery where multicast cannot pass: nobody is ever discovered, and nobody started by hand.
-  const auto r = run(lan.in(lan.hub(), {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--domain", d,
+  const auto r = run(lan.in(lan.host("run"), {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--domain", d,
                                         "--transport", "udp", "--set", hosts_yaml(lan), "--set", "run.ready_timeout_s=6",
                                         "--set", "duration_s=10", "--set", "output.report=false"}),
                      seconds(120));
