@@ -135,8 +135,7 @@ void Coordinator::wait_ready() {
     check_health();
     if (discovery_complete(&missing)) return;
     if (Clock::now() > deadline) {
-      throw RunAborted("participants not ready after " + std::to_string(options_.ready_timeout.count() / 1000.0) +
-                       " s: " + missing);
+      throw RunAborted(fmt::format("participants not ready after {:g} s: {}", options_.ready_timeout.count() / 1000.0, missing));
     }
     status_reader_->wait_for_data(20ms);
   }
