@@ -6,6 +6,7 @@
 ///   network:
 ///     discovery: multicast          # multicast (default) | initial_peers | server
 ///     peers: [10.0.0.1, 10.0.0.2]   # initial_peers: the IPv4 address of every host of the run, this one included
+///     peer_participants: 16         # initial_peers: participant ids tried on each peer (participants a host holds)
 ///     server: {address: 10.0.0.1, port: 11811, start: true}
 ///                                   # server: start: true serves it inside `terrlab run` (the address must be
 ///                                   # this host's); false: run `fastdds discovery -i 0 -l ADDRESS -p PORT` yourself

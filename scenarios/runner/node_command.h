@@ -2,8 +2,8 @@
 /// `terrlab node ROLE --domain ID [--name NAME] [--transport shm|udp] [discovery options] [--dir DIR] [--wait-s S]`:
 /// a participant of a run started by hand on another host. It waits for the run's ScenarioConfig over DDS,
 /// picks its participant in it (by NAME, or the only one of ROLE), writes that participant's --config file to
-/// DIR and execs the role's node (found beside terrlab or on PATH) with the same domain, transport and
-/// discovery options. The coordinator (`terrlab run` with the participant on a host that is not local) waits
+/// DIR and execs the role's node (found beside terrlab or on PATH; a path with '/' from the current folder) with
+/// the same domain, transport and discovery options. The coordinator (`terrlab run` with the participant on a host that is not local) waits
 /// for it like for any other participant.
 #include <filesystem>
 #include <string>

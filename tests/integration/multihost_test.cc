@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <iostream>
 #include <fstream>
 #include <memory>
 
@@ -97,6 +98,27 @@ class Lan {
       if (sh(std::string(kIp) + " netns exec " + ns + " tc qdisc add dev " + dev + " root netem loss " + percent) != 0) return false;
     }
     return true;
+  }
+  /// A token bucket on every link (each veth end's egress) whose queue overflows on bursts: packets beyond
+  /// `limit` bytes waiting are dropped. False where tbf is unavailable.
+  bool add_overflowing_queue(const std::string& rate, const std::string& burst, const std::string& limit) {
+    for (const auto& [ns, dev] : links_) {
+      if (sh(std::string(kIp) + " netns exec " + ns + " tc qdisc add dev " + dev + " root tbf rate " + rate + " burst " + burst +
+             " limit " + limit) != 0) {
+        return false;
+      }
+    }
+    return true;
+  }
+  /// Packets the links' qdiscs dropped so far (`tc -s qdisc`).
+  long dropped() const {
+    long total = 0;
+    for (const auto& [ns, dev] : links_) {
+      const auto r = run({kIp, "netns", "exec", ns, "/usr/sbin/tc", "-s", "qdisc", "show", "dev", dev}, seconds(10));
+      const auto at = r.output.find("dropped ");
+      if (at != std::string::npos) total += std::stol(r.output.substr(at + 8));
+    }
+    return total;
   }
   /// Runs argv inside namespace ns.
   std::vector<std::string> in(const std::string& ns, std::vector<std::string> argv) const {
@@ -262,6 +284,20 @@ TEST(MultiHost, FivePercentPacketLossOnEveryLinkChangesNothing) {
   if (!lan.add_loss("5%")) GTEST_SKIP() << "netem is not available here (kernel module sch_netem or tc missing)";
   const auto out = fresh_dir();
   const auto r = split_run(lan, out, "", {});
+  expect_same_as_single_host(r, out);
+}
+
+TEST(MultiHost, PacketsDroppedByOverflowingLinksChangeNothing) {
+  // Where netem is missing (as on this project's machine), loss comes from queues that overflow: a token bucket
+  // of 20 Mbit/s with a 6 kB queue on every link drops what a burst puts beyond it; reliable QoS resends it.
+  Lan lan(Lan::Multicast::On);
+  if (!lan.ok()) GTEST_SKIP() << lan.skip_reason();
+  if (!lan.add_overflowing_queue("20mbit", "6kb", "6kb")) GTEST_SKIP() << "tc tbf is not available here";
+  const auto out = fresh_dir();
+  const auto r = split_run(lan, out, "", {});
+  const long dropped = lan.dropped();
+  std::cout << "packets dropped on the links: " << dropped << "\n";
+  EXPECT_GT(dropped, 0) << "no packet was dropped: the test proves nothing";
   expect_same_as_single_host(r, out);
 }
 
