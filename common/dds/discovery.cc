@@ -1,6 +1,10 @@
 #include "common/dds/discovery.h"
 
 #include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <netinet/in.h>
+
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -81,6 +85,21 @@ void widen_initial_peers(fdds::DomainParticipantQos& qos, uint32_t participants)
       descriptor = widened;
     }
   }
+}
+
+/// The IPv4 addresses of this host's (this network namespace's) interfaces.
+std::vector<std::string> local_ipv4_addresses() {
+  std::vector<std::string> out;
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) != 0) return out;
+  for (const ifaddrs* a = list; a; a = a->ifa_next) {
+    if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET) continue;
+    char text[INET_ADDRSTRLEN] = {};
+    const auto* in = reinterpret_cast<const sockaddr_in*>(a->ifa_addr);
+    if (inet_ntop(AF_INET, &in->sin_addr, text, sizeof text)) out.push_back(text);
+  }
+  freeifaddrs(list);
+  return out;
 }
 
 }  // namespace
@@ -176,6 +195,14 @@ DiscoveryServer::DiscoveryServer(int domain_id, const std::string& address, uint
   check.server_address = address;
   check.server_port = port;
   check.check();
+  // Fast DDS would serve on any address without complaint; clients would then wait for nothing.
+  const auto local = local_ipv4_addresses();
+  if (std::find(local.begin(), local.end(), address) == local.end()) {
+    std::string have;
+    for (const auto& a : local) have += (have.empty() ? "" : ", ") + a;
+    throw DdsError("cannot start the Discovery Server on " + address + ":" + std::to_string(port) + ": " + address +
+                   " is not an address of this host (it has " + have + ")");
+  }
   fdds::DomainParticipantQos qos;
   qos.name("terrlab_discovery_server");
   auto& builtin = qos.wire_protocol().builtin;
@@ -184,8 +211,7 @@ DiscoveryServer::DiscoveryServer(int domain_id, const std::string& address, uint
   builtin.metatrafficUnicastLocatorList.push_back(udp_locator(address, port));
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
   if (!participant_) {
-    throw DdsError("cannot start the Discovery Server on " + address + ":" + std::to_string(port) +
-                   " (is that address one of this host's, and the port free?)");
+    throw DdsError("cannot start the Discovery Server on " + address + ":" + std::to_string(port));
   }
 }
 

@@ -52,8 +52,8 @@ void finish_discovery_options(DiscoveryOptions& options, const std::string& mode
 void apply_discovery(const DiscoveryOptions& options, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 /// A Fast DDS Discovery Server (SERVER participant, prefix of `fastdds discovery -i 0`) listening on
-/// address:port of this host, for the lifetime of the object. Throws DdsError when it cannot be created
-/// (e.g. the address is not one of this host's).
+/// address:port of this host, for the lifetime of the object. Throws DdsError when the address is not one of
+/// this host's (network namespace's) or the participant cannot be created.
 class DiscoveryServer {
  public:
   DiscoveryServer(int domain_id, const std::string& address, uint16_t port);

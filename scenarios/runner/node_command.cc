@@ -62,10 +62,8 @@ int run_node(const NodeCommandOptions& options) {
   msg::ScenarioConfig config;
   {
     // A short-lived participant only for the ScenarioConfig; the node makes its own once it runs.
-    dds::ParticipantOptions popt{options.domain, "terrlab_node_" + who, dds::parse_transport(options.transport),
-                                 dds::default_qos_file()};
-    popt.discovery = options.discovery;
-    dds::Participant participant(popt);
+    dds::Participant participant({options.domain, "terrlab_node_" + who, dds::parse_transport(options.transport),
+                                  dds::default_qos_file(), options.discovery});
     dds::Reader<msg::ScenarioConfig> reader(participant);
     spdlog::info("node {}: waiting for the run's ScenarioConfig on DDS domain {} (discovery {})", who, options.domain,
                  dds::to_string(options.discovery.mode));

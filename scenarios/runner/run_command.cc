@@ -191,9 +191,7 @@ int run_scenario(const RunOptions& options) {
       expected.push_back(p.name);
     }
 
-    dds::ParticipantOptions coordinator_options{domain.id(), "terrlab", options.transport, dds::default_qos_file()};
-    coordinator_options.discovery = sc.network.discovery;
-    dds::Participant participant(coordinator_options);
+    dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file(), sc.network.discovery});
     Recorder recorder(participant, out_dir / "record.mcap");
     if (replay) replay->open(participant);
     // The replay's writers belong to `participant` and must go before it, however this block is left.
