@@ -33,7 +33,7 @@ void run_barrier(benchmark::State& state, int participants, bool with_data, dds:
     children.spawn({name, std::string(TERRLAB_BINARY_DIR) + "/bin/test_participant", args, "/dev/null"});
     names.push_back(name);
   }
-  dds::Participant participant({domain.id(), "terrlab", transport, dds::default_qos_file(), {}});
+  dds::Participant participant({domain.id(), "terrlab", transport, dds::default_qos_file()});
   dds::CoordinatorOptions options;
   options.expected = names;
   options.steps = ~0ULL >> 1;

@@ -37,7 +37,7 @@ struct ParticipantOptions {
   std::string name;  ///< participant name; also the header.source of everything it writes
   Transport transport = Transport::Shm;
   std::filesystem::path qos_file = default_qos_file();
-  DiscoveryOptions discovery;  ///< multicast unless the scenario's network: section says otherwise
+  DiscoveryOptions discovery{};  ///< (a default initializer, so brace-inits that omit it stay warning-free) multicast unless the scenario's network: section says otherwise
 };
 
 class Participant {

@@ -48,6 +48,12 @@ NetworkConfig read_network_config(config::Section root) {
   server.get("start", net.start_server);
   server.finish();
   section.finish();
+  if (net.discovery.mode != dds::DiscoveryMode::InitialPeers && section.has("peers")) {
+    section.fail("peers", "is for discovery initial_peers (discovery is " + mode + ")");
+  }
+  if (net.discovery.mode != dds::DiscoveryMode::Server && section.has("server")) {
+    section.fail("server", "is for discovery server (discovery is " + mode + ")");
+  }
   if (net.discovery.mode == dds::DiscoveryMode::InitialPeers && net.discovery.peers.empty()) {
     section.fail("peers", "discovery initial_peers needs the IPv4 address of every host of the run");
   }

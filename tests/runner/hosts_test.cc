@@ -74,6 +74,9 @@ TEST(Network, BadValuesNameKeyAndLine) {
   EXPECT_NE(no_server.find("key 'network.server.address'"), std::string::npos) << no_server;
   const auto port = load_error("network: {discovery: server, server: {address: 10.0.0.1, port: 70000}}\n");
   EXPECT_NE(port.find("key 'network.server.port'"), std::string::npos) << port;
+  const auto unused = load_error("network: {peers: [10.0.0.1]}\n");
+  EXPECT_NE(unused.find("key 'network.peers': is for discovery initial_peers (discovery is multicast)"), std::string::npos)
+      << unused;
   const auto typo = load_error("network: {discovery: multicast, peer: [10.0.0.1]}\n");
   EXPECT_NE(typo.find("key 'network.peer'"), std::string::npos) << typo;
 }
