@@ -66,6 +66,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   }
   qos.name(name_);
   if (!options.security_dir.empty()) add_security_properties(qos.properties(), SecurityFiles::in(options.security_dir, name_));
+  apply_discovery(options.discovery, qos);
   participant_ = factory->create_participant(options.domain_id, qos);
   if (!participant_) {
     throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_) +

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "common/dds/discovery.h"
 #include "common/dds/topics.h"
 
 namespace terrlab::dds {
@@ -38,6 +39,7 @@ struct ParticipantOptions {
   std::filesystem::path qos_file = default_qos_file();
   /// Empty: no DDS Security. Else a `terrlab certs` folder holding this participant's files (common/dds/security.h).
   std::filesystem::path security_dir = {};
+  DiscoveryOptions discovery{};  ///< (a default initializer, so brace-inits that omit it stay warning-free) multicast unless the scenario's network: section says otherwise
 };
 
 class Participant {

@@ -1,4 +1,4 @@
-/// The terrlab command: run, replay, map, certs. (`./terrlab` at the repository root installs, builds, then calls this.)
+/// The terrlab command: run, node, replay, map, certs, ... (`./terrlab` at the repository root installs, builds, then calls this.)
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include "scenarios/runner/certs_command.h"
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/montecarlo_command.h"
+#include "scenarios/runner/node_command.h"
 #include "scenarios/runner/replay_command.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
 
   add_map_command(app, exit_code);
   add_certs_command(app, exit_code);
+  add_node_command(app, exit_code);
   add_depth_command(app, exit_code);
   terrlab::sensor::add_sensor_command(app, exit_code);
 

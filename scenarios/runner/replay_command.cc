@@ -32,6 +32,11 @@ int replay_recording(const ReplayOptions& options) {
   try {
     dds::Participant participant({domain.id(), "replay", options.transport, dds::default_qos_file()});
     source->open(participant);
+    // The writers belong to `participant` and must go before it, however this block is left.
+    struct CloseSource {
+      RecordingSource* source;
+      ~CloseSource() { source->close(); }
+    } close_source{source.get()};
     const auto local_writers = source->writers();
     std::unique_ptr<Recorder> recorder;
     std::vector<const dds::UntypedReader*> local_readers;

@@ -89,6 +89,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     sc.replay = rs;
   }
   read_component_sections(root, scenario_dir);
+  sc.network = read_network_config(root);
+  const HostPlacement placement(root);
   root.finish();
   sc.resolved = doc.resolved();
   for (auto& p : component_participants(sc.resolved, scenario_dir)) {
@@ -102,6 +104,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     for (const auto& p : sc.participants) secured.push_back(p.name);
     check_security_files(security, sc.security, secured);
   }
+  placement.place(sc.participants);
+  sc.hosts = placement.hosts();
   return sc;
 }
 
@@ -109,6 +113,8 @@ std::string config_text(const Scenario& scenario) {
   YAML::Node copy = YAML::Clone(scenario.resolved);
   copy.remove("output");
   copy.remove("security");  // where this host keeps its certificates: not part of what is simulated
+  copy.remove("hosts");
+  copy.remove("network");
   YAML::Emitter out;
   out << copy;
   return out.c_str();

@@ -11,6 +11,7 @@
 
 #include "common/core/sim_time.h"
 #include "scenarios/runner/security_config.h"
+#include "scenarios/runner/hosts.h"
 
 namespace terrlab::runner {
 
@@ -24,6 +25,8 @@ struct ParticipantSpec {
   /// [valgrind], [ip, netns, exec, NS] (a participant in another network namespace), [taskset, -c, 1].
   std::vector<std::string> launch_prefix;
   YAML::Node config;                 ///< written to the participant's --config file
+  std::string host;                  ///< the `hosts:` entry it is placed on (empty: this machine)
+  bool by_hand = false;              ///< on another machine: started there with `terrlab node`, not by the runner
 };
 
 struct RunSettings {
@@ -53,6 +56,8 @@ struct Scenario {
   std::vector<ParticipantSpec> participants;
   std::optional<ReplaySettings> replay;
   SecuritySettings security;         ///< security: DDS Security for every participant and the coordinator
+  NetworkConfig network;             ///< `network:` (hosts.h)
+  std::vector<HostSpec> hosts;       ///< `hosts:` (hosts.h)
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
@@ -65,7 +70,8 @@ struct Scenario {
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& sets,
                        bool check_security = true);
 
-/// The resolved scenario as YAML text, without the run location (output), as published in ScenarioConfig.
+/// The resolved scenario as YAML text, without the run location (output, hosts, network), as published in
+/// ScenarioConfig.
 std::string config_text(const Scenario& scenario);
 
 }  // namespace terrlab::runner
