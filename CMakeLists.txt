@@ -17,6 +17,9 @@ endif()
 
 # Warnings apply to our code only; generated and third-party headers come in as SYSTEM.
 set(TERRLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # the fuzz preset: clang spells GCC's -Wshadow=local this way
+  list(TRANSFORM TERRLAB_WARNINGS REPLACE "^-Wshadow=local$" "-Wshadow-uncaptured-local")
+endif()
 option(TERRLAB_WERROR "Treat warnings as errors" OFF)
 if(TERRLAB_WERROR)
   list(APPEND TERRLAB_WARNINGS -Werror)
@@ -31,6 +34,12 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(common)
+# The libFuzzer targets (tests/fuzz, preset "fuzz", clang): only the libraries they need, nothing else.
+option(TERRLAB_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; CMake preset fuzz)" OFF)
+if(TERRLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 # The components (docs/COMPONENTS.md); each joins the build when its folder exists. While components are
 # being written side by side, configure a build of only some: -DTERRLAB_COMPONENTS="ins_bridge;terrain_nav".
 set(TERRLAB_COMPONENTS "vehicle_sim;sensor_sim;ins_bridge;terrain_nav" CACHE STRING "components to build")
@@ -40,5 +49,6 @@ foreach(component ${TERRLAB_COMPONENTS})
   endif()
 endforeach()
 add_subdirectory(scenarios/runner)
+add_subdirectory(scenarios/examples)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -1,5 +1,6 @@
 #include "ins_bridge/ins_config.h"
 
+#include <regex>
 #include <stdexcept>
 
 #include "common/core/rotations.h"
@@ -151,10 +152,18 @@ InsConfig read_ins_config(config::Section ins) {
 
   auto external = ins.section("external");
   std::string csv;
-  if (cfg.model == InsModelKind::kExternal) {
-    external.require("csv", csv);
-  } else {
-    external.get("csv", csv);
+  external.get("csv", csv);
+  if (external.has("participant")) {
+    external.require("participant", cfg.external_participant);
+    static const std::regex kParticipant("[A-Za-z0-9_.-]+");
+    if (!std::regex_match(cfg.external_participant, kParticipant)) {
+      external.fail("participant", "must be letters, digits, '_', '-' or '.', got '" + cfg.external_participant + "'");
+    }
+  }
+  if (cfg.model == InsModelKind::kExternal && csv.empty() == cfg.external_participant.empty()) {
+    external.fail(csv.empty() ? "csv" : "participant",
+                  "model: external needs exactly one of csv (a navigation log that ins_bridge replays) or participant "
+                  "(a process you start that publishes NavSolution in the lockstep)");
   }
   cfg.external_csv = csv;
   external.finish();

@@ -26,6 +26,8 @@
 ///     translation: {north_m: 0, east_m: 0, down_m: 0, horizontal_std_m: 10, depth_std_m: 0.5,
 ///                   attitude_std_deg: 0.1}   # model: translation: the truth moved by a constant offset
 ///                                            # (TerrLab's simulator 2; aiding must be [])
+///     external: {participant: nav_driver}   # or: a real INS; that lockstep participant (not started by
+///                                 # terrlab) publishes NavSolution, and ins_bridge is not started
 
 #include <filesystem>
 #include <string>
@@ -48,7 +50,8 @@ struct InsConfig {
   AidedInsOptions strapdown;           ///< imu filled from the grade and the explicit keys
   BiasModelOptions bias;
   TranslationOptions translation;
-  std::filesystem::path external_csv;  ///< required for model: external
+  std::filesystem::path external_csv;  ///< model: external replayed from a log (this, or external_participant)
+  std::string external_participant;    ///< model: external published by this participant (README "Connecting real equipment")
 };
 
 /// Reads `ins` (absent keys keep their defaults, recorded for the resolved scenario), checks ranges,

@@ -1,6 +1,7 @@
 #include "sensor_sim/sensor_config.h"
 
 #include <cmath>
+#include <regex>
 #include <set>
 #include <string>
 
@@ -103,6 +104,18 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
     std::string source = "simulated";
     s.get("source", source, Check::choices({"simulated", "replay", "external"}));
     c.source = source == "replay" ? SensorSource::kReplay : source == "external" ? SensorSource::kExternal : SensorSource::kSimulated;
+    if (c.source == SensorSource::kExternal) {
+      // Real equipment: a process terrlab does not start publishes this sensor's SensorInfo and BathyPing.
+      auto external = s.section("external");
+      external.require("participant", c.external_participant);
+      static const std::regex kParticipant("[A-Za-z0-9_.-]+");
+      if (!std::regex_match(c.external_participant, kParticipant)) {
+        external.fail("participant", "must be letters, digits, '_', '-' or '.', got '" + c.external_participant + "'");
+      }
+      external.finish();
+    } else if (s.has("external")) {
+      s.fail("external", "is only for source: external");
+    }
     s.get("rate_hz", c.rate_hz, Check{0.0, 1000.0, true, false, {}});
     std::string geometry = "range_b";
     s.get("geometry", geometry, Check::choices({"range_b", "vector_bm"}));

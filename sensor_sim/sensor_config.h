@@ -6,6 +6,8 @@
 ///     - name: mbes                      # unique; the BathyPing/SensorInfo `sensor` field
 ///       type: multibeam                 # altimeter | sbe | dvl | multibeam
 ///       source: simulated               # simulated | replay | external (sensor_sim simulates only `simulated`)
+///       external: {participant: dvl_driver}   # source: external: the lockstep participant (not started by
+///                                       # terrlab) that publishes this sensor's SensorInfo and BathyPing
 ///       rate_hz: 2                      # pings at t_j = j / rate_hz exactly (ns)
 ///       geometry: range_b               # range_b [r, azimuth, zenith in B] | vector_bm [along, across, depth in BM]
 ///       lever_arm_m: [0.5, 0, 0.2]      # p_B_S: sensor origin in B
@@ -82,6 +84,7 @@ struct SensorConfig {
   std::string name;
   SensorType type = SensorType::kAltimeter;
   SensorSource source = SensorSource::kSimulated;
+  std::string external_participant;  ///< source: external: who publishes it (README "Connecting real equipment")
   double rate_hz = 1.0;
   OutputGeometry geometry = OutputGeometry::kRangeB;
   Eigen::Vector3d p_B_S_m = Eigen::Vector3d::Zero();

@@ -7,6 +7,7 @@ terrlab_library(terrlab_dds
     endpoints.cc
     lockstep_participant.cc
     coordinator.cc
+    realtime_pacer.cc
     node_options.cc
     domain_lock.cc
     security.cc

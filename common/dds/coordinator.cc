@@ -34,6 +34,7 @@ Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, C
   clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
   acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
   status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_);
+  if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(options_.step_length);
 }
 
 Coordinator::~Coordinator() = default;
@@ -96,7 +97,12 @@ bool Coordinator::discovery_complete(std::string* missing) const {
   for (const auto& name : options_.expected) {
     auto it = statuses_.find(name);
     if (it == statuses_.end()) {
-      if (missing) *missing = "participant '" + name + "' has not announced itself";
+      if (missing) {
+        *missing = "participant '" + name + "' has not announced itself";
+        if (auto hint = options_.external_hints.find(name); hint != options_.external_hints.end()) {
+          *missing += " (" + hint->second + ")";
+        }
+      }
       return false;
     }
     for (const auto& m : it->second.writes()) {
@@ -161,7 +167,11 @@ void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
 }
 
 void Coordinator::run() {
-  for (uint64_t k = 0; k <= options_.steps; ++k) run_step(k);
+  for (uint64_t k = 0; k <= options_.steps; ++k) {
+    if (pacer_) pacer_->wait_until_due(k, [this] { check_health(); });
+    run_step(k);
+    if (pacer_) pacer_->finished(k);
+  }
 }
 
 void Coordinator::run_step(uint64_t k) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/dds/endpoints.h"
+#include "common/dds/realtime_pacer.h"
 
 namespace terrlab::dds {
 
@@ -39,6 +40,11 @@ struct CoordinatorOptions {
   std::chrono::milliseconds ready_timeout{30000};
   std::chrono::milliseconds step_timeout{1500};   ///< steps >= 1; step 0 gets ready_timeout
   std::chrono::milliseconds finish_timeout{10000};
+  /// Pace the steps against the wall clock (realtime_pacer.h); late steps are counted.
+  bool realtime = false;
+  /// Participants the launcher does not start (real equipment), with what to tell the user when one is
+  /// missing ("external sensor 'dvl': start your driver with --domain 3").
+  std::map<std::string, std::string> external_hints;
 };
 
 struct CoordinatorHooks {
@@ -74,6 +80,8 @@ class Coordinator {
   void stop(const std::string& gone = {});
 
   uint64_t current_step() const { return step_; }
+  /// With options.realtime: the pacer (late steps, worst lateness); nullptr otherwise.
+  const RealtimePacer* realtime_pacer() const { return pacer_.get(); }
   /// Every lockstep writer's sample count after the last completed step (from the acks and local writers).
   std::vector<msg::WriterCount> written_counts() const;
   /// Latest status of each participant.
@@ -99,6 +107,7 @@ class Coordinator {
   std::map<std::pair<std::string, std::string>, uint32_t> written_;  ///< (source, topic) -> count
   uint64_t step_ = 0;
   msg::ClockStep last_step_;
+  std::unique_ptr<RealtimePacer> pacer_;
 };
 
 }  // namespace terrlab::dds

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -143,8 +144,9 @@ std::vector<std::byte> serialize(const TopicInfo& topic, const void* sample) {
 
 std::shared_ptr<void> deserialize(const TopicInfo& topic, const std::byte* data, std::size_t size) {
   auto& type = type_of(topic);
+  if (size > UINT32_MAX) throw DdsError("cannot decode a " + topic.name + " sample of " + std::to_string(size) + " bytes");
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
-  std::memcpy(payload.data, data, size);
+  if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<uint32_t>(size);
   auto sample = topic.make_sample();
   if (!type.deserialize(&payload, sample.get())) {

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/dds/guarded_type.h"
 #include "common/dds/validate.h"
 #include "idl/idl_text.h"
 
@@ -17,7 +18,7 @@ TopicInfo make_info() {
   info.type_name = typename Traits::PubSubType().getName();
   info.qos = Traits::qos;
   info.idl_file = Traits::idl_file;
-  info.make_type = [] { return new typename Traits::PubSubType(); };
+  info.make_type = [] { return new GuardedPubSubType<typename Traits::PubSubType>(); };
   info.make_sample = [] { return std::static_pointer_cast<void>(std::make_shared<T>()); };
   info.header = [](const void* s) -> const msg::Header& { return static_cast<const T*>(s)->header(); };
   info.validate = [](const void* s) { return validate(*static_cast<const T*>(s)); };

@@ -38,12 +38,23 @@ Grid grid_soundings(std::span<const Sounding> soundings, const LocalFrame& frame
   if (spec.bounds) {
     b = *spec.bounds;
   }
+  // Soundings scattered over an ocean (or one wild line) must not ask for an absurd grid: refuse it by name
+  // (found by tests/fuzz/dtm_fuzzer: a lone sounding 119 degrees of latitude away asked for 10^11 nodes).
+  const double rows_d = std::floor((b.north_max_m - b.north_min_m) / spec.spacing_m + 1e-9) + 1.0;
+  const double cols_d = std::floor((b.east_max_m - b.east_min_m) / spec.spacing_m + 1e-9) + 1.0;
+  if (!(rows_d * cols_d <= kMaxSoundingGridNodes)) {
+    std::ostringstream what;
+    what << "grid_soundings: the grid spans " << (b.north_max_m - b.north_min_m) << " m north x "
+         << (b.east_max_m - b.east_min_m) << " m east, " << rows_d << " x " << cols_d << " nodes at " << spec.spacing_m
+         << " m, more than " << kMaxSoundingGridNodes << " nodes; use a larger spacing_m, bounds, or check the soundings";
+    throw std::invalid_argument(what.str());
+  }
   GridGeometry g;
   g.north0_m = b.north_min_m;
   g.east0_m = b.east_min_m;
   g.dnorth_m = g.deast_m = spec.spacing_m;
-  g.rows = std::max(2, static_cast<int>(std::floor((b.north_max_m - b.north_min_m) / spec.spacing_m + 1e-9)) + 1);
-  g.cols = std::max(2, static_cast<int>(std::floor((b.east_max_m - b.east_min_m) / spec.spacing_m + 1e-9)) + 1);
+  g.rows = std::max(2, static_cast<int>(rows_d));
+  g.cols = std::max(2, static_cast<int>(cols_d));
   Grid grid(frame, g);
 
   // Bucket the soundings by node cell so each node looks only at nearby buckets.

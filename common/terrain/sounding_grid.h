@@ -29,9 +29,13 @@ struct SoundingGridSpec {
   std::optional<NorthEastBounds> bounds;
 };
 
+/// Largest grid grid_soundings makes (10^8 nodes: 10 km x 10 km at 1 m, 400 MB of depths).
+inline constexpr double kMaxSoundingGridNodes = 1e8;
+
 /// Grid scattered soundings onto a regular N/E grid in `frame` by inverse-distance weighting
 /// within the search radius (a sounding on a node gives that node its depth exactly).
-/// Throws std::invalid_argument naming the bad field, or when there are no soundings.
+/// Throws std::invalid_argument naming the bad field, when there are no soundings, or when the grid would
+/// have more than kMaxSoundingGridNodes nodes.
 Grid grid_soundings(std::span<const Sounding> soundings, const LocalFrame& frame, const SoundingGridSpec& spec);
 
 /// Read "lon lat z" lines (WGS84 degrees; separated by spaces, tabs or commas; '#' starts a comment)

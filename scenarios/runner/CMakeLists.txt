@@ -17,6 +17,7 @@ terrlab_library(terrlab_runner
     security_config.cc
     security_documents.cc
     certs_command.cc
+    external_participants.cc
   DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
        terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav terrlab_nav_node)
 

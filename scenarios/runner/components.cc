@@ -92,7 +92,7 @@ std::vector<ParticipantSpec> component_participants(const YAML::Node& resolved, 
     }
   }
   if (simulated) out.push_back(spec("sensor_sim", "sensor_sim", {"terrain", "sensors"}));
-  if (resolved["ins"]) out.push_back(spec("ins_bridge", "ins_bridge", {"ins"}));
+  if (resolved["ins"] && !ins_is_external_participant(resolved)) out.push_back(spec("ins_bridge", "ins_bridge", {"ins"}));
   if (resolved["navigation"]) {
     for (const auto& entry : resolved["navigation"]) {
       const auto name = entry["name"].as<std::string>();

@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -140,6 +142,8 @@ int run_scenario(const RunOptions& options) {
   std::string failure;
   uint64_t steps_done = 0;
   uint64_t rejected = 0;
+  std::optional<uint64_t> realtime_late;
+  double realtime_worst_ms = 0;
   try {
     for (const auto& p : sc.participants) {
       const fs::path config_file = fs::absolute(out_dir / "config" / (p.name + ".yaml"));
@@ -160,6 +164,12 @@ int run_scenario(const RunOptions& options) {
       }
       children.spawn(spec);
       expected.push_back(p.name);
+    }
+    std::map<std::string, std::string> external_hints;
+    for (const auto& e : sc.external) {
+      expected.push_back(e.name);
+      external_hints[e.name] = external_hint(e, domain.id());
+      spdlog::info("waiting for {}", external_hints[e.name]);
     }
 
     dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file(),
@@ -210,6 +220,8 @@ int run_scenario(const RunOptions& options) {
     copt.step_length = sc.step();
     copt.steps = sc.steps();
     copt.expected = expected;
+    copt.external_hints = external_hints;
+    copt.realtime = options.realtime;
     copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.ready_timeout_s * 1000));
     copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.step_timeout_s * 1000));
     copt.finish_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
@@ -220,6 +232,10 @@ int run_scenario(const RunOptions& options) {
       coordinator.wait_ready();
       coordinator.run();
       coordinator.stop();
+      if (const auto* pacer = coordinator.realtime_pacer()) {
+        realtime_late = pacer->late_steps();
+        realtime_worst_ms = std::chrono::duration<double, std::milli>(pacer->worst_lateness()).count();
+      }
     } catch (const dds::RunAborted& e) {
       failure = e.what();
       exit_code = interrupted() ? kInterrupted : kRunFailed;
@@ -252,6 +268,8 @@ int run_scenario(const RunOptions& options) {
   info.wall_s = wall_s;
   info.steps = steps_done;
   info.rejected_samples = rejected;
+  info.realtime_late_steps = realtime_late;
+  info.realtime_worst_late_ms = realtime_worst_ms;
   try {
     write_run_outputs(out_dir, info);
     if (sc.report) write_report_data(out_dir, out_dir / "scenario.yaml", scenario_dir);
@@ -266,6 +284,10 @@ int run_scenario(const RunOptions& options) {
   } else {
     spdlog::info("run '{}' finished: {} steps, {:.1f} s simulated in {:.2f} s ({:.0f}x real time)", sc.name, steps_done,
                  sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
+    if (realtime_late) {
+      spdlog::info("realtime: {} of {} steps finished late (worst by {:.1f} ms)", *realtime_late, steps_done,
+                   realtime_worst_ms);
+    }
   }
   return exit_code;
 }

@@ -131,6 +131,10 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
     run["rtf"] = info.wall_s > 0 ? info.sim_duration_s / info.wall_s : 0.0;
     run["steps"] = info.steps;
     run["rejected_samples"] = info.rejected_samples;
+    if (info.realtime_late_steps) {
+      run["realtime_late_steps"] = *info.realtime_late_steps;
+      run["realtime_worst_late_ms"] = info.realtime_worst_late_ms;
+    }
     run["messages"] = messages;
     metrics["run"] = run;
   }
@@ -257,6 +261,10 @@ int evaluate_run(const fs::path& run_dir) {
       info.wall_s = run.value("wall_s", 0.0);
       info.steps = run.value("steps", uint64_t{0});
       info.rejected_samples = run.value("rejected_samples", uint64_t{0});
+      if (run.contains("realtime_late_steps")) {
+        info.realtime_late_steps = run.at("realtime_late_steps").get<uint64_t>();
+        info.realtime_worst_late_ms = run.value("realtime_worst_late_ms", 0.0);
+      }
     }
     write_run_outputs(run_dir, info);
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 /// metrics.json, both computed from record.mcap alone, so `terrlab evaluate RUN_DIR` gives the same files.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <map>
 #include <string>
 
@@ -17,6 +18,9 @@ struct RunInfo {
   double wall_s = 0;
   uint64_t steps = 0;
   uint64_t rejected_samples = 0;
+  /// --realtime runs: steps that finished after the next one was due, and the worst lateness.
+  std::optional<uint64_t> realtime_late_steps;
+  double realtime_worst_late_ms = 0;
 };
 
 /// Reads run_dir/record.mcap; writes truth.csv, nav.csv, fix_<estimator>.csv and metrics.json (run, ins,

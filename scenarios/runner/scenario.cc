@@ -97,9 +97,17 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     }
     sc.participants.push_back(std::move(p));
   }
+  sc.external = external_participants(sc.resolved);
+  for (const auto& e : sc.external) {
+    if (!names.insert(e.name).second || e.name == "terrlab") {
+      throw config::Error(file.string() + ": external participant name '" + e.name + "' (" + e.stands_for +
+                          ") is taken by a participant the launcher starts");
+    }
+  }
   if (check_security) {
     std::vector<std::string> secured = {"terrlab"};
     for (const auto& p : sc.participants) secured.push_back(p.name);
+    for (const auto& e : sc.external) secured.push_back(e.name);  // real equipment joins the secured run too
     check_security_files(security, sc.security, secured);
   }
   return sc;

@@ -11,6 +11,7 @@
 
 #include "common/core/sim_time.h"
 #include "scenarios/runner/security_config.h"
+#include "scenarios/runner/external_participants.h"
 
 namespace terrlab::runner {
 
@@ -53,6 +54,7 @@ struct Scenario {
   std::vector<ParticipantSpec> participants;
   std::optional<ReplaySettings> replay;
   SecuritySettings security;         ///< security: DDS Security for every participant and the coordinator
+  std::vector<ExternalParticipant> external;  ///< expected in the lockstep, not started (real equipment)
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)

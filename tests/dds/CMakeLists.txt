@@ -1,3 +1,5 @@
 terrlab_test(validate_test SOURCES validate_test.cc DEPS terrlab_dds LABELS dds)
 terrlab_test(topics_test SOURCES topics_test.cc DEPS terrlab_dds LABELS dds)
 terrlab_test(lockstep_input_test SOURCES lockstep_input_test.cc DEPS terrlab_dds LABELS dds)
+terrlab_test(realtime_pacer_test SOURCES realtime_pacer_test.cc DEPS terrlab_dds LABELS dds)
+terrlab_test(wire_bytes_test SOURCES wire_bytes_test.cc DEPS terrlab_dds LABELS dds)

@@ -86,7 +86,7 @@ TEST(InsConfig, ErrorsNameKeyAndLine) {
             std::string::npos);
   EXPECT_NE(error_of("ins:\n  dvl: {min_range_m: 5, max_range_m: 1}\n").find("must be >= min_range_m"), std::string::npos);
   EXPECT_NE(error_of("ins:\n  depht: {}\n").find("scenario.yaml:2: key 'ins.depht': unknown key"), std::string::npos);
-  EXPECT_NE(error_of("ins:\n  model: external\n").find("key 'ins.external.csv': missing required key"),
+  EXPECT_NE(error_of("ins:\n  model: external\n").find("key 'ins.external.csv': model: external needs exactly one of csv"),
             std::string::npos);
 }
 

@@ -26,3 +26,8 @@ terrlab_integration_test(closed_loop_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(scenario_files_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(security_test terrlab_dds)
 add_dependencies(security_test injector)
+terrlab_integration_test(external_equipment_test terrlab_dds nlohmann_json::nlohmann_json)
+add_dependencies(external_equipment_test example_dvl_publisher)
+# The soak test: 2 simulated hours of the closed loop (several minutes of wall time): ctest -L soak.
+terrlab_test(soak_test SOURCES soak_test.cc DEPS terrlab_test_command nlohmann_json::nlohmann_json LABELS soak TIMEOUT 2400)
+add_dependencies(soak_test terrlab)

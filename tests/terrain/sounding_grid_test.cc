@@ -47,6 +47,25 @@ TEST(SoundingGrid, NodesFarFromSoundingsStayNoData) {
   EXPECT_TRUE(std::isnan(g.depth_m(10, 10)));
 }
 
+// Regression (tests/fuzz/dtm_fuzzer, timeout): soundings 119 degrees of latitude apart asked for a grid of
+// 10^11 nodes and spent minutes filling it; now one error naming the extent.
+TEST(SoundingGrid, RefusesAnAbsurdGridByName) {
+  const std::vector<Sounding> s = {{{deg_to_rad(59.5), deg_to_rad(9.501)}, 121.5},
+                                   {{deg_to_rad(-59.5005), deg_to_rad(10.5)}, 119.0},
+                                   {{deg_to_rad(59.5005), deg_to_rad(10.501)}, 118.2}};
+  SoundingGridSpec spec;
+  spec.spacing_m = 50.0;
+  try {
+    (void)grid_soundings(s, LocalFrame(s.front().position), spec);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 1e+08 nodes; use a larger spacing_m"), std::string::npos) << e.what();
+  }
+  // The same soundings on a coarse enough grid are fine.
+  spec.spacing_m = 20000.0;
+  EXPECT_NO_THROW((void)grid_soundings(s, LocalFrame(s.front().position), spec));
+}
+
 TEST(SoundingGrid, ReadsXyzTextAndNamesBadLines) {
   const testing::TempDir dir("xyz");
   const std::string ok = dir.write("ok.xyz", "# lon lat elevation\n3.22 42.05 -20.5\n3.2201,42.0501,-21\n\n");

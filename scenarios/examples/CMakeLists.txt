@@ -1,0 +1,2 @@
+# Examples for connecting real equipment (README, "Connecting real equipment").
+terrlab_executable(example_dvl_publisher SOURCES example_dvl_publisher.cc DEPS terrlab_dds CLI11::CLI11 spdlog::spdlog)

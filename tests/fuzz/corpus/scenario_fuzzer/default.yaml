@@ -1,0 +1,49 @@
+# The default scenario (./terrlab run): the full closed loop of DESIGN.md. Synthetic rough terrain, REMUS-class vehicle on a lawnmower at 20 m altitude, strapdown INS with DVL
+# aiding starting with a 50 m (1 sigma) horizontal error as after a long transit, DVL and multibeam
+# simulated, PMF 2D aiding the INS, PF 2D and TERCOM as observers; 15 minutes of simulated time.
+name: default
+seed: 1
+duration_s: 900
+step_s: 0.1
+terrain:
+  truth:
+    source: synthetic
+    origin: {lat_deg: 59.5, lon_deg: 10.5}
+    synthetic:
+      size_north_m: 3000
+      size_east_m: 3000
+      spacing_m: 5
+      base_depth_m: 150
+      fractal: {amplitude_m: 12, roughness: 0.6, wavelength_m: 400}
+      seamounts: [{north_m: 300, east_m: -200, height_m: 40, radius_m: 300}]
+  dtm: {from: truth, spacing_m: 10, node_std_m: 0.5, interpolation: bilinear}
+vehicle:
+  model: remus100
+  start: {north_m: -500, east_m: -500, depth_m: 120, heading_deg: 0, speed_mps: 1.5}
+  guidance:
+    steer_on: nav
+    altitude_m: 20
+    speed_mps: 1.5
+    lawnmower: {north_m: -500, east_m: -500, heading_deg: 0, leg_length_m: 400, spacing_m: 100, legs: 3, turn: starboard}
+ins:
+  model: strapdown
+  aiding: [pmf]
+  rate_hz: 10
+  imu: {grade: tactical}
+  initial: {horizontal_std_m: 50}
+  dvl: {enabled: true, rate_hz: 5}
+sensors:
+  - {name: dvl, type: dvl, rate_hz: 2, geometry: range_b, beam_angle_deg: 25, beam_width_deg: 4, rays_per_beam: 4,
+     max_range_m: 200, error: {model: generic, range_std_pct: 0.5, angle_std_pct: 5}}
+  - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 120, beam_width_deg: 1.5,
+     rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
+navigation:
+  # Decimation and 1 m of extra measurement noise (DTM interpolation, unmodelled correlation) keep the PMF
+  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom).
+  - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
+     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
+     decimation: {min_interval_s: 2, min_spacing_m: 20}}
+  - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
+     particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
+  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
+     grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}

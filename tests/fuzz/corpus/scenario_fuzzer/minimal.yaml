@@ -1,0 +1,2 @@
+name: minimal
+duration_s: 1
