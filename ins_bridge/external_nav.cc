@@ -81,6 +81,8 @@ std::vector<NavOutput> parse_external_nav_csv(const std::string& text, const std
     auto req = [&](const std::string& c) { return *value(c); };
     NavOutput o;
     const double t_s = req("time_s");
+    // from_seconds throws std::invalid_argument past int64 ns (found by tests/fuzz/external_nav_fuzzer).
+    if (!(std::abs(t_s) <= 9.2e9)) fail(line_no, "time_s " + cells[col.at("time_s")] + " is outside the simulation clock (|time_s| <= 9.2e9 s)");
     o.t = from_seconds(t_s);
     if (!out.empty() && o.t <= out.back().t) {
       std::ostringstream s;

@@ -69,6 +69,19 @@ TEST(ExternalNav, NanNamesTheColumnAndLine) {
                "nav.csv:3: column 'lon_deg' is NaN");
 }
 
+// Regression (tests/fuzz/external_nav_fuzzer): a time_s of 1.3e96 s made from_seconds throw
+// std::invalid_argument out of the reader, not the documented ExternalNavError.
+TEST(ExternalNav, TimeOutsideTheSimulationClockIsAnExternalNavError) {
+  const std::string text = std::string(kHeader) + "1.3e96,59.5,10.5,120,0,0,0,5,5,0.2,0.05,0.05,0.5,0,0,0,0\n";
+  try {
+    (void)parse_external_nav_csv(text, "nav.csv");
+    FAIL() << "expected ExternalNavError";
+  } catch (const ExternalNavError& e) {
+    EXPECT_NE(std::string(e.what()).find("nav.csv:2: time_s 1.3e96 is outside the simulation clock"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ExternalNav, OtherBadRows) {
   expect_error(std::string(kHeader) + "0.0,59.5,10.25\n", "nav.csv:2: row has 3 fields, the header 17");
   expect_error(std::string(kHeader) + "0.0,59.5,ten,50,0,0,90,2,3,0.1,0.05,0.05,0.2,0,0,0,0\n",
