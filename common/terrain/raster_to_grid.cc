@@ -11,6 +11,11 @@
 namespace terrlab::terrain {
 
 namespace {
+/// Largest grid side raster_to_grid lays (a node count that fits int, and 10^10 nodes at most in all).
+constexpr double kMaxGridSideNodes = 1e5;
+}  // namespace
+
+namespace {
 
 /// Cell-centre coordinates along the four edges of the raster, `samples` points each.
 std::vector<std::vector<CellCoord>> edge_cells(const Raster& raster, int samples) {
@@ -188,10 +193,22 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
   const double shrink_m = 1e-6;
   const double north0_m = b.north_min_m + shrink_m;
   const double east0_m = b.east_min_m + shrink_m;
+  // A geotransform that is finite but maps off the ellipsoid (or a zero cell size) gives a NaN or infinite
+  // footprint; converting that to a node count was undefined behaviour (found by tests/fuzz/dtm_fuzzer).
+  const double rows_span = std::floor((b.north_max_m - b.north_min_m - 2 * shrink_m) / dnorth_m);
+  const double cols_span = std::floor((b.east_max_m - b.east_min_m - 2 * shrink_m) / deast_m);
+  if (!std::isfinite(rows_span) || !std::isfinite(cols_span) || !(dnorth_m > 0.0) || !(deast_m > 0.0) ||
+      std::abs(rows_span) > kMaxGridSideNodes || std::abs(cols_span) > kMaxGridSideNodes) {
+    std::ostringstream msg;
+    msg << raster.source << ": cannot lay a local grid over the raster: footprint north [" << b.north_min_m << ", "
+        << b.north_max_m << "] m, east [" << b.east_min_m << ", " << b.east_max_m << "] m at " << dnorth_m << " x "
+        << deast_m << " m (georeferencing off the Earth, or more than " << kMaxGridSideNodes << " nodes a side)";
+    throw TerrainError(msg.str());
+  }
   int row_first = 0;
   int col_first = 0;
-  int row_last = static_cast<int>(std::floor((b.north_max_m - b.north_min_m - 2 * shrink_m) / dnorth_m));
-  int col_last = static_cast<int>(std::floor((b.east_max_m - b.east_min_m - 2 * shrink_m) / deast_m));
+  int row_last = static_cast<int>(rows_span);
+  int col_last = static_cast<int>(cols_span);
   if (options.window) {
     const NorthEastBounds& w = *options.window;
     row_first = std::max(row_first, static_cast<int>(std::ceil((w.north_min_m - north0_m) / dnorth_m)));

@@ -21,6 +21,8 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
   ${PROJECT_SOURCE_DIR}/vehicle_sim/vehicle_config.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/lawnmower.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/ocean_current.cc
+  ${PROJECT_SOURCE_DIR}/vehicle_sim/trajectory_file.cc
+  ${PROJECT_SOURCE_DIR}/vehicle_sim/seabed_surface.cc
   ${PROJECT_SOURCE_DIR}/sensor_sim/sensor_config.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/ins_config.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/imu_errors.cc

@@ -142,3 +142,30 @@ TEST(RasterToGrid, EmptyWindowIsAnError) {
 
 }  // namespace
 }  // namespace terrlab::terrain
+
+namespace terrlab::terrain {
+namespace {
+
+// Regression (tests/fuzz/dtm_fuzzer, UBSan): a GeoTIFF in WGS84 whose geotransform put it at latitude 2e161
+// gave a NaN footprint, and converting it to a node count was undefined behaviour. Now one TerrainError.
+TEST(RasterToGrid, GeoreferencingOffTheEarthIsATerrainError) {
+  Raster r;
+  r.source = "off_earth.tif";
+  r.driver = "GTiff";
+  r.width = 5;
+  r.height = 4;
+  r.geotransform = {5.0, 0.001, 0.0, 2.249738079e+161, 0.0, -0.0005};
+  r.crs_wkt =
+      "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],PRIMEM[\"Greenwich\",0],"
+      "UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]";
+  r.depth_m.assign(20, 100.0f);
+  try {
+    (void)raster_to_grid(r);
+    FAIL() << "expected TerrainError";
+  } catch (const TerrainError& e) {
+    EXPECT_NE(std::string(e.what()).find("off_earth.tif: "), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace terrlab::terrain
