@@ -32,6 +32,12 @@ int replay_recording(const ReplayOptions& options) {
   try {
     dds::Participant participant({domain.id(), "replay", options.transport, dds::default_qos_file()});
     source->open(participant);
+    // The source's writers belong to this participant: delete them before it (at scope exit, in reverse
+    // order), else ~UntypedWriter runs on a deleted participant (a SIGSEGV after every replay).
+    struct CloseSource {
+      RecordingSource& source;
+      ~CloseSource() { source.close(); }
+    } close_source{*source};
     const auto local_writers = source->writers();
     std::unique_ptr<Recorder> recorder;
     std::vector<const dds::UntypedReader*> local_readers;
