@@ -18,6 +18,7 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
   ${PROJECT_SOURCE_DIR}/scenarios/runner/scenario.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/components.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/external_participants.cc
+  ${PROJECT_SOURCE_DIR}/scenarios/runner/security_config.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/vehicle_config.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/lawnmower.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/ocean_current.cc
@@ -31,9 +32,9 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
 target_include_directories(terrlab_fuzz_scenario_sources PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(terrlab_fuzz_scenario_sources PRIVATE ${TERRLAB_WARNINGS})
 target_compile_definitions(terrlab_fuzz_scenario_sources PRIVATE TERRLAB_VEHICLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/vehicle_sim/vehicles")
-target_link_libraries(terrlab_fuzz_scenario_sources PRIVATE terrlab_terrain terrlab_config terrlab_core Eigen3::Eigen yaml-cpp)
+target_link_libraries(terrlab_fuzz_scenario_sources PRIVATE terrlab_terrain terrlab_config terrlab_core terrlab_dds Eigen3::Eigen yaml-cpp)
 terrlab_fuzzer(scenario_fuzzer SOURCES scenario_fuzzer.cc
-  DEPS terrlab_fuzz_scenario_sources terrlab_terrain terrlab_config terrlab_core yaml-cpp)
+  DEPS terrlab_fuzz_scenario_sources terrlab_terrain terrlab_config terrlab_core terrlab_dds yaml-cpp)
 
 # (b) DTM loaders: rasters through GDAL's /vsimem/ (ESRI ASCII grid, GeoTIFF, netCDF) into raster_to_grid,
 # and the scattered XYZ reader and gridding.
