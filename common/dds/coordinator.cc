@@ -34,6 +34,7 @@ Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, C
   clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
   acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
   status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_);
+  if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(options_.step_length);
 }
 
 Coordinator::~Coordinator() = default;
@@ -171,7 +172,11 @@ void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
 }
 
 void Coordinator::run() {
-  for (uint64_t k = 0; k <= options_.steps; ++k) run_step(k);
+  for (uint64_t k = 0; k <= options_.steps; ++k) {
+    if (pacer_) pacer_->wait_until_due(k, [this] { check_health(); });
+    run_step(k);
+    if (pacer_) pacer_->finished(k);
+  }
 }
 
 void Coordinator::run_step(uint64_t k) {

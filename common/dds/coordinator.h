@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/dds/endpoints.h"
+#include "common/dds/realtime_pacer.h"
 
 namespace terrlab::dds {
 
@@ -42,6 +43,8 @@ struct CoordinatorOptions {
   /// Where an expected participant should be running (e.g. "host navbox, started there with `terrlab node ...`"),
   /// added to the message naming those that never announced themselves.
   std::map<std::string, std::string> where;
+  /// Pace the steps against the wall clock (realtime_pacer.h); late steps are counted.
+  bool realtime = false;
 };
 
 struct CoordinatorHooks {
@@ -77,6 +80,8 @@ class Coordinator {
   void stop(const std::string& gone = {});
 
   uint64_t current_step() const { return step_; }
+  /// With options.realtime: the pacer (late steps, worst lateness); nullptr otherwise.
+  const RealtimePacer* realtime_pacer() const { return pacer_.get(); }
   /// Every lockstep writer's sample count after the last completed step (from the acks and local writers).
   std::vector<msg::WriterCount> written_counts() const;
   /// Latest status of each participant.
@@ -102,6 +107,7 @@ class Coordinator {
   std::map<std::pair<std::string, std::string>, uint32_t> written_;  ///< (source, topic) -> count
   uint64_t step_ = 0;
   msg::ClockStep last_step_;
+  std::unique_ptr<RealtimePacer> pacer_;
 };
 
 }  // namespace terrlab::dds

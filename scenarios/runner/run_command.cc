@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -157,6 +159,8 @@ int run_scenario(const RunOptions& options) {
   uint64_t rejected = 0;
   std::map<std::string, std::string> where;  // participants started by hand on other hosts
   std::vector<msg::ParticipantConfig> published;
+  std::optional<uint64_t> realtime_late;
+  double realtime_worst_ms = 0;
   try {
     std::unique_ptr<dds::DiscoveryServer> discovery_server;
     if (sc.network.discovery.mode == dds::DiscoveryMode::Server && sc.network.start_server) {
@@ -191,6 +195,12 @@ int run_scenario(const RunOptions& options) {
       }
       children.spawn(spec);
       expected.push_back(p.name);
+    }
+    std::map<std::string, std::string> external_hints;
+    for (const auto& e : sc.external) {
+      expected.push_back(e.name);
+      external_hints[e.name] = external_hint(e, domain.id());
+      spdlog::info("waiting for {}", external_hints[e.name]);
     }
 
     dds::Participant participant({domain.id(), "terrlab", options.transport, dds::default_qos_file(),
@@ -243,6 +253,8 @@ int run_scenario(const RunOptions& options) {
     copt.steps = sc.steps();
     copt.expected = expected;
     copt.where = where;
+    for (const auto& [name, hint] : external_hints) copt.where[name] = hint;  // real equipment: what to start
+    copt.realtime = options.realtime;
     copt.ready_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.ready_timeout_s * 1000));
     copt.step_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.step_timeout_s * 1000));
     copt.finish_timeout = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
@@ -253,6 +265,10 @@ int run_scenario(const RunOptions& options) {
       coordinator.wait_ready();
       coordinator.run();
       coordinator.stop();
+      if (const auto* pacer = coordinator.realtime_pacer()) {
+        realtime_late = pacer->late_steps();
+        realtime_worst_ms = std::chrono::duration<double, std::milli>(pacer->worst_lateness()).count();
+      }
     } catch (const dds::RunAborted& e) {
       failure = e.what();
       exit_code = interrupted() ? kInterrupted : kRunFailed;
@@ -285,6 +301,8 @@ int run_scenario(const RunOptions& options) {
   info.wall_s = wall_s;
   info.steps = steps_done;
   info.rejected_samples = rejected;
+  info.realtime_late_steps = realtime_late;
+  info.realtime_worst_late_ms = realtime_worst_ms;
   try {
     write_run_outputs(out_dir, info);
     if (sc.report) write_report_data(out_dir, out_dir / "scenario.yaml", scenario_dir);
@@ -299,6 +317,10 @@ int run_scenario(const RunOptions& options) {
   } else {
     spdlog::info("run '{}' finished: {} steps, {:.1f} s simulated in {:.2f} s ({:.0f}x real time)", sc.name, steps_done,
                  sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
+    if (realtime_late) {
+      spdlog::info("realtime: {} of {} steps finished late (worst by {:.1f} ms)", *realtime_late, steps_done,
+                   realtime_worst_ms);
+    }
   }
   return exit_code;
 }

@@ -12,6 +12,7 @@
 #include "common/core/sim_time.h"
 #include "scenarios/runner/security_config.h"
 #include "scenarios/runner/hosts.h"
+#include "scenarios/runner/external_participants.h"
 
 namespace terrlab::runner {
 
@@ -58,6 +59,7 @@ struct Scenario {
   SecuritySettings security;         ///< security: DDS Security for every participant and the coordinator
   NetworkConfig network;             ///< `network:` (hosts.h)
   std::vector<HostSpec> hosts;       ///< `hosts:` (hosts.h)
+  std::vector<ExternalParticipant> external;  ///< expected in the lockstep, not started (real equipment)
 
   SimTime step() const { return from_seconds(step_s); }
   uint64_t steps() const;            ///< duration_s / step_s (validated to be an integer)
