@@ -19,6 +19,7 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
   ${PROJECT_SOURCE_DIR}/scenarios/runner/components.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/external_participants.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/security_config.cc
+  ${PROJECT_SOURCE_DIR}/scenarios/runner/hosts.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/vehicle_config.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/lawnmower.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/ocean_current.cc

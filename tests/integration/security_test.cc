@@ -15,6 +15,7 @@
 #include <atomic>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <string_view>
 #include <thread>
 
@@ -302,11 +303,23 @@ class SecureClosedLoop : public ::testing::Test {
   static fs::path run_certs() { return base() / "certs"; }
   static fs::path foreign_certs() { return base() / "foreign"; }
 
-  static CommandResult run_loop(const fs::path& out, int domain, bool secured) {
+  static std::vector<std::string> loop_argv(const fs::path& out, int domain, bool secured) {
     std::vector<std::string> argv = {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--domain",
                                      std::to_string(domain), "--set", "duration_s=20", "--set", "output.report=false"};
     if (secured) argv.insert(argv.end(), {"--set", "security.enabled=true", "--set", "security.dir=" + run_certs().string()});
-    return run(argv, std::chrono::seconds(240));
+    return argv;
+  }
+  static CommandResult run_loop(const fs::path& out, int domain, bool secured) {
+    return run(loop_argv(out, domain, secured), std::chrono::seconds(240));
+  }
+  /// Until the run's recording holds its first steps (it is flushed every step), or the timeout.
+  static void wait_until_running(const fs::path& record, std::chrono::seconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    std::error_code ec;
+    while (std::chrono::steady_clock::now() < until) {
+      if (fs::exists(record, ec) && fs::file_size(record, ec) > 200000) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
   }
 
   static void SetUpTestSuite() {
@@ -352,14 +365,25 @@ class SecureClosedLoop : public ::testing::Test {
     const auto out = base() / tag;
     CommandResult r;
     std::string log;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      Command injector(argv);
-      r = run_loop(out, domain.id(), secured);
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      fs::remove_all(out);
+      // The intruder joins the loop once it runs (the attack), not during its discovery: handshakes
+      // failing while the run's participants discover each other made Fast DDS 2.9's secured discovery stall
+      // more often (3 stalls in a row once in CI).
+      // (The unsecured control's 20 s take about 3 s: its intruder starts first, or it would come too late.)
+      std::unique_ptr<Command> injector;
+      if (!secured) injector = std::make_unique<Command>(argv);
+      Command loop(loop_argv(out, domain.id(), secured));
+      if (secured) {
+        wait_until_running(out / "record.mcap", std::chrono::seconds(45));  // a stalled run gives up after 30 s
+        injector = std::make_unique<Command>(argv);
+      }
+      r = loop.wait(std::chrono::seconds(240));
       // SIGTERM, then SIGKILL: under load an injector whose handshakes keep failing was once slow to stop.
-      ::kill(injector.pid(), SIGTERM);
+      ::kill(injector->pid(), SIGTERM);
       std::this_thread::sleep_for(std::chrono::seconds(2));
-      ::kill(injector.pid(), SIGKILL);
-      log = injector.wait(std::chrono::seconds(30)).output;
+      ::kill(injector->pid(), SIGKILL);
+      log = injector->wait(std::chrono::seconds(30)).output;
       if (!stalled_discovery(r)) break;
       std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
     }
