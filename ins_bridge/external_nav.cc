@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/core/csv_table.h"
 #include "common/core/rotations.h"
 
 namespace terrlab::ins {
@@ -18,22 +19,6 @@ const std::vector<std::string>& required_columns() {
                                              "east_std_m",  "depth_std_m", "roll_std_deg", "pitch_std_deg",
                                              "heading_std_deg"};
   return c;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
 }
 
 }  // namespace
@@ -51,9 +36,9 @@ std::vector<NavOutput> parse_external_nav_csv(const std::string& text, const std
   };
   while (std::getline(in, line)) {
     ++line_no;
-    const std::string t = trim(line);
+    const std::string t = trim_blanks(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto cells = split(t);
+    const auto cells = split_csv_line(t);
     if (col.empty()) {
       for (std::size_t i = 0; i < cells.size(); ++i) col[cells[i]] = i;
       n_cols = cells.size();

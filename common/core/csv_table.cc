@@ -6,25 +6,21 @@
 #include <sstream>
 
 namespace terrlab {
-namespace {
-
-std::string trim(const std::string& s) {
+std::string trim_blanks(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
+  while (std::getline(in, cell, ',')) out.push_back(trim_blanks(cell));
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
-
-}  // namespace
 
 CsvTable parse_csv_table(const std::string& text, const std::string& name, const std::vector<std::string>& required) {
   CsvTable t;
@@ -37,9 +33,9 @@ CsvTable parse_csv_table(const std::string& text, const std::string& name, const
   auto fail = [&](const std::string& what) { throw CsvError(name + ":" + std::to_string(line_no) + ": " + what); };
   while (std::getline(in, raw)) {
     ++line_no;
-    const std::string s = trim(raw);
+    const std::string s = trim_blanks(raw);
     if (s.empty() || s[0] == '#') continue;
-    const auto cells = split(s);
+    const auto cells = split_csv_line(s);
     if (!have_header) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].empty()) fail("empty column name in the header");

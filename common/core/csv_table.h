@@ -30,6 +30,11 @@ struct CsvTable {
   std::string where(std::size_t i) const { return name + ":" + std::to_string(line[i]) + ": "; }
 };
 
+/// One line's comma-separated cells, each trimmed of blanks and CR (a trailing comma gives an empty cell).
+std::vector<std::string> split_csv_line(const std::string& line);
+/// s without leading and trailing blanks, tabs and CR.
+std::string trim_blanks(const std::string& s);
+
 /// Parses text; `required` columns must be in the header. Throws CsvError.
 CsvTable parse_csv_table(const std::string& text, const std::string& name, const std::vector<std::string>& required);
 /// Reads and parses a file. Throws CsvError (also when the file cannot be opened).

@@ -11,6 +11,7 @@ terrlab_library(terrlab_runner
     evaluation.cc
     run_outputs.cc
     report_data.cc
+    recorded_samples.cc
     report_command.cc
     montecarlo_command.cc
     components.cc

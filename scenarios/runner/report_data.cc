@@ -12,11 +12,11 @@
 #include "common/config/config.h"
 #include "common/core/wgs84.h"
 #include "common/dds/endpoints.h"
-#include "common/mcap/reader.h"
 #include "common/terrain/map.h"
 #include "common/terrain/terrain_config.h"
 #include "terrain_nav/meas.h"
 #include "terrain_nav/node/nav_messages.h"
+#include "scenarios/runner/recorded_samples.h"
 
 namespace terrlab::runner {
 
@@ -53,18 +53,7 @@ struct Recorded {
 
 Recorded read_record(const fs::path& record) {
   Recorded r;
-  mcap::Reader reader(record);
-  std::map<uint16_t, const dds::TopicInfo*> topic_of;
-  for (const auto& [id, ch] : reader.channels()) {
-    try {
-      topic_of[id] = &dds::topic_info(ch.topic);
-    } catch (const std::out_of_range&) {
-    }
-  }
-  reader.for_each_message([&](const mcap::Message& m) {
-    auto it = topic_of.find(m.channel_id);
-    if (it == topic_of.end()) return;
-    const auto& t = *it->second;
+  for_each_recorded_sample(record, [&](const dds::TopicInfo& t, const mcap::Message& m) {
     auto sample = [&] { return dds::deserialize(t, m.data.data(), m.data.size()); };
     if (t.name == "FilterSnapshot") {
       auto s = std::static_pointer_cast<msg::FilterSnapshot>(sample());

@@ -13,6 +13,7 @@
 #include "common/terrain/terrain_config.h"
 #include "common/mcap/reader.h"
 #include "scenarios/runner/evaluation.h"
+#include "scenarios/runner/recorded_samples.h"
 
 namespace terrlab::runner {
 
@@ -78,30 +79,17 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
   std::vector<msg::NavSolution> nav;
   std::map<std::string, std::vector<msg::PositionFix>> fixes;
   std::map<std::string, uint64_t> messages;
-  {
-    mcap::Reader reader(record);
-    std::map<uint16_t, const dds::TopicInfo*> topic_of;
-    for (const auto& [id, ch] : reader.channels()) {
-      try {
-        topic_of[id] = &dds::topic_info(ch.topic);
-      } catch (const std::out_of_range&) {
-      }
+  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
+    ++messages[topic.name];
+    if (topic.name == "VehicleTruth") {
+      truth.push_back(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size())));
+    } else if (topic.name == "NavSolution") {
+      nav.push_back(*std::static_pointer_cast<msg::NavSolution>(dds::deserialize(topic, m.data.data(), m.data.size())));
+    } else if (topic.name == "PositionFix") {
+      auto f = std::static_pointer_cast<msg::PositionFix>(dds::deserialize(topic, m.data.data(), m.data.size()));
+      fixes[f->estimator()].push_back(*f);
     }
-    reader.for_each_message([&](const mcap::Message& m) {
-      auto it = topic_of.find(m.channel_id);
-      if (it == topic_of.end()) return;
-      const auto& topic = *it->second;
-      ++messages[topic.name];
-      if (topic.name == "VehicleTruth") {
-        truth.push_back(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size())));
-      } else if (topic.name == "NavSolution") {
-        nav.push_back(*std::static_pointer_cast<msg::NavSolution>(dds::deserialize(topic, m.data.data(), m.data.size())));
-      } else if (topic.name == "PositionFix") {
-        auto f = std::static_pointer_cast<msg::PositionFix>(dds::deserialize(topic, m.data.data(), m.data.size()));
-        fixes[f->estimator()].push_back(*f);
-      }
-    });
-  }
+  });
 
   std::vector<eval::TruthSample> truth_series;
   {
