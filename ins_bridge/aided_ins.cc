@@ -109,8 +109,7 @@ void AidedIns::add_truth(const TruthSample& truth) {
   waiting.swap(pending_);
   for (auto& f : waiting) {
     if (f.t <= truth.t) {
-      const FixOutcome o = fuse(f);
-      (o == FixOutcome::kAccepted ? accepted_ : rejected_)++;
+      counts_.count(fuse(f), last_nis_);
     } else {
       pending_.push_back(std::move(f));
     }
@@ -184,7 +183,7 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
   const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
   const bool finite = std::isfinite(fix.lat_rad) && std::isfinite(fix.lon_rad) && R.allFinite();
   if (!finite || R(0, 1) != R(1, 0) || Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
-    ++rejected_;
+    counts_.count(FixOutcome::kRejectedInvalid, 0);
     return FixOutcome::kRejectedInvalid;
   }
   if (!started_ || fix.t > history_.back().t) {
@@ -192,7 +191,7 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
     return FixOutcome::kPending;
   }
   const FixOutcome o = fuse(fix);
-  (o == FixOutcome::kAccepted ? accepted_ : rejected_)++;
+  counts_.count(o, last_nis_);
   return o;
 }
 
@@ -250,8 +249,8 @@ std::optional<NavOutput> AidedIns::predict(SimTime t) const {
 
 NavOutput AidedIns::output(const Epoch& e) const {
   NavOutput o = nav_output(e.t, e.x, e.P);
-  o.fixes_accepted = accepted_;
-  o.fixes_rejected = rejected_;
+  o.fixes_accepted = counts_.accepted;
+  o.fixes_rejected = counts_.rejected();
   return o;
 }
 

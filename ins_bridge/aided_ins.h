@@ -60,8 +60,7 @@ class AidedIns final : public NavModel {
   /// prediction; before the second epoch, constant velocity.
   std::optional<NavOutput> predict(SimTime t) const override;
   bool is_epoch(SimTime t) const override;
-  std::uint32_t fixes_accepted() const override { return accepted_; }
-  std::uint32_t fixes_rejected() const override { return rejected_; }
+  const FixCounts& fix_counts() const override { return counts_; }
 
   /// The latest epoch (throws std::logic_error before the first truth sample).
   const NavState& state() const;
@@ -98,7 +97,7 @@ class AidedIns final : public NavModel {
   TruthSample last_truth_;
   bool started_ = false;
   std::vector<PositionFixSample> pending_;
-  std::uint32_t accepted_ = 0, rejected_ = 0;
+  FixCounts counts_;
   double last_nis_ = 0;
 };
 

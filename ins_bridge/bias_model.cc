@@ -118,7 +118,7 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
   const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
   if (!std::isfinite(fix.lat_rad) || !std::isfinite(fix.lon_rad) || !R.allFinite() || R(0, 1) != R(1, 0) ||
       Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
-    ++rejected_;
+    counts_.count(FixOutcome::kRejectedInvalid, 0);
     return FixOutcome::kRejectedInvalid;
   }
   if (history_.empty() || fix.t > history_.back().t) {
@@ -126,18 +126,19 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
     return FixOutcome::kPending;
   }
   if (fix.t < history_.front().t) {
-    ++rejected_;
+    counts_.count(FixOutcome::kRejectedTooOld, 0);
     return FixOutcome::kRejectedTooOld;
   }
   auto it = std::upper_bound(history_.begin(), history_.end(), fix.t, [](SimTime t, const Epoch& e) { return t < e.t; });
   const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
-  if (!apply_fix(history_[j], fix, chi2_2dof_quantile(options_.gate_probability), nullptr)) {
-    ++rejected_;
+  double nis = 0;
+  if (!apply_fix(history_[j], fix, chi2_2dof_quantile(options_.gate_probability), &nis)) {
+    counts_.count(FixOutcome::kRejectedGate, nis);
     return FixOutcome::kRejectedGate;
   }
   history_[j].fixes.push_back(fix);
   for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
-  ++accepted_;
+  counts_.count(FixOutcome::kAccepted, nis);
   return FixOutcome::kAccepted;
 }
 
@@ -184,8 +185,8 @@ NavOutput BiasModel::output(const Epoch& e) const {
   o.depth_std_m = options_.depth_std_m;
   o.heading_std_rad = std::sqrt(e.P(2, 2));
   o.v_N_mps = Eigen::Vector3d(e.v_NE.x(), e.v_NE.y(), e.truth.v_N_mps.z());
-  o.fixes_accepted = accepted_;
-  o.fixes_rejected = rejected_;
+  o.fixes_accepted = counts_.accepted;
+  o.fixes_rejected = counts_.rejected();
   return o;
 }
 

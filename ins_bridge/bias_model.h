@@ -47,8 +47,7 @@ class BiasModel final : public NavModel {
   /// Dead-reckons the latest velocity (and grows the covariance) up to t.
   std::optional<NavOutput> predict(SimTime t) const override;
   bool is_epoch(SimTime t) const override;
-  std::uint32_t fixes_accepted() const override { return accepted_; }
-  std::uint32_t fixes_rejected() const override { return rejected_; }
+  const FixCounts& fix_counts() const override { return counts_; }
   NavOutput latest() const;
 
  private:
@@ -73,7 +72,7 @@ class BiasModel final : public NavModel {
   RandomStream walk_stream_;
   std::deque<Epoch> history_;
   std::vector<PositionFixSample> pending_;
-  std::uint32_t accepted_ = 0, rejected_ = 0;
+  FixCounts counts_;
 };
 
 }  // namespace terrlab::ins

@@ -30,8 +30,10 @@ class NavModel {
   virtual std::optional<NavOutput> predict(SimTime t) const = 0;
   /// Whether t is a navigation epoch (the model may decimate the truth).
   virtual bool is_epoch(SimTime t) const = 0;
-  virtual std::uint32_t fixes_accepted() const = 0;
-  virtual std::uint32_t fixes_rejected() const = 0;
+  /// Every fix offered so far, by outcome.
+  virtual const FixCounts& fix_counts() const = 0;
+  std::uint32_t fixes_accepted() const { return fix_counts().accepted; }
+  std::uint32_t fixes_rejected() const { return fix_counts().rejected(); }
 };
 
 }  // namespace terrlab::ins

@@ -44,6 +44,28 @@ enum class FixOutcome {
   kPending,          ///< newer than the latest navigation epoch; fused when the INS gets there
 };
 
+/// Every fix a model was offered, by what became of it, and the NIS of the accepted ones: the INS's
+/// side of the referee's bookkeeping (metrics.json `ins`). A pending fix is counted when it is decided.
+struct FixCounts {
+  std::uint32_t accepted = 0;
+  std::uint32_t rejected_gate = 0;      ///< NIS above the gate
+  std::uint32_t rejected_late = 0;      ///< older than the kept history
+  std::uint32_t rejected_invalid = 0;   ///< NaN, or a covariance that is not positive definite
+  std::uint32_t rejected_no_filter = 0; ///< the model has no filter to fuse it into
+  double nis_sum_accepted = 0;          ///< sum of the accepted fixes' NIS (2 dof)
+
+  void count(FixOutcome o, double nis) {
+    switch (o) {
+      case FixOutcome::kAccepted: ++accepted; nis_sum_accepted += nis; break;
+      case FixOutcome::kRejectedGate: ++rejected_gate; break;
+      case FixOutcome::kRejectedTooOld: ++rejected_late; break;
+      case FixOutcome::kRejectedInvalid: ++rejected_invalid; break;
+      case FixOutcome::kPending: break;
+    }
+  }
+  std::uint32_t rejected() const { return rejected_gate + rejected_late + rejected_invalid + rejected_no_filter; }
+};
+
 /// The navigation solution at one epoch (NavSolution).
 struct NavOutput {
   SimTime t{0};

@@ -27,7 +27,7 @@ void TranslationModel::add_truth(const TruthSample& truth) {
 }
 
 FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
-  ++rejected_;
+  ++counts_.rejected_no_filter;
   return FixOutcome::kRejectedInvalid;
 }
 
@@ -47,7 +47,7 @@ NavOutput TranslationModel::translated(const TruthSample& truth) const {
   o.roll_std_rad = o.pitch_std_rad = o.heading_std_rad = options_.attitude_std_rad;
   o.cov_NE_m2 = Eigen::Matrix2d::Identity() * options_.horizontal_std_m * options_.horizontal_std_m;
   o.v_N_mps = truth.v_N_mps;
-  o.fixes_rejected = rejected_;
+  o.fixes_rejected = counts_.rejected();
   return o;
 }
 

@@ -33,15 +33,14 @@ class TranslationModel final : public NavModel {
   /// The latest truth moved on by its velocity to t, then translated.
   std::optional<NavOutput> predict(SimTime t) const override;
   bool is_epoch(SimTime t) const override;
-  std::uint32_t fixes_accepted() const override { return 0; }
-  std::uint32_t fixes_rejected() const override { return rejected_; }
+  const FixCounts& fix_counts() const override { return counts_; }
 
  private:
   NavOutput translated(const TruthSample& truth) const;
 
   TranslationOptions options_;
   std::deque<TruthSample> history_;
-  std::uint32_t rejected_ = 0;
+  FixCounts counts_;
 };
 
 }  // namespace terrlab::ins

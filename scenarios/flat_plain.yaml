@@ -1,6 +1,7 @@
 # A hard case: a flat, featureless plain (0.3 m of fractal relief on a 100 m deep seabed). Terrain
 # navigation cannot fix a position here; an honest estimator keeps its covariance about as large as the
-# prior and the drift make it (metrics: overconfident_fixes = 0), a dishonest one makes false fixes.
+# prior and the drift make it (metrics: nees_over_999_pct near 0.1, no divergence_events), a dishonest
+# one makes false fixes.
 # Same vehicle, INS, sensors and estimators as the default scenario.
 name: flat_plain
 seed: 1

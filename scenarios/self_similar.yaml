@@ -1,7 +1,7 @@
 # A hard case: self-similar terrain. Parallel ridges 5 m high every 80 m, running north-south, cover the
 # whole area: a profile across them matches the DTM equally well every 80 m east, and along them it
 # carries no east information at all. An honest estimator reports the ambiguity as a large (multimodal)
-# covariance instead of picking one ridge (metrics: overconfident_fixes). Same vehicle, INS, sensors and
+# covariance instead of picking one ridge (metrics: nees_over_999_pct, divergence_events). Same vehicle, INS, sensors and
 # estimators as the default scenario; the legs run east-west, across the ridges.
 name: self_similar
 seed: 1

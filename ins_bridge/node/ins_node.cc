@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "ins_bridge/external_nav.h"
 #include "ins_bridge/make_nav_model.h"
 
@@ -81,7 +83,10 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
   for (const auto& f : fixes) {
     if (std::find(config_.aiding.begin(), config_.aiding.end(), f.estimator()) == config_.aiding.end()) continue;
     // An estimator that says it diverged or is off its map gives no position to fuse.
-    if (f.status() == msg::FixStatus::DIVERGED || f.status() == msg::FixStatus::NO_COVERAGE) continue;
+    if (f.status() == msg::FixStatus::DIVERGED || f.status() == msg::FixStatus::NO_COVERAGE) {
+      ++ignored_status_;
+      continue;
+    }
     model_->add_fix(to_fix_sample(f));
   }
   if (ctx.step == 0) return out;
@@ -95,6 +100,20 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
     }
   }
   return out;
+}
+
+std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status) {
+  nlohmann::ordered_json j;
+  j["fixes_accepted"] = counts.accepted;
+  j["fixes_rejected_gate"] = counts.rejected_gate;
+  j["fixes_rejected_invalid"] = counts.rejected_invalid;
+  j["fixes_rejected_late"] = counts.rejected_late;
+  j["fixes_rejected_no_filter"] = counts.rejected_no_filter;
+  j["fixes_ignored_status"] = ignored_status;
+  j["nis_sum_accepted"] = counts.nis_sum_accepted;
+  nlohmann::ordered_json out;
+  out["ins_bridge"] = j;
+  return out.dump(2) + "\n";
 }
 
 }  // namespace terrlab::ins

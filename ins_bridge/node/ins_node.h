@@ -44,12 +44,21 @@ class InsNode {
   std::vector<msg::NavSolution> step(const dds::StepContext& ctx, const std::vector<msg::VehicleTruth>& truth,
                                      const std::vector<msg::PositionFix>& fixes);
 
+  /// The fixes of `ins.aiding` the model was offered, by outcome (none for an external log).
+  FixCounts fix_counts() const { return model_ ? model_->fix_counts() : FixCounts{}; }
+  /// Fixes of `ins.aiding` not offered because their estimator said DIVERGED or NO_COVERAGE.
+  std::uint32_t fixes_ignored_status() const { return ignored_status_; }
+
  private:
   InsConfig config_;
   std::unique_ptr<NavModel> model_;
   std::int64_t output_period_ns_;
   std::vector<NavOutput> external_;
   std::size_t external_next_ = 0;
+  std::uint32_t ignored_status_ = 0;
 };
+
+/// config/<name>.metrics.json of the node: {"ins_bridge": {fixes_accepted, fixes_rejected_gate, ...}}.
+std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status);
 
 }  // namespace terrlab::ins

@@ -5,6 +5,7 @@
 /// FILE.yaml holds the `ins:` section (ins_config.h) and the runner's `scenario:` section (seed, and dir:
 /// the scenario's folder, against which a relative ins.external.csv is resolved).
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -57,6 +58,15 @@ int main(int argc, char** argv) {
     lockstep.run([&](const terrlab::dds::StepContext& step) {
       for (auto& s : ins.step(step, truth_in.samples(), fix_in.samples())) nav_out.write(s);
     });
+    {
+      const auto c = ins.fix_counts();
+      spdlog::info("{}: finished; fixes accepted {}, rejected by the gate {}, invalid {}, late {}, ignored (status) {}",
+                   node.participant.name, c.accepted, c.rejected_gate, c.rejected_invalid, c.rejected_late,
+                   ins.fixes_ignored_status());
+      std::ofstream out(std::filesystem::path(node.config_file).replace_extension(".metrics.json"));
+      out << terrlab::ins::fix_metrics_json(c, ins.fixes_ignored_status());
+      if (!out) spdlog::warn("{}: cannot write its metrics beside {}", node.participant.name, node.config_file.string());
+    }
     spdlog::info("{}: finished", node.participant.name);
     return 0;
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@ terrlab_library(terrlab_runner
     replay_command.cc
     recording_source.cc
     evaluation.cc
+    ensemble_nees.cc
     run_outputs.cc
     report_data.cc
     recorded_samples.cc

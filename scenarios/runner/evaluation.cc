@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -62,55 +63,99 @@ double percentile(const std::vector<double>& sorted, double p) {
 }
 }  // namespace
 
-EstimateMetrics summarize(const std::vector<ErrorSample>& errors, double convergence_threshold_m) {
+EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const EvaluationConfig& config) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   EstimateMetrics m;
   m.fixes = errors.size();
-  if (errors.empty()) {
-    m.rms_horizontal_error_m = m.cep50_m = m.cep95_m = m.final_horizontal_error_m = m.nees_mean = std::nan("");
-    return m;
-  }
+  m.rms_horizontal_error_m = m.cep50_m = m.cep95_m = m.final_horizontal_error_m = kNan;
+  m.rms_after_burn_in_m = m.mean_north_error_m = m.mean_east_error_m = kNan;
+  m.nees_mean = m.nees_within_95_pct = m.nees_below_band_pct = m.nees_above_band_pct = m.nees_over_999_pct = kNan;
+  if (errors.empty()) return m;
+
   std::vector<double> h;
-  double sum_sq = 0, nees_sum = 0;
-  std::size_t nees_n = 0, inside = 0;
+  double sum_sq = 0;
   for (const auto& e : errors) {
     h.push_back(e.horizontal_m);
     sum_sq += e.horizontal_m * e.horizontal_m;
-    if (std::isfinite(e.nees)) {
-      nees_sum += e.nees;
-      ++nees_n;
-      if (e.nees >= kNees2Low && e.nees <= kNees2High) ++inside;
-    }
+    if (!std::isfinite(e.nees)) ++m.singular_covariance_epochs;
   }
   m.rms_horizontal_error_m = std::sqrt(sum_sq / static_cast<double>(errors.size()));
   m.final_horizontal_error_m = errors.back().horizontal_m;
   std::sort(h.begin(), h.end());
   m.cep50_m = percentile(h, 0.50);
   m.cep95_m = percentile(h, 0.95);
-  m.nees_mean = nees_n ? nees_sum / static_cast<double>(nees_n) : std::nan("");
-  m.nees_within_95_pct = nees_n ? 100.0 * static_cast<double>(inside) / static_cast<double>(nees_n) : 0.0;
+
+  // After burn-in: accuracy, bias and per-epoch consistency.
+  const auto burn_in_ns = static_cast<int64_t>(std::llround(config.burn_in_s * 1e9));
+  double sq = 0, north = 0, east = 0, nees_sum = 0;
+  std::size_t nees_n = 0, inside = 0, below = 0, above = 0, over = 0;
   for (const auto& e : errors) {
-    if (e.sigma_major_m < kOverconfidentSigmaM && e.horizontal_m > kOverconfidentErrorM) ++m.overconfident_fixes;
+    if (e.t_ns < burn_in_ns) continue;
+    ++m.epochs_after_burn_in;
+    sq += e.horizontal_m * e.horizontal_m;
+    north += e.north_m;
+    east += e.east_m;
+    if (!std::isfinite(e.nees)) continue;
+    ++nees_n;
+    nees_sum += e.nees;
+    if (e.nees < kNees2Low) {
+      ++below;
+    } else if (e.nees > kNees2High) {
+      ++above;
+    } else {
+      ++inside;
+    }
+    if (e.nees > kNees2P999) ++over;
   }
-  // Convergence: the earliest fix after which every error stays below the threshold.
+  if (m.epochs_after_burn_in > 0) {
+    const auto n = static_cast<double>(m.epochs_after_burn_in);
+    m.rms_after_burn_in_m = std::sqrt(sq / n);
+    m.mean_north_error_m = north / n;
+    m.mean_east_error_m = east / n;
+  }
+  if (nees_n > 0) {
+    const auto n = static_cast<double>(nees_n);
+    m.nees_mean = nees_sum / n;
+    m.nees_within_95_pct = 100.0 * static_cast<double>(inside) / n;
+    m.nees_below_band_pct = 100.0 * static_cast<double>(below) / n;
+    m.nees_above_band_pct = 100.0 * static_cast<double>(above) / n;
+    m.nees_over_999_pct = 100.0 * static_cast<double>(over) / n;
+  }
+
+  // Convergence: the first epoch that opens converged_hold_s of epochs all claiming a small covariance
+  // and all consistent with the truth.
+  const auto hold_ns = static_cast<int64_t>(std::llround(config.converged_hold_s * 1e9));
   std::optional<int64_t> since;
   for (const auto& e : errors) {
-    if (e.horizontal_m < convergence_threshold_m) {
-      if (!since) since = e.t_ns;
-    } else {
+    const bool ok = e.sigma_major_m < config.converged_sigma_m && std::isfinite(e.nees) && e.nees < kNees2P999;
+    if (!ok) {
       since.reset();
+      continue;
+    }
+    if (!since) since = e.t_ns;
+    if (e.t_ns - *since >= hold_ns) {
+      m.convergence_time_s = static_cast<double>(*since) * 1e-9;
+      break;
     }
   }
-  m.rms_after_convergence_m = std::nan("");
-  if (since) {
-    m.convergence_time_s = static_cast<double>(*since) * 1e-9;
-    double sq = 0;
-    std::size_t n = 0;
-    for (const auto& e : errors) {
-      if (e.t_ns < *since) continue;
-      sq += e.horizontal_m * e.horizontal_m;
-      ++n;
+
+  // Divergence events: claimed converged while more than divergence_sigma off, for divergence_hold_s.
+  const auto div_hold_ns = static_cast<int64_t>(std::llround(config.divergence_hold_s * 1e9));
+  const double div_nees = config.divergence_sigma * config.divergence_sigma;
+  std::optional<int64_t> bad_since;
+  bool counted = false;
+  for (const auto& e : errors) {
+    const bool bad = e.sigma_major_m < config.converged_sigma_m && std::isfinite(e.nees) && e.nees > div_nees;
+    if (!bad) {
+      bad_since.reset();
+      counted = false;
+      continue;
     }
-    m.rms_after_convergence_m = std::sqrt(sq / static_cast<double>(n));
+    if (!bad_since) bad_since = e.t_ns;
+    if (!counted && e.t_ns - *bad_since >= div_hold_ns) {
+      ++m.divergence_events;
+      counted = true;
+    }
   }
   return m;
 }

@@ -77,6 +77,15 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--divergence-m", mc.divergence_threshold_m, "final error above which a run counts as diverged");
   mc_cmd->callback([&] { exit_code = run_montecarlo(mc); });
 
+  std::filesystem::path campaign_dir;
+  bool campaign_evaluate = false;
+  double campaign_divergence_m = 50.0;
+  auto* campaign_cmd = app.add_subcommand("campaign", "summarise a Monte Carlo folder anew (campaign.json, campaign.html)");
+  campaign_cmd->add_option("dir", campaign_dir, "the campaign folder (its run-<seed>/ folders)")->required()->check(CLI::ExistingDirectory);
+  campaign_cmd->add_flag("--evaluate", campaign_evaluate, "recompute every run's metrics from its record.mcap first");
+  campaign_cmd->add_option("--divergence-m", campaign_divergence_m, "final error above which a run counts as diverged");
+  campaign_cmd->callback([&] { exit_code = summarize_campaign_dir(campaign_dir, campaign_evaluate, campaign_divergence_m); });
+
   add_map_command(app, exit_code);
   add_certs_command(app, exit_code);
   add_node_command(app, exit_code);

@@ -6,12 +6,16 @@
 #include <map>
 #include <thread>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "scenarios/runner/ensemble_nees.h"
+#include "scenarios/runner/evaluation.h"
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
+#include "scenarios/runner/run_outputs.h"
 
 namespace terrlab::runner {
 
@@ -60,34 +64,77 @@ std::string self_exe() {
 
 }  // namespace
 
-std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m) {
-  // Per navigator ("ins" or estimator name): the per-run values of each metric.
+namespace {
+
+/// The ensemble NEES of one navigator over the runs' CSV files: its shares in `nav` and the per-epoch
+/// series in ensemble_<name>.csv beside campaign.json (when out_dir is given).
+void add_ensemble(const std::string& name, const std::vector<fs::path>& run_dirs, double burn_in_s,
+                  const fs::path& out_dir, ordered_json& nav) {
+  std::vector<std::vector<eval::RunEpoch>> runs;
+  for (const auto& dir : run_dirs) {
+    // The INS: its 1 s epochs; an estimator: every fix.
+    const fs::path csv = name == "ins" ? dir / "nav.csv" : dir / ("fix_" + name + ".csv");
+    if (!fs::exists(csv)) continue;
+    runs.push_back(eval::read_run_epochs(csv, name == "ins" ? 1.0 : 0.0));
+  }
+  const auto e = eval::ensemble_nees(runs, burn_in_s);
+  auto pct = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
+  nav["ensemble_runs"] = e.runs;
+  nav["ensemble_epochs"] = e.all.epochs;
+  nav["ensemble_band_95"] = e.runs >= 2 ? ordered_json({e.band_low, e.band_high}) : ordered_json(nullptr);
+  nav["ensemble_nees_within_95_pct"] = pct(e.all.within_pct);
+  nav["ensemble_nees_below_pct"] = pct(e.all.below_pct);
+  nav["ensemble_nees_above_pct"] = pct(e.all.above_pct);
+  nav["ensemble_after_burn_in"] = {{"epochs", e.after.epochs},
+                                   {"ensemble_nees_within_95_pct", pct(e.after.within_pct)},
+                                   {"ensemble_nees_below_pct", pct(e.after.below_pct)},
+                                   {"ensemble_nees_above_pct", pct(e.after.above_pct)}};
+  if (out_dir.empty()) return;
+  std::ofstream out(out_dir / ("ensemble_" + name + ".csv"));
+  out << "t_s,nees_mean,band_low,band_high,rms_error_m\n";
+  for (const auto& x : e.epochs) {
+    out << fmt::format("{:.9f},{:.9g},{:.9g},{:.9g},{:.9g}\n", static_cast<double>(x.t_ns) * 1e-9, x.nees_mean,
+                       e.band_low, e.band_high, x.rms_m);
+  }
+  if (!out) throw std::runtime_error("cannot write " + (out_dir / ("ensemble_" + name + ".csv")).string());
+}
+
+}  // namespace
+
+std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
+                               const fs::path& out_dir) {
+  // Per navigator ("ins" or estimator name): the per-run values of every numeric metric.
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   std::map<std::string, int> diverged, runs_with;
   int ok_runs = 0;
+  double burn_in_s = eval::EvaluationConfig{}.burn_in_s;
   std::vector<double> rtf;
+  std::vector<fs::path> run_dirs;
   ordered_json per_run = ordered_json::array();
   for (const auto& file : metrics_files) {
     std::ifstream in(file);
     if (!in) continue;
     const auto m = nlohmann::json::parse(in);
+    run_dirs.push_back(file.parent_path());
     const auto& run = m.at("run");
+    if (run.contains("evaluation")) burn_in_s = run["evaluation"].value("burn_in_s", burn_in_s);
     ordered_json row;
     row["seed"] = run.value("seed", uint64_t{0});
     row["ok"] = run.value("ok", false);
     ok_runs += run.value("ok", false) ? 1 : 0;
     rtf.push_back(number(run, "rtf"));
     auto add = [&](const std::string& name, const nlohmann::json& e) {
-      for (const char* key : {"rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean",
-                              "nees_within_95_pct", "convergence_time_s"}) {
-        values[name][key].push_back(number(e, key));
+      for (const auto& [key, v] : e.items()) {
+        if (v.is_number() || v.is_null()) values[name][key].push_back(number(e, key.c_str()));
       }
+      values[name]["convergence_time_s"];  // present even when no run reported it
       ++runs_with[name];
       const double final_error = number(e, "final_horizontal_error_m");
       const bool div = (std::isfinite(final_error) && final_error > divergence_threshold_m) ||
                        e.value("diverged_fixes", uint64_t{0}) > 0;
       diverged[name] += div ? 1 : 0;
-      row[name] = {{"rms_horizontal_error_m", e.value("rms_horizontal_error_m", nlohmann::json())},
+      row[name] = {{"rms_after_burn_in_m", e.value("rms_after_burn_in_m", nlohmann::json())},
+                   {"nees_over_999_pct", e.value("nees_over_999_pct", nlohmann::json())},
                    {"final_horizontal_error_m", e.value("final_horizontal_error_m", nlohmann::json())},
                    {"diverged", div}};
     };
@@ -101,17 +148,19 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
   out["runs"] = metrics_files.size();
   out["ok_runs"] = ok_runs;
   out["divergence_threshold_m"] = divergence_threshold_m;
+  out["burn_in_s"] = burn_in_s;
   out["rtf"] = spread(rtf);
   ordered_json nav = ordered_json::object();
   for (const auto& [name, metrics] : values) {
     ordered_json j;
     j["runs"] = runs_with[name];
     j["diverged_runs"] = diverged[name];
-    for (const auto& [key, v] : metrics) j[key] = spread(v);
     // Without convergence the time is null; count how many runs converged at all.
     int converged = 0;
     for (double x : metrics.at("convergence_time_s")) converged += std::isfinite(x) ? 1 : 0;
     j["converged_runs"] = converged;
+    add_ensemble(name, run_dirs, burn_in_s, out_dir, j);
+    for (const auto& [key, v] : metrics) j[key] = spread(v);
     nav[name] = j;
   }
   out["navigators"] = nav;
@@ -164,7 +213,7 @@ int run_montecarlo(const MonteCarloOptions& options) {
   });
   {
     std::ofstream out(options.out_dir / "campaign.json");
-    out << summarize_campaign(metrics, options.divergence_threshold_m);
+    out << summarize_campaign(metrics, options.divergence_threshold_m, options.out_dir);
   }
   if (make_report(options.out_dir) != 0) return kRunFailed;
   if (failed > 0) {
@@ -172,6 +221,38 @@ int run_montecarlo(const MonteCarloOptions& options) {
     return kRunFailed;
   }
   return kOk;
+}
+
+int summarize_campaign_dir(const fs::path& dir, bool reevaluate, double divergence_threshold_m) {
+  std::vector<std::pair<uint64_t, fs::path>> runs;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("run-", 0) != 0 || !fs::exists(entry.path() / "metrics.json")) continue;
+    try {
+      runs.emplace_back(std::stoull(name.substr(4)), entry.path() / "metrics.json");
+    } catch (const std::exception&) {
+      continue;  // not one of ours
+    }
+  }
+  if (runs.empty()) {
+    std::cerr << "terrlab campaign: " << dir.string() << ": no run-<seed>/metrics.json\n";
+    return kBadInput;
+  }
+  std::sort(runs.begin(), runs.end());
+  std::vector<fs::path> metrics;
+  for (const auto& [seed, file] : runs) {
+    if (reevaluate && evaluate_run(file.parent_path()) != 0) return kRunFailed;
+    metrics.push_back(file);
+  }
+  {
+    std::ofstream out(dir / "campaign.json");
+    out << summarize_campaign(metrics, divergence_threshold_m, dir);
+    if (!out) {
+      std::cerr << "terrlab campaign: cannot write " << (dir / "campaign.json").string() << "\n";
+      return kRunFailed;
+    }
+  }
+  return make_report(dir) == 0 ? kOk : kRunFailed;
 }
 
 }  // namespace terrlab::runner

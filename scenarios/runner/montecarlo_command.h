@@ -1,8 +1,8 @@
 #pragma once
 /// `terrlab montecarlo FILE --runs N [--jobs J] --out DIR`: N runs of one scenario with seeds
 /// first_seed .. first_seed + N - 1 (each its own DDS domain, J at a time), then a campaign summary:
-/// campaign.json (per INS and estimator: mean and spread of RMS error, CEP, NEES, convergence time,
-/// divergence count) and campaign.html with plots.
+/// campaign.json (per INS and estimator: mean and spread of every per-run metric, the ensemble NEES test
+/// of ensemble_nees.h, divergence count) and campaign.html with plots.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,7 +22,14 @@ struct MonteCarloOptions {
 
 int run_montecarlo(const MonteCarloOptions& options);
 
-/// The campaign summary from the runs' metrics.json files (pure; exposed for tests).
-std::string summarize_campaign(const std::vector<std::filesystem::path>& metrics_files, double divergence_threshold_m);
+/// `terrlab campaign DIR [--evaluate]`: campaign.json and campaign.html anew from DIR's run-<seed>/ folders
+/// (after changing the evaluation: with reevaluate, each run's metrics and CSV files are recomputed from its
+/// record.mcap first, as `terrlab evaluate` does).
+int summarize_campaign_dir(const std::filesystem::path& dir, bool reevaluate, double divergence_threshold_m);
+
+/// The campaign summary from the runs' metrics.json files and, beside each, its nav.csv and fix_*.csv (the
+/// ensemble NEES); with out_dir, the per-epoch ensemble series go to out_dir/ensemble_<navigator>.csv.
+std::string summarize_campaign(const std::vector<std::filesystem::path>& metrics_files, double divergence_threshold_m,
+                               const std::filesystem::path& out_dir = {});
 
 }  // namespace terrlab::runner

@@ -180,6 +180,29 @@ def residual_figure(run_dir):
             "(by truth: sensor and DTM errors; by navigation: also the navigation error)")
 
 
+def pcrb_over_runs(out_dir, name):
+    """The posterior Cramer-Rao bound of `name` as an RMS over the runs at each stamp they share
+    (run-*/pcrb_<name>.csv, column sqrt_trace_m), or None without bound files."""
+    sums = {}
+    runs = 0
+    for d in sorted(os.listdir(out_dir)):
+        path = os.path.join(out_dir, d, "pcrb_" + name + ".csv")
+        if not os.path.exists(path):
+            continue
+        runs += 1
+        for r in read_csv(path):
+            cell = r.get("sqrt_trace_m", "")
+            v = float(cell) if cell not in ("", "nan") else math.nan
+            if not math.isfinite(v):
+                continue
+            s = sums.setdefault(float(r["t_s"]), [0, 0.0])
+            s[0] += 1
+            s[1] += v * v
+    if runs == 0:
+        return None
+    return sorted((t, math.sqrt(s[1] / s[0])) for t, s in sums.items() if s[0] == runs)
+
+
 def campaign_page(out_dir):
     """campaign.html: the Monte Carlo summary of campaign.json with box plots of the per-run figures."""
     with open(os.path.join(out_dir, "campaign.json")) as f:
@@ -201,16 +224,58 @@ def campaign_page(out_dir):
             plt.close(fig)
             images.append((fname, title))
 
+        # Ensemble NEES against its band, and the RMS over the runs against the bound, per navigator.
+        for name in names:
+            path = os.path.join(out_dir, "ensemble_" + name + ".csv")
+            if not os.path.exists(path):
+                continue
+            rows = read_csv(path)
+            if not rows:
+                continue
+            t = col(rows, "t_s")
+            fig, ax = plt.subplots(figsize=(9, 3.5))
+            ax.semilogy(t, col(rows, "nees_mean"), ".", ms=2, label=f"{name}: mean NEES over {navs[name].get('ensemble_runs')} runs")
+            ax.fill_between(t, col(rows, "band_low"), col(rows, "band_high"), color="green", alpha=0.15,
+                            label="95 % band of chi-square(2M)/M")
+            ax.axvline(c.get("burn_in_s", 0), color="grey", lw=0.8, ls="--", label="burn-in")
+            ax.set_xlabel("time [s]")
+            ax.set_ylabel("ensemble NEES")
+            ax.legend(loc="best", fontsize=7)
+            fig.tight_layout()
+            fname = "campaign_ensemble_nees_" + name + ".png"
+            fig.savefig(os.path.join(out_dir, fname), dpi=100)
+            plt.close(fig)
+            images.append((fname, f"Ensemble NEES of {name} with its 95 % band"))
+            fig, ax = plt.subplots(figsize=(9, 3.5))
+            ax.plot(t, col(rows, "rms_error_m"), lw=1, label=f"{name}: RMS error over the runs")
+            bound = pcrb_over_runs(out_dir, name)
+            if bound:
+                ax.plot([b[0] for b in bound], [b[1] for b in bound], "k--", lw=1, label="PCRB (RMS over the runs)")
+            ax.set_xlabel("time [s]")
+            ax.set_ylabel("horizontal [m]")
+            ax.legend(loc="best", fontsize=7)
+            fig.tight_layout()
+            fname = "campaign_rms_" + name + ".png"
+            fig.savefig(os.path.join(out_dir, fname), dpi=100)
+            plt.close(fig)
+            images.append((fname, f"RMS error of {name} over the runs against the posterior Cramer-Rao bound"))
+
     def ms(d):
         if not d or d.get("mean") is None:
             return "&ndash;"
         return f"{d['mean']:.3g} &plusmn; {d['std']:.2g}"
 
+    def pct(v):
+        return "&ndash;" if v is None else f"{v:.3g}"
+
     rows = []
     for name in sorted(navs):
         n = navs[name]
-        rows.append(f"<tr><th>{html.escape(name)}</th><td>{n['runs']}</td><td>{ms(n.get('rms_horizontal_error_m'))}</td>"
-                    f"<td>{ms(n.get('cep50_m'))}</td><td>{ms(n.get('cep95_m'))}</td><td>{ms(n.get('nees_mean'))}</td>"
+        rows.append(f"<tr><th>{html.escape(name)}</th><td>{n['runs']}</td><td>{ms(n.get('rms_after_burn_in_m'))}</td>"
+                    f"<td>{ms(n.get('pcrb_rms_m'))}</td><td>{ms(n.get('efficiency'))}</td>"
+                    f"<td>{ms(n.get('nees_over_999_pct'))}</td>"
+                    f"<td>{pct(n.get('ensemble_nees_within_95_pct'))}</td><td>{pct(n.get('ensemble_nees_above_pct'))}</td>"
+                    f"<td>{pct(n.get('ensemble_nees_below_pct'))}</td>"
                     f"<td>{ms(n.get('convergence_time_s'))}</td><td>{n.get('converged_runs', 0)}</td>"
                     f"<td>{n['diverged_runs']}</td></tr>")
     page = f"""<!DOCTYPE html>
@@ -219,8 +284,11 @@ def campaign_page(out_dir):
 td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}} img{{max-width:100%;border:1px solid #ddd}}</style>
 </head><body><h1>Monte Carlo campaign</h1>
 <p>{c['runs']} runs, {c['ok_runs']} completed; divergence: final error above {c['divergence_threshold_m']} m
-or a diverged status. Mean &plusmn; standard deviation over runs.</p>
-<table><tr><th></th><th>runs</th><th>RMS [m]</th><th>CEP50 [m]</th><th>CEP95 [m]</th><th>NEES</th>
+or a diverged status. Mean &plusmn; standard deviation over runs; RMS, PCRB and per-run NEES after the
+{c.get('burn_in_s')} s burn-in. Ensemble NEES: share of the epochs common to every run whose mean NEES over the
+runs is inside / above (overconfident) / below (conservative) the 95 % band of chi-square(2M)/M.</p>
+<table><tr><th></th><th>runs</th><th>RMS after burn-in [m]</th><th>PCRB [m]</th><th>efficiency</th>
+<th>NEES over 13.8 [%]</th><th>ensemble NEES in band [%]</th><th>above [%]</th><th>below [%]</th>
 <th>convergence [s]</th><th>converged</th><th>diverged</th></tr>{''.join(rows)}</table>
 {''.join(f'<h2>{html.escape(t)}</h2><img src="{f}" alt="{html.escape(t)}">' for f, t in images)}
 <p>Each run's own files are in run-&lt;seed&gt;/.</p></body></html>
@@ -311,8 +379,11 @@ def main(run_dir):
 
     run = metrics.get("run", {})
     rows_html = []
-    keys = ["fixes", "rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean",
-            "nees_within_95_pct", "convergence_time_s", "rms_after_convergence_m", "overconfident_fixes"]
+    # The referee's table (issue 13): accuracy after the burn-in against the Cramer-Rao bound, and
+    # per-epoch consistency (an honest estimator has 0.1 % of its epochs over chi-square(2) at 0.999).
+    keys = ["fixes", "rms_after_burn_in_m", "pcrb_rms_m", "efficiency", "nees_mean", "nees_over_999_pct",
+            "nees_above_band_pct", "nees_below_band_pct", "convergence_time_s", "divergence_events",
+            "rms_horizontal_error_m", "cep95_m"]
 
     def fmt(v):
         if v is None:

@@ -303,6 +303,7 @@ int run_scenario(const RunOptions& options) {
   info.rejected_samples = rejected;
   info.realtime_late_steps = realtime_late;
   info.realtime_worst_late_ms = realtime_worst_ms;
+  info.evaluation = sc.evaluation;
   try {
     write_run_outputs(out_dir, info);
     if (sc.report) write_report_data(out_dir, out_dir / "scenario.yaml", scenario_dir);

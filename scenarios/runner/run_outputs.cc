@@ -12,6 +12,7 @@
 #include "common/dds/endpoints.h"
 #include "common/terrain/terrain_config.h"
 #include "common/mcap/reader.h"
+#include "scenarios/runner/ensemble_nees.h"
 #include "scenarios/runner/evaluation.h"
 #include "scenarios/runner/recorded_samples.h"
 
@@ -36,12 +37,53 @@ ordered_json to_json(const eval::EstimateMetrics& m) {
   j["cep50_m"] = json_number(m.cep50_m);
   j["cep95_m"] = json_number(m.cep95_m);
   j["final_horizontal_error_m"] = json_number(m.final_horizontal_error_m);
-  j["nees_mean"] = json_number(m.nees_mean);
-  j["nees_within_95_pct"] = m.nees_within_95_pct;
   j["convergence_time_s"] = m.convergence_time_s ? ordered_json(*m.convergence_time_s) : ordered_json(nullptr);
-  j["rms_after_convergence_m"] = json_number(m.rms_after_convergence_m);
-  j["overconfident_fixes"] = m.overconfident_fixes;
+  j["divergence_events"] = m.divergence_events;
+  j["singular_covariance_epochs"] = m.singular_covariance_epochs;
+  j["epochs_after_burn_in"] = m.epochs_after_burn_in;
+  j["rms_after_burn_in_m"] = json_number(m.rms_after_burn_in_m);
+  j["mean_north_error_m"] = json_number(m.mean_north_error_m);
+  j["mean_east_error_m"] = json_number(m.mean_east_error_m);
+  j["nees_mean"] = json_number(m.nees_mean);
+  j["nees_within_95_pct"] = json_number(m.nees_within_95_pct);
+  j["nees_below_band_pct"] = json_number(m.nees_below_band_pct);
+  j["nees_above_band_pct"] = json_number(m.nees_above_band_pct);
+  j["nees_over_999_pct"] = json_number(m.nees_over_999_pct);
   return j;
+}
+
+ordered_json to_json(const eval::EvaluationConfig& c) {
+  ordered_json j;
+  j["burn_in_s"] = c.burn_in_s;
+  j["converged_sigma_m"] = c.converged_sigma_m;
+  j["converged_hold_s"] = c.converged_hold_s;
+  j["divergence_sigma"] = c.divergence_sigma;
+  j["divergence_hold_s"] = c.divergence_hold_s;
+  return j;
+}
+
+/// The INS's fix bookkeeping (ins_bridge's own metrics file) in the `ins` object: fixes by outcome and
+/// the mean NIS of the accepted ones against the two-sided 95 % band of chi-square(2N)/N.
+void add_fix_bookkeeping(const ordered_json& components, ordered_json& ins) {
+  for (const auto& [name, c] : components.items()) {
+    if (!c.contains("ins_bridge")) continue;
+    const auto& b = c["ins_bridge"];
+    for (const char* key : {"fixes_accepted", "fixes_rejected_gate", "fixes_rejected_invalid", "fixes_rejected_late",
+                            "fixes_rejected_no_filter", "fixes_ignored_status"}) {
+      ins[key] = b.value(key, uint64_t{0});
+    }
+    const auto n = b.value("fixes_accepted", uint64_t{0});
+    if (n > 0) {
+      double low = 0, high = 0;
+      eval::ensemble_band(n, low, high);
+      ins["nis_mean_accepted"] = b.value("nis_sum_accepted", 0.0) / static_cast<double>(n);
+      ins["nis_band_95"] = {low, high};
+    } else {
+      ins["nis_mean_accepted"] = nullptr;
+      ins["nis_band_95"] = nullptr;
+    }
+    return;
+  }
 }
 
 const char* status_name(msg::FixStatus s) {
@@ -73,7 +115,7 @@ class Csv {
 
 }  // namespace
 
-void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double convergence_threshold_m) {
+void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
   const fs::path record = run_dir / "record.mcap";
   std::vector<msg::VehicleTruth> truth;
   std::vector<msg::NavSolution> nav;
@@ -124,9 +166,30 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
       run["realtime_worst_late_ms"] = info.realtime_worst_late_ms;
     }
     run["messages"] = messages;
+    run["evaluation"] = to_json(info.evaluation);
     metrics["run"] = run;
   }
 
+  // What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed
+  // contacts, skipped pings, ...), under their names.
+  ordered_json components = ordered_json::object();
+  if (fs::is_directory(run_dir / "config")) {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(run_dir / "config")) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 13 && name.compare(name.size() - 13, 13, ".metrics.json") == 0) files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      const std::string name = f.filename().string();
+      try {
+        components[name.substr(0, name.size() - 13)] = ordered_json::parse(in);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(f.string() + ": not valid JSON: " + e.what());
+      }
+    }
+  }
   {
     std::vector<eval::EstimateSample> est;
     for (const auto& s : nav) {
@@ -160,9 +223,10 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
     }
     csv.check();
     if (!nav.empty()) {
-      auto j = to_json(eval::summarize(errors, convergence_threshold_m));
+      auto j = to_json(eval::summarize(errors, info.evaluation));
       j["final_fixes_accepted"] = nav.back().fixes_accepted();
       j["final_fixes_rejected"] = nav.back().fixes_rejected();
+      add_fix_bookkeeping(components, j);
       metrics["ins"] = j;
     }
   }
@@ -199,7 +263,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
       }
     }
     csv.check();
-    auto j = to_json(eval::summarize(errors, convergence_threshold_m));
+    auto j = to_json(eval::summarize(errors, info.evaluation));
     uint64_t diverged = 0;
     for (const auto& f : list) diverged += f.status() == msg::FixStatus::DIVERGED ? 1 : 0;
     j["diverged_fixes"] = diverged;
@@ -207,26 +271,6 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
   }
   metrics["estimators"] = estimators;
 
-  // What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed
-  // contacts, skipped pings, ...), under their names.
-  ordered_json components = ordered_json::object();
-  if (fs::is_directory(run_dir / "config")) {
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(run_dir / "config")) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > 13 && name.compare(name.size() - 13, 13, ".metrics.json") == 0) files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      std::ifstream in(f);
-      const std::string name = f.filename().string();
-      try {
-        components[name.substr(0, name.size() - 13)] = ordered_json::parse(in);
-      } catch (const std::exception& e) {
-        throw std::runtime_error(f.string() + ": not valid JSON: " + e.what());
-      }
-    }
-  }
   if (!components.empty()) metrics["components"] = components;
 
   std::ofstream out(run_dir / "metrics.json");
@@ -249,6 +293,14 @@ int evaluate_run(const fs::path& run_dir) {
       info.wall_s = run.value("wall_s", 0.0);
       info.steps = run.value("steps", uint64_t{0});
       info.rejected_samples = run.value("rejected_samples", uint64_t{0});
+      if (run.contains("evaluation")) {
+        const auto& ev = run.at("evaluation");
+        info.evaluation.burn_in_s = ev.value("burn_in_s", info.evaluation.burn_in_s);
+        info.evaluation.converged_sigma_m = ev.value("converged_sigma_m", info.evaluation.converged_sigma_m);
+        info.evaluation.converged_hold_s = ev.value("converged_hold_s", info.evaluation.converged_hold_s);
+        info.evaluation.divergence_sigma = ev.value("divergence_sigma", info.evaluation.divergence_sigma);
+        info.evaluation.divergence_hold_s = ev.value("divergence_hold_s", info.evaluation.divergence_hold_s);
+      }
       if (run.contains("realtime_late_steps")) {
         info.realtime_late_steps = run.at("realtime_late_steps").get<uint64_t>();
         info.realtime_worst_late_ms = run.value("realtime_worst_late_ms", 0.0);

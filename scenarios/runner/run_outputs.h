@@ -7,6 +7,8 @@
 #include <map>
 #include <string>
 
+#include "scenarios/runner/evaluation.h"
+
 namespace terrlab::runner {
 
 struct RunInfo {
@@ -21,13 +23,15 @@ struct RunInfo {
   /// --realtime runs: steps that finished after the next one was due, and the worst lateness.
   std::optional<uint64_t> realtime_late_steps;
   double realtime_worst_late_ms = 0;
+  eval::EvaluationConfig evaluation;  ///< the scenario's `evaluation:` section (kept in metrics.json's run section)
 };
 
 /// Reads run_dir/record.mcap; writes truth.csv, nav.csv, fix_<estimator>.csv and metrics.json (run, ins,
 /// estimators). Throws std::runtime_error naming the file on an unreadable recording.
-void write_run_outputs(const std::filesystem::path& run_dir, const RunInfo& info, double convergence_threshold_m = 20.0);
+void write_run_outputs(const std::filesystem::path& run_dir, const RunInfo& info);
 
-/// `terrlab evaluate RUN_DIR`: recomputes the CSV files and metrics.json, keeping metrics.json's run section.
+/// `terrlab evaluate RUN_DIR`: recomputes the CSV files and metrics.json, keeping metrics.json's run section
+/// (with its evaluation settings).
 int evaluate_run(const std::filesystem::path& run_dir);
 
 }  // namespace terrlab::runner

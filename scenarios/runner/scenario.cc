@@ -44,6 +44,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   run.get("step_timeout_s", sc.run.step_timeout_s, config::Check::range(0.05, 3600));
   run.get("finish_timeout_s", sc.run.finish_timeout_s, config::Check::range(0.05, 600));
   run.finish();
+  {
+    auto ev = root.section("evaluation");
+    auto& e = sc.evaluation;
+    ev.get("burn_in_s", e.burn_in_s, config::Check::range(0, 1e9));
+    ev.get("converged_sigma_m", e.converged_sigma_m, config::Check::positive());
+    ev.get("converged_hold_s", e.converged_hold_s, config::Check::range(0, 1e9));
+    ev.get("divergence_sigma", e.divergence_sigma, config::Check::positive());
+    ev.get("divergence_hold_s", e.divergence_hold_s, config::Check::range(0, 1e9));
+    ev.finish();
+  }
   auto security = root.section("security");
   sc.security = read_security_config(security, std::filesystem::absolute(file).parent_path());
   std::set<std::string> names;

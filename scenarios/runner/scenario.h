@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/core/sim_time.h"
+#include "scenarios/runner/evaluation.h"
 #include "scenarios/runner/security_config.h"
 #include "scenarios/runner/hosts.h"
 #include "scenarios/runner/external_participants.h"
@@ -54,6 +55,7 @@ struct Scenario {
   std::string output_dir;            ///< default runs/<name>-<seed>
   bool report = true;                ///< output.report: make report.html after the run
   RunSettings run;
+  eval::EvaluationConfig evaluation; ///< `evaluation:` the referee's burn-in and convergence rules (evaluation.h)
   std::vector<ParticipantSpec> participants;
   std::optional<ReplaySettings> replay;
   SecuritySettings security;         ///< security: DDS Security for every participant and the coordinator

@@ -204,6 +204,10 @@ TEST(AidedIns, FixFarOutsideTheGateIsRejectedAndCounted) {
   // Too old, and invalid, fixes are rejected too.
   PositionFixSample old = fix_at(truth[0], 0, 0, 3.0);
   EXPECT_EQ(ins.add_fix(old), FixOutcome::kAccepted);  // 20 s < history_s
+  // Each outcome counted by its reason, the accepted fix's NIS kept for the mean.
+  EXPECT_EQ(ins.fix_counts().rejected_gate, 1u);
+  EXPECT_EQ(ins.fix_counts().accepted, 1u);
+  EXPECT_EQ(ins.fix_counts().nis_sum_accepted, ins.last_nis());
   AidedInsOptions short_history = trn_options();
   short_history.history_s = 1.0;
   AidedIns ins2(short_history, 5);
@@ -213,6 +217,10 @@ TEST(AidedIns, FixFarOutsideTheGateIsRejectedAndCounted) {
   nan.cov_NED_m2(0, 0) = std::nan("");
   EXPECT_EQ(ins2.add_fix(nan), FixOutcome::kRejectedInvalid);
   EXPECT_EQ(ins2.fixes_rejected(), 2u);
+  EXPECT_EQ(ins2.fix_counts().rejected_late, 1u);
+  EXPECT_EQ(ins2.fix_counts().rejected_invalid, 1u);
+  EXPECT_EQ(ins2.fix_counts().rejected_gate, 0u);
+  EXPECT_EQ(ins2.fix_counts().accepted, 0u);
 }
 
 TEST(AidedIns, DvlLosesBottomLockAboveItsRange) {

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "common/core/rotations.h"
 #include "common/core/wgs84.h"
 #include "ins_bridge/node/ins_node.h"
@@ -90,6 +92,14 @@ TEST(InsNode, PublishesEachStepsTicksAndFusesOnlyTheAidingEstimators) {
     produced.clear();
     while (next < truth.size() && truth[next].t <= ctx.t) produced.push_back(to_msg(truth[next++]));
   }
+  // The bookkeeping: the pmf fix accepted, the DIVERGED one ignored (never offered), tercom's not aiding.
+  EXPECT_EQ(node.fix_counts().accepted, 1u);
+  EXPECT_EQ(node.fixes_ignored_status(), 1u);
+  const auto j = nlohmann::json::parse(fix_metrics_json(node.fix_counts(), node.fixes_ignored_status()));
+  EXPECT_EQ(j["ins_bridge"]["fixes_accepted"], 1);
+  EXPECT_EQ(j["ins_bridge"]["fixes_ignored_status"], 1);
+  EXPECT_EQ(j["ins_bridge"]["fixes_rejected_gate"], 0);
+  EXPECT_GT(j["ins_bridge"]["nis_sum_accepted"].get<double>(), 0.0);
 }
 
 TEST(InsNode, ExternalLogRowsArePublishedAtTheirSteps) {

@@ -2,7 +2,10 @@
 /// process: vehicle_sim, sensor_sim, ins_bridge and one terrain_nav per estimator (issue 8 acceptance).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +20,7 @@ std::string closed_loop() { return std::string(TERRLAB_SOURCE_DIR) + "/scenarios
 
 CommandResult run_short(const fs::path& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv = {bin("terrlab"), "run", closed_loop(), "--out", out.string(), "--set", "duration_s=60",
-                                   "--set", "output.report=false"};
+                                   "--set", "output.report=false", "--set", "evaluation.burn_in_s=20"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return run(argv, std::chrono::seconds(240));
 }
@@ -35,7 +38,8 @@ TEST(ClosedLoop, ShortDefaultRunProducesSaneMetrics) {
   ASSERT_TRUE(m["estimators"].contains("pmf")) << m.dump(2);
   for (const auto& [name, e] : m["estimators"].items()) {
     EXPECT_GT(e["fixes"].get<int>(), 0) << name;
-    for (const char* key : {"rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean"}) {
+    for (const char* key : {"rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean",
+                            "rms_after_burn_in_m", "nees_over_999_pct"}) {
       ASSERT_TRUE(e[key].is_number()) << name << " " << key;
       EXPECT_TRUE(std::isfinite(e[key].get<double>())) << name << " " << key;
     }
@@ -87,6 +91,65 @@ TEST(ClosedLoop, TrnAidingBeatsOpenLoopFiveTimesAndKeepsTheTrackOnTheLines) {
   std::cout << "cross-track rms of the true track: aided " << aided_xt << " m, open loop " << open_xt << " m\n";
   EXPECT_LT(aided_xt, 15.0);
   EXPECT_LT(aided_xt, open_xt);
+
+  // The referee (issue 13) on the same run. Its per-epoch shares, recomputed here from nav.csv and the
+  // fix files with nothing but the files' own columns.
+  const double burn_in_s = ma["run"]["evaluation"]["burn_in_s"].get<double>();
+  EXPECT_EQ(burn_in_s, 300.0);
+  auto after_burn_in = [&](const fs::path& csv) {
+    struct Share {
+      double over_999_pct = 0, rms_m = 0;
+    } out;
+    std::istringstream in(read_file(csv));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    {
+      std::istringstream h(line);
+      for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+    }
+    const auto col = [&](const char* name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+    const auto c_t = col("t_s"), c_h = col("horizontal_error_m"), c_nees = col("nees");
+    std::size_t n = 0, over = 0, rows = 0;
+    double sq = 0;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::istringstream l(line);
+      for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+      cells.resize(header.size());
+      if (std::stod(cells[c_t]) < burn_in_s || cells[c_h].empty()) continue;
+      ++rows;
+      sq += std::pow(std::stod(cells[c_h]), 2);
+      const double nees = std::stod(cells[c_nees]);
+      if (!std::isfinite(nees)) continue;
+      ++n;
+      over += nees > 13.815510557964274 ? 1 : 0;
+    }
+    out.over_999_pct = 100.0 * static_cast<double>(over) / static_cast<double>(n);
+    out.rms_m = std::sqrt(sq / static_cast<double>(rows));
+    return out;
+  };
+  const auto ins = after_burn_in(aided / "nav.csv");
+  std::cout << "INS NEES over 13.8 after the burn-in: " << ma["ins"]["nees_over_999_pct"] << " % (from nav.csv "
+            << ins.over_999_pct << " %)\n";
+  EXPECT_NEAR(ma["ins"]["nees_over_999_pct"].get<double>(), ins.over_999_pct, 1.0);
+  // Today's aided INS double-counts the recursive PMF's fixes (issue 14): the referee must say so. When
+  // issue 14 makes the loop consistent this check turns into the opposite one.
+  EXPECT_GT(ma["ins"]["nees_over_999_pct"].get<double>(), 50.0);
+  // TERCOM's RMS after the burn-in is its real RMS after 300 s, large errors included.
+  const auto tercom = after_burn_in(aided / "fix_tercom.csv");
+  std::cout << "TERCOM RMS after the burn-in: " << ma["estimators"]["tercom"]["rms_after_burn_in_m"] << " m\n";
+  EXPECT_NEAR(ma["estimators"]["tercom"]["rms_after_burn_in_m"].get<double>(), tercom.rms_m, 1e-6 * tercom.rms_m);
+  // The INS's bookkeeping accounts for every fix it was offered.
+  const auto& b = ma["ins"];
+  EXPECT_EQ(b["fixes_accepted"].get<int>(), b["final_fixes_accepted"].get<int>());
+  EXPECT_EQ(b["fixes_rejected_gate"].get<int>() + b["fixes_rejected_invalid"].get<int>() +
+                b["fixes_rejected_late"].get<int>() + b["fixes_rejected_no_filter"].get<int>(),
+            b["final_fixes_rejected"].get<int>());
+  ASSERT_TRUE(b["nis_mean_accepted"].is_number());
+  std::cout << "INS: fixes accepted " << b["fixes_accepted"] << ", rejected by the gate " << b["fixes_rejected_gate"]
+            << ", invalid " << b["fixes_rejected_invalid"] << ", late " << b["fixes_rejected_late"]
+            << "; mean NIS of the accepted " << b["nis_mean_accepted"] << " (band " << b["nis_band_95"] << ")\n";
 }
 
 }  // namespace

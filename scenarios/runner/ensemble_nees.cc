@@ -1,0 +1,129 @@
+#include "scenarios/runner/ensemble_nees.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include "common/core/csv_table.h"
+
+namespace terrlab::eval {
+
+void ensemble_band(std::size_t runs, double& low, double& high) {
+  const auto m = static_cast<double>(runs);
+  const boost::math::chi_squared chi2(2.0 * m);
+  low = boost::math::quantile(chi2, 0.025) / m;
+  high = boost::math::quantile(chi2, 0.975) / m;
+}
+
+namespace {
+
+EnsembleShares shares(const std::vector<EnsembleEpoch>& epochs, int64_t from_ns, double low, double high) {
+  EnsembleShares s;
+  std::size_t within = 0, below = 0, above = 0;
+  for (const auto& e : epochs) {
+    if (e.t_ns < from_ns) continue;
+    ++s.epochs;
+    if (e.nees_mean < low) {
+      ++below;
+    } else if (e.nees_mean > high) {
+      ++above;
+    } else {
+      ++within;
+    }
+  }
+  if (s.epochs == 0) {
+    s.within_pct = s.below_pct = s.above_pct = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  const auto n = static_cast<double>(s.epochs);
+  s.within_pct = 100.0 * static_cast<double>(within) / n;
+  s.below_pct = 100.0 * static_cast<double>(below) / n;
+  s.above_pct = 100.0 * static_cast<double>(above) / n;
+  return s;
+}
+
+}  // namespace
+
+EnsembleNees ensemble_nees(const std::vector<std::vector<RunEpoch>>& runs, double from_s) {
+  EnsembleNees out;
+  out.runs = runs.size();
+  if (runs.size() < 2) {
+    out.band_low = out.band_high = std::numeric_limits<double>::quiet_NaN();
+    out.all = out.after = shares({}, 0, 0, 0);
+    return out;
+  }
+  ensemble_band(runs.size(), out.band_low, out.band_high);
+  // Sums over the runs at each stamp; a stamp counts only when every run has a finite NEES there.
+  struct Sum {
+    std::size_t n = 0;
+    double nees = 0, sq = 0;
+  };
+  std::map<int64_t, Sum> sums;
+  for (const auto& run : runs) {
+    for (const auto& e : run) {
+      if (!std::isfinite(e.nees)) continue;
+      auto& s = sums[e.t_ns];
+      ++s.n;
+      s.nees += e.nees;
+      s.sq += e.horizontal_m * e.horizontal_m;
+    }
+  }
+  const auto m = static_cast<double>(runs.size());
+  for (const auto& [t, s] : sums) {
+    if (s.n != runs.size()) continue;
+    out.epochs.push_back({t, s.nees / m, std::sqrt(s.sq / m)});
+  }
+  out.all = shares(out.epochs, std::numeric_limits<int64_t>::min(), out.band_low, out.band_high);
+  out.after = shares(out.epochs, static_cast<int64_t>(std::llround(from_s * 1e9)), out.band_low, out.band_high);
+  return out;
+}
+
+std::vector<RunEpoch> read_run_epochs(const std::filesystem::path& csv, double every_s) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error(csv.string() + ": cannot open");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(csv.string() + ": empty file");
+  const auto header = split_csv_line(line);
+  auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(csv.string() + ": no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_t = column("t_s"), c_h = column("horizontal_error_m"), c_nees = column("nees");
+  const std::size_t needed = std::max({c_t, c_h, c_nees}) + 1;
+  const auto every_ns = static_cast<int64_t>(std::llround(every_s * 1e9));
+  auto cell = [](const std::string& s) {
+    if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size() ? v : std::numeric_limits<double>::quiet_NaN();
+  };
+  std::vector<RunEpoch> out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const auto cells = split_csv_line(line);
+    if (cells.size() < needed) {
+      throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+                               " cells, expected at least " + std::to_string(needed));
+    }
+    const double t_s = cell(cells[c_t]);
+    if (!std::isfinite(t_s)) throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": no time");
+    RunEpoch e;
+    e.t_ns = static_cast<int64_t>(std::llround(t_s * 1e9));
+    if (every_ns > 0 && e.t_ns % every_ns != 0) continue;
+    e.horizontal_m = cell(cells[c_h]);
+    e.nees = cell(cells[c_nees]);
+    if (!std::isfinite(e.horizontal_m)) continue;  // outside the truth's time span
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace terrlab::eval
