@@ -1,5 +1,6 @@
 #include "terrain_nav/estimator_config.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,10 @@ const char* name_of(E v, const Names<E> (&names)[N]) {
 
 const char* to_string(Algorithm a) { return name_of(a, kAlgorithms); }
 const char* to_string(ProfileMode m) { return name_of(m, kProfiles); }
+
+bool EstimatorConfig::uses_sensor(std::string_view sensor) const {
+  return sensors.empty() || std::find(sensors.begin(), sensors.end(), sensor) != sensors.end();
+}
 
 void EstimatorConfig::validate() const {
   auto fail = [&](const std::string& what) { throw std::invalid_argument("estimator '" + name + "': " + what); };

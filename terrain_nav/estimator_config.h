@@ -105,6 +105,8 @@ struct EstimatorConfig {
   double diverged_chi2 = 9.0;     ///< DIVERGED when the mean chi2 per beam stays above this
   double snapshot_interval_s = 10.0;
 
+  /// Whether pings of `sensor` are used (`sensors:` lists it, or is empty).
+  bool uses_sensor(std::string_view sensor) const;
   /// Throws std::invalid_argument naming the field (e.g. a window under 3 prior sigma).
   void validate() const;
 };

@@ -1,10 +1,31 @@
 #include "terrain_nav/terrain_navigator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/core/wgs84.h"
 
 namespace terrlab::nav {
+
+Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to) {
+  // Drift of the navigation error: random walk in time plus a share of the distance run, per
+  // horizontal axis; the depth bias drifts slowly.
+  const double dt = std::max(0.0, static_cast<double>(to.stamp_ns - from.stamp_ns) * 1e-9);
+  const geo::NorthEast d = geo::displacement({from.lat_rad, from.lon_rad}, {to.lat_rad, to.lon_rad});
+  const double dist = std::hypot(d.north, d.east);
+  const double q = config.drift_std_m_per_sqrt_s * config.drift_std_m_per_sqrt_s * dt +
+                   std::pow(config.drift_pct_of_distance / 100.0 * dist, 2);
+  return Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
+}
+
+std::optional<Eigen::Vector2d> navigation_jump_between(const Nav& prev, const Nav& n, const terrain::LocalFrame& frame) {
+  if (n.fixes_accepted == prev.fixes_accepted) return std::nullopt;
+  const double dt = static_cast<double>(n.stamp_ns - prev.stamp_ns) * 1e-9;
+  const terrain::NorthEast a = frame.to_local({prev.lat_rad, prev.lon_rad});
+  const terrain::NorthEast b = frame.to_local({n.lat_rad, n.lon_rad});
+  return Eigen::Vector2d(b.north_m - a.north_m - 0.5 * (prev.v_N_mps.x() + n.v_N_mps.x()) * dt,
+                         b.east_m - a.east_m - 0.5 * (prev.v_N_mps.y() + n.v_N_mps.y()) * dt);
+}
 
 TerrainNavigator::TerrainNavigator(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map)
     : config_(config),
@@ -43,14 +64,7 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     initialised_ = true;
     last_nav_ = nav;
   }
-  // Drift of the navigation error since the last ping: random walk in time plus a share of the
-  // distance run, per horizontal axis; the depth bias drifts slowly.
-  const double dt = std::max(0.0, static_cast<double>(nav.stamp_ns - last_nav_.stamp_ns) * 1e-9);
-  const geo::NorthEast d = geo::displacement({last_nav_.lat_rad, last_nav_.lon_rad}, {nav.lat_rad, nav.lon_rad});
-  const double dist = std::hypot(d.north, d.east);
-  const double q = config_.drift_std_m_per_sqrt_s * config_.drift_std_m_per_sqrt_s * dt +
-                   std::pow(config_.drift_pct_of_distance / 100.0 * dist, 2);
-  pending_Q_ += Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
+  pending_Q_ += drift_covariance(config_, last_nav_, nav);
   last_nav_ = nav;
   if (!decimator_.accept_ping(bat.stamp_ns)) return std::nullopt;
   Meas ping = fuse_meas(nav, bat, sensor);

@@ -21,6 +21,16 @@
 
 namespace terrlab::nav {
 
+/// The estimator's drift model between two navigation solutions (estimator_config.h `drift:`): per
+/// horizontal axis a random walk in time (std_m_per_sqrt_s^2 dt) plus (pct_of_distance/100 d)^2 of the
+/// distance d run; the depth bias drifts with 1 % of that. North/east/down covariance, m^2.
+Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to);
+
+/// The jump of the navigation solution between two consecutive samples when the INS fused a fix in
+/// between (fixes_accepted changed): the position change in `frame` beyond what the mean velocity
+/// explains. nullopt when no fix was fused.
+std::optional<Eigen::Vector2d> navigation_jump_between(const Nav& prev, const Nav& next, const terrain::LocalFrame& frame);
+
 /// TerrLab's Pos: the corrected position with covariance (N, E, D).
 struct Fix {
   std::int64_t stamp_ns = 0;

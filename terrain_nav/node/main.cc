@@ -21,9 +21,9 @@
 #include "common/config/config.h"
 #include "common/dds/lockstep_participant.h"
 #include "common/dds/node_options.h"
-#include "common/terrain/terrain_config.h"
 #include "terrain_nav/estimator_config.h"
 #include "terrain_nav/node/nav_messages.h"
+#include "terrain_nav/node/node_config.h"
 #include "terrain_nav/terrain_navigator.h"
 
 namespace {
@@ -62,27 +62,11 @@ int main(int argc, char** argv) {
   std::shared_ptr<const terrain::Map> map;
   try {
     if (node.config_file.empty()) throw config::Error("terrain_nav: --config FILE is required");
-    auto doc = config::Document::from_file(node.config_file);
-    auto root = doc.root();
-    auto scenario = root.section("scenario");
-    std::string name;
-    double duration_s = 0, step_s = 0.1;
-    std::uint64_t seed = 1;
-    scenario.get("name", name);
-    scenario.get("seed", seed);
-    scenario.get("duration_s", duration_s);
-    scenario.get("step_s", step_s, config::Check::positive());
-    scenario.finish();
-    config = nav::read_estimator_config(root.section("estimator"));
-    config.seed = seed;
-    const terrain::TerrainConfig terrain_config = terrain::read_terrain_config(root.section("terrain"));
-    root.node("sensors");
-    root.node("ins");
-    root.finish();
-    // The DTM is made from the truth by the DTM simulator (or read from a survey); only the DTM is kept.
-    const auto truth = terrain::build_truth(terrain_config, seed);
-    const auto dtm = terrain::build_dtm(terrain_config, *truth, seed);
-    map = terrain::build_dtm_map(terrain_config, dtm);
+    const nav::NodeConfig node_config = nav::read_node_config(node.config_file);
+    config = node_config.estimator;
+    const nav::NodeDtm dtm_of_node = nav::build_node_dtm(node_config);
+    const auto& dtm = dtm_of_node.grid;
+    map = dtm_of_node.map;
     spdlog::info("{}: estimator '{}' ({}), profile {}, batch {} pings, DTM {} ({} x {} nodes, {} m)", node.participant.name,
                  config.name, nav::to_string(config.algorithm), nav::to_string(config.profile), config.batch_pings,
                  dtm->source(), dtm->rows(), dtm->cols(), dtm->geometry().dnorth_m);
@@ -109,9 +93,6 @@ int main(int argc, char** argv) {
     std::int64_t last_snapshot_ns = -1;
     const auto snapshot_every_ns = static_cast<std::int64_t>(config.snapshot_interval_s * 1e9);
     constexpr std::int64_t kMaxNavGapNs = 1'000'000'000;  // a ping this far past the last Nav uses it as is
-    const auto wanted = [&](const std::string& sensor) {
-      return config.sensors.empty() || std::find(config.sensors.begin(), config.sensors.end(), sensor) != config.sensors.end();
-    };
     const auto nav_at = [&](std::int64_t t) -> std::optional<nav::Nav> {
       if (navs.empty() || t < navs.front().stamp_ns) return std::nullopt;
       for (std::size_t i = 1; i < navs.size(); ++i) {
@@ -129,20 +110,16 @@ int main(int argc, char** argv) {
         nav::Nav n = nav::from_message(s);
         // An aided INS that fused a fix moves its solution: the jump is the position change beyond
         // what the velocity explains, and the estimators' navigation errors move by minus that.
-        if (!navs.empty() && n.fixes_accepted != navs.back().fixes_accepted) {
-          const nav::Nav& prev = navs.back();
-          const double dt = static_cast<double>(n.stamp_ns - prev.stamp_ns) * 1e-9;
-          const terrain::NorthEast a = map->frame().to_local({prev.lat_rad, prev.lon_rad});
-          const terrain::NorthEast b = map->frame().to_local({n.lat_rad, n.lon_rad});
-          const Eigen::Vector2d jump(b.north_m - a.north_m - 0.5 * (prev.v_N_mps.x() + n.v_N_mps.x()) * dt,
-                                     b.east_m - a.east_m - 0.5 * (prev.v_N_mps.y() + n.v_N_mps.y()) * dt);
-          navigator.navigation_jump(jump);
-          ++counters.navigation_jumps;
+        if (!navs.empty()) {
+          if (const auto jump = nav::navigation_jump_between(navs.back(), n, map->frame())) {
+            navigator.navigation_jump(*jump);
+            ++counters.navigation_jumps;
+          }
         }
         navs.push_back(n);
       }
       for (const auto& p : ping_in.samples()) {
-        if (wanted(p.sensor())) pending.push_back(p);
+        if (config.uses_sensor(p.sensor())) pending.push_back(p);
       }
       while (!pending.empty()) {
         const msg::BathyPing& p = pending.front();

@@ -1,0 +1,38 @@
+#pragma once
+/// The terrain_nav node's --config file (see node/main.cc): one `estimator:` (a navigation entry), the
+/// `terrain:` its DTM is built from, and the run-wide `scenario:` keys; `sensors:` and `ins:` are passed
+/// through unread. Read here once, so the node and the runner's evaluation (the PCRB replays the
+/// estimator's configuration from the run folder's config/nav_<name>.yaml) build the same DTM and filter.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "common/terrain/grid.h"
+#include "common/terrain/map.h"
+#include "common/terrain/terrain_config.h"
+#include "terrain_nav/estimator_config.h"
+
+namespace terrlab::nav {
+
+struct NodeConfig {
+  EstimatorConfig estimator;  ///< with seed = scenario.seed
+  terrain::TerrainConfig terrain;
+  std::string scenario_name;
+  std::uint64_t seed = 1;
+  double duration_s = 0.0;
+  double step_s = 0.1;
+};
+
+/// Throws config::Error "FILE:LINE: key '...': ..." for unknown keys, wrong types and bad values.
+NodeConfig read_node_config(const std::filesystem::path& file);
+
+/// The DTM the filter carries and its Map plug-in, made from the truth by the DTM simulator (or read
+/// from a survey); the truth itself is dropped. Throws config::Error like terrain::build_truth.
+struct NodeDtm {
+  std::shared_ptr<const terrain::Grid> grid;
+  std::shared_ptr<const terrain::Map> map;
+};
+NodeDtm build_node_dtm(const NodeConfig& config);
+
+}  // namespace terrlab::nav

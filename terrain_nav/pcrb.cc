@@ -1,0 +1,165 @@
+#include "terrain_nav/pcrb.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "terrain_nav/terrain_navigator.h"
+
+namespace terrlab::nav {
+
+namespace {
+
+bool positive_definite(const Eigen::Matrix3d& P) {
+  if (!P.allFinite()) return false;
+  const Eigen::LLT<Eigen::Matrix3d> llt(0.5 * (P + P.transpose()));
+  return llt.info() == Eigen::Success;
+}
+
+bool depth_is_state(Algorithm a) { return a == Algorithm::kPmf3d || a == Algorithm::kPf3d; }
+
+}  // namespace
+
+bool PcrbRecursion::reset(const Eigen::Matrix3d& P0) {
+  if (!positive_definite(P0)) return false;
+  J_ = P0.inverse();
+  return true;
+}
+
+void PcrbRecursion::predict(const Eigen::Matrix3d& Q) {
+  if (Q.isZero(0.0)) return;
+  const Eigen::Matrix3d P = J_.inverse() + Q;
+  J_ = P.inverse();
+  J_ = 0.5 * (J_ + J_.transpose());
+}
+
+Eigen::Matrix3d PcrbRecursion::bound() const {
+  const Eigen::Matrix3d P = J_.inverse();
+  return 0.5 * (P + P.transpose());
+}
+
+BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_true, const terrain::Map& map,
+                                 const EstimatorConfig& config) {
+  BeamInformation info;
+  const std::size_t nb = meas.beams.size();
+  std::vector<terrain::NorthEast> pts(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    pts[b] = {p_true.north_m + meas.beams[b].d_N_m.x(), p_true.east_m + meas.beams[b].d_N_m.y()};
+  }
+  terrain::MapSamples s;
+  map.query_batch(pts, terrain::MapFields::kStd | terrain::MapFields::kGradient, s);
+  // Fisher information of a location in Gaussian noise is 1/sigma^2; of a Student-t of scale sigma,
+  // (nu + 1) / ((nu + 3) sigma^2).
+  const double c = config.pdf == MeasurementPdf::kStudentT ? (config.student_nu + 1.0) / (config.student_nu + 3.0) : 1.0;
+  const double with_bias = depth_is_state(config.algorithm) ? 1.0 : 0.0;
+  const double extra2 = config.extra_std_m * config.extra_std_m;
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // sum of w h (relative profiles)
+  double w_sum = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (s.status[b] != terrain::MapStatus::kOk) {
+      ++info.off_map;
+      continue;
+    }
+    const Eigen::Vector3d h(s.ddepth_dnorth[b], s.ddepth_deast[b], with_bias);
+    if (!h.allFinite() || !std::isfinite(s.std_m[b])) {
+      ++info.no_gradient;
+      continue;
+    }
+    // The variance the filters use (pmf_likelihood.cc make_beams, particle_filter.cc).
+    const double var = std::max(1e-6, meas.beams[b].var_depth_m2 + extra2) + s.std_m[b] * s.std_m[b];
+    const double w = c / var;
+    info.J += w * h * h.transpose();
+    u += w * h;
+    w_sum += w;
+    ++info.beams;
+  }
+  if (config.profile != ProfileMode::kAbsolute && w_sum > 0.0) {
+    // The level of a relative profile is a nuisance parameter of each update: its Schur complement.
+    info.J -= u * u.transpose() / w_sum;
+  }
+  return info;
+}
+
+PcrbTracker::PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map)
+    : config_(config), map_(std::move(map)), batch_(config.batch_pings), decimator_(config.decimation) {}
+
+void PcrbTracker::navigation_jump(const Eigen::Vector2d& jump_NE_m) {
+  if (!initialised_ || !jump_NE_m.allFinite()) return;
+  batch_.navigation_jump(jump_NE_m.x(), jump_NE_m.y());
+  const terrain::NorthEast p = map_->frame().to_local({last_nav_.lat_rad, last_nav_.lon_rad});
+  const terrain::GeoPoint g = map_->frame().to_geodetic({p.north_m + jump_NE_m.x(), p.east_m + jump_NE_m.y()});
+  last_nav_.lat_rad = g.lat_rad;
+  last_nav_.lon_rad = g.lon_rad;
+}
+
+std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, const SensorModel& sensor,
+                                              const terrain::NorthEast& p_true_NE) {
+  if (!computable() || !nav.finite()) return std::nullopt;
+  // The same order checks as TerrainNavigator::process.
+  if (has_last_ping_ && (bat.stamp_ns < last_ping_ns_ || (bat.stamp_ns == last_ping_ns_ && bat.sensor == last_sensor_))) {
+    return std::nullopt;
+  }
+  has_last_ping_ = true;
+  last_ping_ns_ = bat.stamp_ns;
+  last_sensor_ = bat.sensor;
+  if (!initialised_) {
+    Eigen::Matrix3d P0 = Eigen::Matrix3d::Zero();
+    P0.topLeftCorner<2, 2>() = config_.prior_from_nav
+                                   ? nav.cov_NE_m2
+                                   : Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
+    P0(2, 2) = depth_is_state(config_.algorithm) ? config_.prior_depth_std_m * config_.prior_depth_std_m : 1.0;
+    if (!recursion_.reset(P0)) {
+      problem_ = "the prior covariance is not positive definite";
+      return std::nullopt;
+    }
+    initialised_ = true;
+    last_nav_ = nav;
+  }
+  pending_Q_ += drift_covariance(config_, last_nav_, nav);
+  last_nav_ = nav;
+  if (!decimator_.accept_ping(bat.stamp_ns)) return std::nullopt;
+  const Meas ping = fuse_meas(nav, bat, sensor);
+  if (ping.beams.empty()) return std::nullopt;
+  std::optional<Meas> meas = batch_.add(ping);
+  if (!meas) return std::nullopt;
+  if (config_.decimation.min_spacing_m > 0) {
+    // The estimator's greedy thinning, prioritised by slope^2 / variance (decimation.cc) at the true
+    // footprints.
+    const std::size_t nb = meas->beams.size();
+    std::vector<terrain::NorthEast> pts(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      pts[b] = {p_true_NE.north_m + meas->beams[b].d_N_m.x(), p_true_NE.east_m + meas->beams[b].d_N_m.y()};
+    }
+    terrain::MapSamples s;
+    map_->query_batch(pts, terrain::MapFields::kStd | terrain::MapFields::kGradient, s);
+    std::vector<double> priority(nb, 0.0);
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (s.status[b] != terrain::MapStatus::kOk) continue;
+      const double var = meas->beams[b].var_depth_m2 + s.std_m[b] * s.std_m[b];
+      const double g2 = s.ddepth_dnorth[b] * s.ddepth_dnorth[b] + s.ddepth_deast[b] * s.ddepth_deast[b];
+      priority[b] = std::isfinite(g2 / var) ? g2 / var : 0.0;
+    }
+    decimator_.thin(*meas, p_true_NE, &priority);
+  }
+  if (meas->beams.empty()) return std::nullopt;
+  recursion_.predict(pending_Q_);
+  pending_Q_.setZero();
+  const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_);
+  off_map_ += info.off_map;
+  if (info.no_gradient > 0) {
+    problem_ = "the DTM (" + std::string(map_->name()) + " Map) gave no gradient at a footprint";
+    return std::nullopt;
+  }
+  recursion_.update(info.J);
+  ++updates_;
+  PcrbEpoch e;
+  e.stamp_ns = meas->stamp_ns;
+  e.bound_NE_m2 = recursion_.bound().topLeftCorner<2, 2>();
+  e.beams = info.beams;
+  return e;
+}
+
+}  // namespace terrlab::nav
