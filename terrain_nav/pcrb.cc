@@ -126,8 +126,9 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
   std::optional<Meas> meas = batch_.add(ping);
   if (!meas) return std::nullopt;
   if (config_.decimation.min_spacing_m > 0) {
-    // The estimator's greedy thinning, prioritised by slope^2 / variance (decimation.cc) at the true
-    // footprints.
+    // The estimator's greedy thinning (decimation.cc): footprints placed by the navigation solution, as
+    // the estimator places them, so the same beams survive; prioritised by slope^2 / variance at the
+    // true footprints (the estimator uses its estimate's: only the order of the greedy choice differs).
     const std::size_t nb = meas->beams.size();
     std::vector<terrain::NorthEast> pts(nb);
     for (std::size_t b = 0; b < nb; ++b) {
@@ -142,7 +143,7 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
       const double g2 = s.ddepth_dnorth[b] * s.ddepth_dnorth[b] + s.ddepth_deast[b] * s.ddepth_deast[b];
       priority[b] = std::isfinite(g2 / var) ? g2 / var : 0.0;
     }
-    decimator_.thin(*meas, p_true_NE, &priority);
+    decimator_.thin(*meas, map_->frame().to_local({meas->lat_rad, meas->lon_rad}), &priority);
   }
   if (meas->beams.empty()) return std::nullopt;
   recursion_.predict(pending_Q_);

@@ -18,7 +18,8 @@
 /// sigma_b^2 is what the estimator uses: Meas fusion's depth variance (sensor model eq. (9), attitude and
 /// vehicle depth, eq. (5)), plus the Map's std_m at the footprint (eq. (6)), plus extra_std_m^2. The beams
 /// are the estimator's: its sensors, time decimation and batches (one update a batch), spatial decimation
-/// (the same greedy thinning, prioritised by slope^2/variance at the true footprints); wild-point
+/// (the same greedy thinning of the footprints as the navigation places them, prioritised by
+/// slope^2/variance at the true footprints); wild-point
 /// rejection is not applied (the bound assumes every beam is a good one). Relative profiles (paper §V.D)
 /// treat each update's level as an unknown nuisance: J_z is the Schur complement with that level removed
 /// (exact for relative_mean, used for relative_median too).

@@ -10,6 +10,7 @@ terrlab_library(terrlab_runner
     recording_source.cc
     evaluation.cc
     run_outputs.cc
+    pcrb_outputs.cc
     report_data.cc
     recorded_samples.cc
     report_command.cc

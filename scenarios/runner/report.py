@@ -281,6 +281,9 @@ def main(run_dir):
             bound = [3 * math.sqrt(a + b) if not (math.isnan(a) or math.isnan(b)) else math.nan for a, b in zip(nn, ee)]
             ax.plot(t, err, "-", lw=1, label="horizontal error")
             ax.plot(t, bound, "--", lw=1, color="gray", label="3 sigma")
+            pcrb = read_csv(os.path.join(run_dir, f"pcrb_{name}.csv")) if name != "INS" else []
+            if pcrb:  # the posterior Cramer-Rao bound along the true track (1 sigma, sqrt of its trace)
+                ax.plot(col(pcrb, "t_s"), col(pcrb, "pcrb_sigma_m"), "-", lw=1, color="tab:green", label="PCRB 1 sigma")
             ax.set_ylabel("[m]")
             ax.set_title(name, fontsize=9)
             ax.legend(loc="upper right", fontsize=7)
@@ -288,7 +291,7 @@ def main(run_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "errors.png"), dpi=100)
         plt.close(fig)
-        images.append(("errors.png", "Horizontal error with the 3-sigma bound of each estimate"))
+        images.append(("errors.png", "Horizontal error with the 3-sigma bound of each estimate and the PCRB's 1 sigma"))
 
         fig, ax = plt.subplots(figsize=(9, 3.5))
         for name, rows in series:
@@ -313,6 +316,7 @@ def main(run_dir):
     rows_html = []
     keys = ["fixes", "rms_horizontal_error_m", "cep50_m", "cep95_m", "final_horizontal_error_m", "nees_mean",
             "nees_within_95_pct", "convergence_time_s", "rms_after_convergence_m", "overconfident_fixes"]
+    keys += ["pcrb_rms_m", "efficiency"]
 
     def fmt(v):
         if v is None:
@@ -338,7 +342,7 @@ td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}} img{{max-width:1
 <table><tr><th></th>{''.join(f'<th>{k}</th>' for k in keys)}</tr>
 {''.join(rows_html) if rows_html else '<tr><td colspan="11">no navigation in this run</td></tr>'}</table>
 {''.join(f'<h2>{html.escape(c)}</h2><img src="{f}" alt="{html.escape(c)}">' for f, c in images)}
-<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv, snapshot_*.csv, residuals_*.csv, dtm_grid.csv.</p>
+<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv, pcrb_*.csv, snapshot_*.csv, residuals_*.csv, dtm_grid.csv.</p>
 </body></html>
 """
     with open(os.path.join(run_dir, "report.html"), "w") as f:

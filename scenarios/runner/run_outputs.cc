@@ -13,6 +13,7 @@
 #include "common/terrain/terrain_config.h"
 #include "common/mcap/reader.h"
 #include "scenarios/runner/evaluation.h"
+#include "scenarios/runner/pcrb_outputs.h"
 #include "scenarios/runner/recorded_samples.h"
 
 namespace terrlab::runner {
@@ -205,6 +206,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info, double conv
     j["diverged_fixes"] = diverged;
     estimators[name] = j;
   }
+  add_pcrb(run_dir, kDefaultPcrbBurnInS, estimators);
   metrics["estimators"] = estimators;
 
   // What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed

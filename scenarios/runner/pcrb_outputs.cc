@@ -1,0 +1,191 @@
+#include "scenarios/runner/pcrb_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include "common/dds/endpoints.h"
+#include "scenarios/runner/recorded_samples.h"
+#include "terrain_nav/node/nav_messages.h"
+#include "terrain_nav/node/node_config.h"
+#include "terrain_nav/terrain_navigator.h"
+
+namespace terrlab::runner {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan"); }
+
+struct Recording {
+  std::vector<eval::TruthSample> truth;
+  std::vector<nav::Nav> nav;
+  std::vector<msg::BathyPing> pings;
+  std::map<std::string, nav::SensorModel> sensors;
+  std::map<std::string, std::vector<eval::EstimateSample>> fixes;
+};
+
+Recording read_recording(const fs::path& record) {
+  Recording r;
+  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
+    auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
+    if (topic.name == "VehicleTruth") {
+      const auto s = std::static_pointer_cast<msg::VehicleTruth>(sample());
+      r.truth.push_back({s->header().stamp_ns(), s->lat_rad(), s->lon_rad(), s->depth_m()});
+    } else if (topic.name == "NavSolution") {
+      r.nav.push_back(nav::from_message(*std::static_pointer_cast<msg::NavSolution>(sample())));
+    } else if (topic.name == "BathyPing") {
+      r.pings.push_back(*std::static_pointer_cast<msg::BathyPing>(sample()));
+    } else if (topic.name == "SensorInfo") {
+      const auto s = std::static_pointer_cast<msg::SensorInfo>(sample());
+      r.sensors[s->sensor()] = nav::sensor_model(*s);
+    } else if (topic.name == "PositionFix") {
+      const auto f = std::static_pointer_cast<msg::PositionFix>(sample());
+      eval::EstimateSample e;
+      e.t_ns = f->header().stamp_ns();
+      e.lat_rad = f->lat_rad();
+      e.lon_rad = f->lon_rad();
+      e.depth_m = f->depth_m();
+      const auto& c = f->cov_NED_m2();
+      e.cov_NE_m2 << c[0], c[1], c[3], c[4];
+      r.fixes[f->estimator()].push_back(e);
+    }
+  });
+  return r;
+}
+
+/// The navigation solution at t as the terrain_nav node interpolates it (node/main.cc nav_at).
+std::optional<nav::Nav> nav_at(const std::vector<nav::Nav>& navs, std::int64_t t) {
+  if (navs.empty() || t < navs.front().stamp_ns) return std::nullopt;
+  const auto it = std::lower_bound(navs.begin(), navs.end(), t, [](const nav::Nav& n, std::int64_t x) { return n.stamp_ns < x; });
+  if (it == navs.end()) {
+    nav::Nav n = navs.back();
+    n.stamp_ns = t;
+    return n;
+  }
+  if (it == navs.begin()) return nav::interpolate(*it, it + 1 != navs.end() ? *(it + 1) : *it, t);
+  return nav::interpolate(*(it - 1), *it, t);
+}
+
+/// The bound of one estimator along the recorded track; nullopt (with the reason logged) where it
+/// cannot be computed.
+std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& name, const nav::EstimatorConfig& config,
+                                                           std::shared_ptr<const terrain::Map> map, const Recording& rec) {
+  nav::PcrbTracker tracker(config, map);
+  std::vector<nav::PcrbEpoch> epochs;
+  std::size_t next_nav = 1;  // navigation samples up to here have been seen (their jumps applied)
+  for (const msg::BathyPing& p : rec.pings) {
+    if (!config.uses_sensor(p.sensor())) continue;
+    const std::int64_t t = p.header().stamp_ns();
+    // The node takes a ping once it holds the navigation after it, so every jump up to that sample is in.
+    while (next_nav < rec.nav.size() && rec.nav[next_nav - 1].stamp_ns < t) {
+      if (const auto jump = nav::navigation_jump_between(rec.nav[next_nav - 1], rec.nav[next_nav], map->frame())) {
+        tracker.navigation_jump(*jump);
+      }
+      ++next_nav;
+    }
+    const auto n = nav_at(rec.nav, t);
+    const auto sensor = rec.sensors.find(p.sensor());
+    const auto truth = eval::truth_at(rec.truth, t);
+    if (!n || sensor == rec.sensors.end() || !truth) continue;
+    const terrain::NorthEast p_true = map->frame().to_local({truth->lat_rad, truth->lon_rad});
+    if (auto e = tracker.process(*n, nav::from_message(p), sensor->second, p_true)) epochs.push_back(*e);
+  }
+  if (!tracker.computable()) {
+    spdlog::warn("pcrb: estimator '{}': no bound: {}", name, tracker.problem());
+    return std::nullopt;
+  }
+  if (epochs.empty()) {
+    spdlog::warn("pcrb: estimator '{}': no bound: no update with beams", name);
+    return std::nullopt;
+  }
+  return epochs;
+}
+
+void write_csv(const fs::path& file, const std::vector<nav::PcrbEpoch>& epochs) {
+  std::ofstream out(file);
+  out << "t_s,pcrb_nn_m2,pcrb_ne_m2,pcrb_ee_m2,pcrb_sigma_m,beams\n";
+  for (const auto& e : epochs) {
+    const Eigen::Matrix2d& B = e.bound_NE_m2;
+    out << fmt::format("{:.9f}", static_cast<double>(e.stamp_ns) * 1e-9) << ',' << num(B(0, 0)) << ',' << num(B(0, 1))
+        << ',' << num(B(1, 1)) << ',' << num(std::sqrt(std::max(0.0, B.trace()))) << ',' << e.beams << '\n';
+  }
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+ordered_json json_of(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? ordered_json(*v) : ordered_json(nullptr);
+}
+
+}  // namespace
+
+PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std::vector<eval::ErrorSample>& errors,
+                           double burn_in_s) {
+  PcrbSummary s;
+  const auto burn_in_ns = static_cast<std::int64_t>(std::llround(burn_in_s * 1e9));
+  double trace_sum = 0.0, err2_sum = 0.0;
+  for (const auto& e : errors) {
+    if (e.t_ns < burn_in_ns) continue;
+    const auto it = std::upper_bound(epochs.begin(), epochs.end(), e.t_ns,
+                                     [](std::int64_t t, const nav::PcrbEpoch& p) { return t < p.stamp_ns; });
+    if (it == epochs.begin()) continue;  // no bound yet at this fix
+    trace_sum += (it - 1)->bound_NE_m2.trace();
+    err2_sum += e.horizontal_m * e.horizontal_m;
+    ++s.fixes;
+  }
+  if (s.fixes == 0) return s;
+  const double n = static_cast<double>(s.fixes);
+  s.pcrb_rms_m = std::sqrt(trace_sum / n);
+  s.rms_m = std::sqrt(err2_sum / n);
+  if (*s.pcrb_rms_m > 0.0) s.efficiency = *s.rms_m / *s.pcrb_rms_m;
+  return s;
+}
+
+void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimators) {
+  if (estimators.empty()) return;
+  const Recording rec = read_recording(run_dir / "record.mcap");
+  // Estimators of one run share their terrain: build each distinct DTM once.
+  std::map<std::string, nav::NodeDtm> dtms;
+  for (auto& [name, entry] : estimators.items()) {
+    entry["pcrb_rms_m"] = nullptr;
+    entry["efficiency"] = nullptr;
+    const fs::path csv = run_dir / ("pcrb_" + name + ".csv");
+    fs::remove(csv);  // a bound of an earlier evaluation must not outlive its figures
+    const fs::path config_file = run_dir / "config" / ("nav_" + name + ".yaml");
+    if (!fs::exists(config_file)) {
+      spdlog::warn("pcrb: estimator '{}': no bound: {} is missing", name, config_file.string());
+      continue;
+    }
+    std::optional<std::vector<nav::PcrbEpoch>> epochs;
+    try {
+      const nav::NodeConfig config = nav::read_node_config(config_file);
+      const std::string key = std::to_string(config.seed) + "\n" + YAML::Dump(YAML::LoadFile(config_file.string())["terrain"]);
+      auto dtm = dtms.find(key);
+      if (dtm == dtms.end()) dtm = dtms.emplace(key, nav::build_node_dtm(config)).first;
+      epochs = estimator_bound(name, config.estimator, dtm->second.map, rec);
+    } catch (const std::exception& e) {
+      spdlog::warn("pcrb: estimator '{}': no bound: {}", name, e.what());
+      continue;
+    }
+    if (!epochs) continue;
+    write_csv(csv, *epochs);
+    const auto fixes = rec.fixes.find(name);
+    if (fixes == rec.fixes.end()) continue;
+    const PcrbSummary s = summarize_pcrb(*epochs, eval::errors_against_truth(rec.truth, fixes->second), burn_in_s);
+    if (s.fixes == 0) spdlog::warn("pcrb: estimator '{}': no fix after burn-in ({} s)", name, burn_in_s);
+    entry["pcrb_rms_m"] = json_of(s.pcrb_rms_m);
+    entry["efficiency"] = json_of(s.efficiency);
+  }
+}
+
+}  // namespace terrlab::runner

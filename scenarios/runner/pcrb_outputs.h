@@ -1,0 +1,48 @@
+#pragma once
+/// The referee's bound (issue 13): the posterior Cramér-Rao bound of each estimator along the run's true
+/// track (terrain_nav/pcrb.h), computed from record.mcap and the estimator's own configuration
+/// (run_dir/config/nav_<name>.yaml: the DTM and the filter settings its terrain_nav node was started with).
+/// The recorded pings, navigation solutions and SensorInfo are replayed in the node's order (pings with the
+/// navigation interpolated at their stamps, navigation jumps where the INS fused a fix), and the true
+/// position comes from the recorded VehicleTruth.
+///
+/// Writes pcrb_<name>.csv (t_s, bound covariance nn/ne/ee in m^2, sqrt of its trace, beams used) and adds
+/// to each estimator's object of metrics.json:
+///   pcrb_rms_m  sqrt(mean trace of the bound) over the estimator's fixes at t >= burn_in_s
+///   efficiency  the RMS horizontal error over those same fixes divided by pcrb_rms_m (1 = efficient;
+///               a value under 1 means the run's filter beat the bound: luck on one track, or a model
+///               the bound does not hold, e.g. a DTM from the truth with less error than configured)
+/// Both are null where the bound cannot be computed (no config, a DTM without gradient, no beams, no fix
+/// after burn_in_s); the reason is logged.
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/runner/evaluation.h"
+#include "terrain_nav/pcrb.h"
+
+namespace terrlab::runner {
+
+/// The burn-in of the bound's and the error's RMS when the scenario sets none (evaluation.burn_in_s).
+inline constexpr double kDefaultPcrbBurnInS = 300.0;
+
+struct PcrbSummary {
+  std::optional<double> pcrb_rms_m;
+  std::optional<double> rms_m;       ///< RMS horizontal error over the same fixes
+  std::optional<double> efficiency;  ///< rms_m / pcrb_rms_m
+  std::size_t fixes = 0;             ///< fixes at t >= burn_in_s that have a bound
+};
+
+/// Pairs each fix error at t >= burn_in_s with the bound at its stamp (or the last one before it) and
+/// summarises both over those fixes. `epochs` and `errors` sorted by time.
+PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std::vector<eval::ErrorSample>& errors,
+                           double burn_in_s);
+
+/// Computes the bound of every estimator named in `estimators` (metrics.json's object, keyed by name) and
+/// adds pcrb_rms_m and efficiency to its entry. Throws std::runtime_error naming the file on an unreadable
+/// recording or an unwritable CSV; a missing or unusable estimator configuration gives nulls instead.
+void add_pcrb(const std::filesystem::path& run_dir, double burn_in_s, nlohmann::ordered_json& estimators);
+
+}  // namespace terrlab::runner
