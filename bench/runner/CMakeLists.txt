@@ -1,2 +1,4 @@
 terrlab_benchmark(closed_loop_bench SOURCES closed_loop_bench.cc DEPS terrlab_test_command)
 add_dependencies(closed_loop_bench terrlab vehicle_sim sensor_sim ins_bridge terrain_nav)
+terrlab_benchmark(pcrb_run_bench SOURCES pcrb_run_bench.cc DEPS terrlab_runner terrlab_test_command nlohmann_json::nlohmann_json)
+add_dependencies(pcrb_run_bench terrlab vehicle_sim sensor_sim ins_bridge terrain_nav)

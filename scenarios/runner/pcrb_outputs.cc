@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <map>
 #include <memory>
 #include <string>
@@ -153,32 +154,53 @@ PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std:
 
 void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimators) {
   if (estimators.empty()) return;
-  const Recording rec = read_recording(run_dir / "record.mcap");
-  // Estimators of one run share their terrain: build each distinct DTM once.
-  std::map<std::string, nav::NodeDtm> dtms;
+  // Each estimator's configuration; estimators of one run share their terrain, so each distinct DTM is
+  // built once, on another thread while the recording is read (both are pure: the result is the same).
+  struct Job {
+    std::optional<nav::NodeConfig> config;
+    std::string problem;
+    std::shared_future<nav::NodeDtm> dtm;
+  };
+  std::map<std::string, Job> jobs;
+  std::map<std::string, std::shared_future<nav::NodeDtm>> dtms;
   for (auto& [name, entry] : estimators.items()) {
     entry["pcrb_rms_m"] = nullptr;
     entry["efficiency"] = nullptr;
-    const fs::path csv = run_dir / ("pcrb_" + name + ".csv");
-    fs::remove(csv);  // a bound of an earlier evaluation must not outlive its figures
+    fs::remove(run_dir / ("pcrb_" + name + ".csv"));  // a bound of an earlier evaluation must not outlive its figures
+    Job& job = jobs[name];
     const fs::path config_file = run_dir / "config" / ("nav_" + name + ".yaml");
     if (!fs::exists(config_file)) {
-      spdlog::warn("pcrb: estimator '{}': no bound: {} is missing", name, config_file.string());
+      job.problem = config_file.string() + " is missing";
       continue;
     }
-    std::optional<std::vector<nav::PcrbEpoch>> epochs;
     try {
-      const nav::NodeConfig config = nav::read_node_config(config_file);
-      const std::string key = std::to_string(config.seed) + "\n" + YAML::Dump(YAML::LoadFile(config_file.string())["terrain"]);
-      auto dtm = dtms.find(key);
-      if (dtm == dtms.end()) dtm = dtms.emplace(key, nav::build_node_dtm(config)).first;
-      epochs = estimator_bound(name, config.estimator, dtm->second.map, rec);
+      job.config = nav::read_node_config(config_file);
+      const std::string key =
+          std::to_string(job.config->seed) + "\n" + YAML::Dump(YAML::LoadFile(config_file.string())["terrain"]);
+      auto it = dtms.find(key);
+      if (it == dtms.end()) {
+        it = dtms.emplace(key, std::async(std::launch::async, nav::build_node_dtm, *job.config).share()).first;
+      }
+      job.dtm = it->second;
     } catch (const std::exception& e) {
-      spdlog::warn("pcrb: estimator '{}': no bound: {}", name, e.what());
-      continue;
+      job.config.reset();
+      job.problem = e.what();
     }
+  }
+  const Recording rec = read_recording(run_dir / "record.mcap");
+  for (auto& [name, entry] : estimators.items()) {
+    Job& job = jobs[name];
+    std::optional<std::vector<nav::PcrbEpoch>> epochs;
+    if (job.config) {
+      try {
+        epochs = estimator_bound(name, job.config->estimator, job.dtm.get().map, rec);
+      } catch (const std::exception& e) {
+        job.problem = e.what();
+      }
+    }
+    if (!job.problem.empty()) spdlog::warn("pcrb: estimator '{}': no bound: {}", name, job.problem);
     if (!epochs) continue;
-    write_csv(csv, *epochs);
+    write_csv(run_dir / ("pcrb_" + name + ".csv"), *epochs);
     const auto fixes = rec.fixes.find(name);
     if (fixes == rec.fixes.end()) continue;
     const PcrbSummary s = summarize_pcrb(*epochs, eval::errors_against_truth(rec.truth, fixes->second), burn_in_s);
