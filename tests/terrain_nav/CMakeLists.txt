@@ -10,7 +10,7 @@ terrlab_test(terrain_nav_decimation_test SOURCES decimation_test.cc DEPS terrlab
 terrlab_test(terrain_nav_estimator_config_test SOURCES estimator_config_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_ziggurat_normal_test SOURCES ziggurat_normal_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_dtm_gradient_noise_test SOURCES dtm_gradient_noise_test.cc DEPS terrlab_nav LABELS terrain_nav)
-terrlab_test(terrain_nav_pcrb_test SOURCES pcrb_test.cc DEPS terrlab_nav LABELS terrain_nav)
+terrlab_test(terrain_nav_pcrb_test SOURCES pcrb_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
 terrlab_test(terrain_nav_nees_monte_carlo_test SOURCES nees_monte_carlo_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav slow TIMEOUT 120)
 # The decimated PMF and PF must also be consistent on two other relief realisations.
 foreach(relief 8 9)

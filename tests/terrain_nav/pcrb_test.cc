@@ -12,7 +12,10 @@
 
 #include "common/terrain/grid.h"
 #include "common/terrain/make_map.h"
+#include "common/core/random_stream.h"
 #include "terrain_nav/pcrb.h"
+#include "terrain_nav/terrain_navigator.h"
+#include "tests/terrain_nav/nav_sim.h"
 
 namespace terrlab::nav {
 namespace {
@@ -278,6 +281,50 @@ TEST(Pcrb, SameInputSameBits) {
     EXPECT_EQ(a[k].stamp_ns, b[k].stamp_ns);
     EXPECT_TRUE((a[k].bound_NE_m2.array() == b[k].bound_NE_m2.array()).all());
   }
+}
+
+
+TEST(Pcrb, IsBelowThePmfsErrorOverAMonteCarlo) {
+  // The setting of nees_monte_carlo_test (rough relief, DVL, 60 pings, decimated PMF, 20 seeds of DTM noise,
+  // navigation error from the 25 m prior, start and sensor noise): the PMF's RMS error over the seeds must
+  // not beat the bound (up to the Monte Carlo's own spread: 20 seeds x 2 axes, about 11 % in RMS).
+  constexpr int kSeeds = 20;
+  EstimatorConfig c;
+  c.name = "pmf2d";
+  c.prior_std_m = 25.0;
+  c.half_width_m = 90.0;
+  c.cells = 73;
+  c.extra_std_m = 0.2;
+  c.decimation = {0.0, 10.0, 60.0};
+  double err2 = 0.0, bound2 = 0.0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const test::World w = test::make_world(test::Seabed::kRough, 1000 + seed);
+    const test::SensorSim s = test::dvl();
+    test::RunSpec spec;
+    spec.pings = 60;
+    spec.speed_mps = 2.0;
+    RandomStream rng(seed, "test/nees/nav_error");
+    spec.nav_error_NE_m = Eigen::Vector2d(rng.normal(0, c.prior_std_m), rng.normal(0, c.prior_std_m));
+    spec.start_NE_m = Eigen::Vector2d(rng.uniform(-800, 500), rng.uniform(-800, 500));
+    TerrainNavigator nav(c, w.dtm_map);
+    PcrbTracker pcrb(c, w.dtm_map);
+    std::optional<Fix> f;
+    std::optional<PcrbEpoch> b;
+    for (const test::Sample& smp : test::simulate_run(w, s, spec, 500 + seed)) {
+      const terrain::NorthEast n = w.dtm_map->frame().to_local({smp.nav.lat_rad, smp.nav.lon_rad});
+      const terrain::NorthEast p_true{n.north_m + smp.true_delta_NE_m.x(), n.east_m + smp.true_delta_NE_m.y()};
+      if (auto x = nav.process(smp.nav, smp.bat, s.model)) f = x;
+      if (auto x = pcrb.process(smp.nav, smp.bat, s.model, p_true)) b = x;
+    }
+    ASSERT_TRUE(f && b);
+    EXPECT_EQ(f->stamp_ns, b->stamp_ns) << "seed " << seed << ": the bound's last update is the estimator's";
+    err2 += (f->estimate.delta_NE_m - spec.nav_error_NE_m).squaredNorm() / kSeeds;
+    bound2 += b->bound_NE_m2.trace() / kSeeds;
+  }
+  const double rms = std::sqrt(err2), pcrb = std::sqrt(bound2);
+  std::printf("[ PCRB ] PMF rms error %.2f m, PCRB %.2f m, efficiency %.2f\n", rms, pcrb, rms / pcrb);
+  EXPECT_GT(rms, 0.8 * pcrb);
+  EXPECT_LT(rms, 5.0 * pcrb);
 }
 
 }  // namespace
