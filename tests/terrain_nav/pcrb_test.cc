@@ -160,6 +160,40 @@ TEST(Pcrb, InclinedPlaneWithDriftReachesTheRiccatiSteadyState) {
   expect_within_1_pct(v.dot(got * v), kPriorStd * kPriorStd + (pings - 1) * q, "across the slope");
 }
 
+TEST(Pcrb, ThreeDFiltersPayForTheUnknownDepthBias) {
+  // pmf3d: the state holds the depth bias (prior 2 m), measured with every beam: h = [g_n, g_e, 1].
+  const Eigen::Vector3d h(0.05, -0.03, 1.0);
+  const auto map = plane_map(h.x(), h.y());
+  EstimatorConfig c = config(0.0);
+  c.algorithm = Algorithm::kPmf3d;
+  c.prior_depth_std_m = 2.0;
+  const int pings = 300;
+  const auto epochs = bound(c, map, pings);
+  ASSERT_EQ(epochs.size(), static_cast<std::size_t>(pings));
+  Eigen::Matrix3d J = Eigen::Vector3d(1.0 / (kPriorStd * kPriorStd), 1.0 / (kPriorStd * kPriorStd), 0.25).asDiagonal();
+  J += pings * 4.0 * h * h.transpose() / beam_var(c);
+  const Eigen::Matrix2d want = J.inverse().topLeftCorner<2, 2>();
+  const Eigen::Matrix2d& got = epochs.back().bound_NE_m2;
+  expect_within_1_pct(got(0, 0), want(0, 0), "nn");
+  expect_within_1_pct(got(0, 1), want(0, 1), "ne");
+  expect_within_1_pct(got(1, 1), want(1, 1), "ee");
+  // Worse than the 2D filter's bound, which knows the depth.
+  EXPECT_GT(got.trace(), bound(config(0.0), map, pings).back().bound_NE_m2.trace());
+}
+
+TEST(Pcrb, StudentTBeamsCarryTheirFisherInformation) {
+  // A Student-t of scale sigma and nu degrees of freedom: (nu + 1) / ((nu + 3) sigma^2) a beam.
+  const Eigen::Vector2d g(0.05, -0.03);
+  const auto map = plane_map(g.x(), g.y());
+  EstimatorConfig c = config(0.0);
+  c.pdf = MeasurementPdf::kStudentT;
+  c.student_nu = 4.0;
+  const int pings = 300;
+  const double a = 5.0 / 7.0 * pings * 4.0 * g.squaredNorm() / beam_var(c);
+  const Eigen::Vector2d u = g.normalized();
+  expect_within_1_pct(u.dot(bound(c, map, pings).back().bound_NE_m2 * u), 1.0 / (1.0 / (kPriorStd * kPriorStd) + a), "along");
+}
+
 TEST(Pcrb, FlatTerrainGrowsWithoutBoundByTheDriftAlone) {
   const auto map = plane_map(0.0, 0.0);
   const double drift = 0.2;
