@@ -12,6 +12,7 @@ terrlab_library(terrlab_runner
     evaluation.cc
     ensemble_nees.cc
     run_outputs.cc
+    pcrb_outputs.cc
     report_data.cc
     recorded_samples.cc
     report_command.cc

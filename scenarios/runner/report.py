@@ -182,7 +182,7 @@ def residual_figure(run_dir):
 
 def pcrb_over_runs(out_dir, name):
     """The posterior Cramer-Rao bound of `name` as an RMS over the runs at each stamp they share
-    (run-*/pcrb_<name>.csv, column sqrt_trace_m), or None without bound files."""
+    (run-*/pcrb_<name>.csv, column pcrb_sigma_m), or None without bound files."""
     sums = {}
     runs = 0
     for d in sorted(os.listdir(out_dir)):
@@ -191,7 +191,7 @@ def pcrb_over_runs(out_dir, name):
             continue
         runs += 1
         for r in read_csv(path):
-            cell = r.get("sqrt_trace_m", "")
+            cell = r.get("pcrb_sigma_m", "")
             v = float(cell) if cell not in ("", "nan") else math.nan
             if not math.isfinite(v):
                 continue
@@ -349,6 +349,9 @@ def main(run_dir):
             bound = [3 * math.sqrt(a + b) if not (math.isnan(a) or math.isnan(b)) else math.nan for a, b in zip(nn, ee)]
             ax.plot(t, err, "-", lw=1, label="horizontal error")
             ax.plot(t, bound, "--", lw=1, color="gray", label="3 sigma")
+            pcrb = read_csv(os.path.join(run_dir, f"pcrb_{name}.csv")) if name != "INS" else []
+            if pcrb:  # the posterior Cramer-Rao bound along the true track (1 sigma, sqrt of its trace)
+                ax.plot(col(pcrb, "t_s"), col(pcrb, "pcrb_sigma_m"), "-", lw=1, color="tab:green", label="PCRB 1 sigma")
             ax.set_ylabel("[m]")
             ax.set_title(name, fontsize=9)
             ax.legend(loc="upper right", fontsize=7)
@@ -356,7 +359,7 @@ def main(run_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(run_dir, "errors.png"), dpi=100)
         plt.close(fig)
-        images.append(("errors.png", "Horizontal error with the 3-sigma bound of each estimate"))
+        images.append(("errors.png", "Horizontal error with the 3-sigma bound of each estimate and the PCRB's 1 sigma"))
 
         fig, ax = plt.subplots(figsize=(9, 3.5))
         for name, rows in series:
@@ -409,7 +412,7 @@ td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}} img{{max-width:1
 <table><tr><th></th>{''.join(f'<th>{k}</th>' for k in keys)}</tr>
 {''.join(rows_html) if rows_html else '<tr><td colspan="11">no navigation in this run</td></tr>'}</table>
 {''.join(f'<h2>{html.escape(c)}</h2><img src="{f}" alt="{html.escape(c)}">' for f, c in images)}
-<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv, snapshot_*.csv, residuals_*.csv, dtm_grid.csv.</p>
+<p>Files: scenario.yaml, record.mcap, metrics.json, truth.csv, nav.csv, fix_*.csv, pcrb_*.csv, snapshot_*.csv, residuals_*.csv, dtm_grid.csv.</p>
 </body></html>
 """
     with open(os.path.join(run_dir, "report.html"), "w") as f:

@@ -14,6 +14,7 @@
 #include "common/mcap/reader.h"
 #include "scenarios/runner/ensemble_nees.h"
 #include "scenarios/runner/evaluation.h"
+#include "scenarios/runner/pcrb_outputs.h"
 #include "scenarios/runner/recorded_samples.h"
 
 namespace terrlab::runner {
@@ -269,6 +270,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     j["diverged_fixes"] = diverged;
     estimators[name] = j;
   }
+  add_pcrb(run_dir, info.evaluation.burn_in_s, estimators);
   metrics["estimators"] = estimators;
 
   if (!components.empty()) metrics["components"] = components;
