@@ -8,8 +8,12 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$here/runs/accuracy}"
 seeds="${2:-10}"
-"$here/terrlab" build
 terrlab="$here/build/release/bin/terrlab"
+if [ -x "$terrlab" ]; then  # only what a run needs (not the tests)
+  cmake --build "$here/build/release" --target terrlab vehicle_sim sensor_sim ins_bridge terrain_nav > /dev/null
+else
+  "$here/terrlab" build
+fi
 mkdir -p "$out"
 
 campaign() {  # NAME SCENARIO [--set ...]
