@@ -25,10 +25,12 @@ TEST(MonteCarlo, ThreeSeedsTwoAtATime) {
   EXPECT_NE(read_file(out / "campaign.html").find("Monte Carlo campaign"), std::string::npos);
   // Different seeds, same scenario: each run's resolved scenario names its own seed.
   EXPECT_NE(read_file(out / "run-6" / "scenario.yaml").find("seed: 6"), std::string::npos);
-  // The referee's ensemble over the seeds: the INS's whole seconds common to the three runs.
+  // The referee's ensemble over the seeds. This test participant's navigation is the truth with a zero
+  // covariance: its NEES is undefined, so no epoch enters the ensemble and the shares say so (null).
   const auto& ins = c["navigators"]["ins"];
   EXPECT_EQ(ins["ensemble_runs"], 3);
-  EXPECT_GT(ins["ensemble_epochs"].get<int>(), 0) << ins.dump(2);
+  EXPECT_EQ(ins["ensemble_epochs"], 0) << ins.dump(2);
+  EXPECT_TRUE(ins["ensemble_nees_within_95_pct"].is_null());
   EXPECT_TRUE(ins["ensemble_band_95"].is_array());
   EXPECT_TRUE(std::filesystem::exists(out / "ensemble_ins.csv"));
   // Summarised anew from the folder (and every run re-evaluated from its recording): the same bytes.
