@@ -49,38 +49,58 @@ EnsembleShares shares(const std::vector<EnsembleEpoch>& epochs, int64_t from_ns,
 
 }  // namespace
 
-EnsembleNees ensemble_nees(const std::vector<std::vector<RunEpoch>>& runs, double from_s) {
+EnsembleNees ensemble_nees(const std::vector<std::vector<RunEpoch>>& runs, double from_s, double bin_s) {
   EnsembleNees out;
   out.runs = runs.size();
+  out.bin_s = bin_s;
   if (runs.size() < 2) {
     out.band_low = out.band_high = std::numeric_limits<double>::quiet_NaN();
     out.all = out.after = shares({}, 0, 0, 0);
     return out;
   }
   ensemble_band(runs.size(), out.band_low, out.band_high);
-  // Sums over the runs at each stamp; a stamp counts only when every run has a finite NEES there.
-  struct Sum {
-    std::size_t n = 0;
-    double nees = 0, sq = 0;
+  // Per epoch key (stamp, or bin start): each run's sample there (the last one in a bin).
+  const auto bin_ns = static_cast<int64_t>(std::llround(bin_s * 1e9));
+  auto key_of = [&](int64_t t_ns) {
+    if (bin_ns <= 0) return t_ns;
+    const int64_t k = t_ns >= 0 ? t_ns / bin_ns : -((-t_ns + bin_ns - 1) / bin_ns);
+    return k * bin_ns;
   };
-  std::map<int64_t, Sum> sums;
-  for (const auto& run : runs) {
-    for (const auto& e : run) {
-      if (!std::isfinite(e.nees)) continue;
-      auto& s = sums[e.t_ns];
-      ++s.n;
-      s.nees += e.nees;
-      s.sq += e.horizontal_m * e.horizontal_m;
+  std::map<int64_t, std::vector<const RunEpoch*>> at;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (const auto& e : runs[r]) {
+      auto& slot = at[key_of(e.t_ns)];
+      slot.resize(runs.size(), nullptr);
+      slot[r] = &e;  // sorted by time: the last sample of the bin wins
     }
   }
   const auto m = static_cast<double>(runs.size());
-  for (const auto& [t, s] : sums) {
-    if (s.n != runs.size()) continue;
-    out.epochs.push_back({t, s.nees / m, std::sqrt(s.sq / m)});
+  for (const auto& [t, slot] : at) {
+    double nees = 0, sq = 0;
+    bool complete = true;
+    for (const RunEpoch* e : slot) {
+      if (e == nullptr || !std::isfinite(e->nees)) {
+        complete = false;
+        break;
+      }
+      nees += e->nees;
+      sq += e->horizontal_m * e->horizontal_m;
+    }
+    if (complete) out.epochs.push_back({t, nees / m, std::sqrt(sq / m)});
   }
   out.all = shares(out.epochs, std::numeric_limits<int64_t>::min(), out.band_low, out.band_high);
   out.after = shares(out.epochs, static_cast<int64_t>(std::llround(from_s * 1e9)), out.band_low, out.band_high);
   return out;
+}
+
+double median_spacing_s(const std::vector<std::vector<RunEpoch>>& runs) {
+  std::vector<int64_t> d;
+  for (const auto& run : runs) {
+    for (std::size_t i = 1; i < run.size(); ++i) d.push_back(run[i].t_ns - run[i - 1].t_ns);
+  }
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return static_cast<double>(d[d.size() / 2]) * 1e-9;
 }
 
 std::vector<RunEpoch> read_run_epochs(const std::filesystem::path& csv, double every_s) {

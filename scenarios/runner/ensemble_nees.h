@@ -32,6 +32,7 @@ struct EnsembleShares {
 
 struct EnsembleNees {
   std::size_t runs = 0;               ///< M
+  double bin_s = 0;                   ///< epochs are bins of this length (0: exact stamps)
   double band_low = 0, band_high = 0; ///< chi-square(2M) 2.5 % and 97.5 % quantiles over M
   std::vector<EnsembleEpoch> epochs;  ///< stamps present, with a finite NEES, in every run
   EnsembleShares all;                 ///< over every common epoch
@@ -41,10 +42,16 @@ struct EnsembleNees {
 /// Two-sided 95 % band of the average of M chi-square(2) variables: chi-square(2M) quantiles over M.
 void ensemble_band(std::size_t runs, double& low, double& high);
 
-/// The ensemble test over runs (each sorted by time). Epochs missing from a run, or with a NaN NEES in
-/// one, are left out (their count is the difference to the epochs of any run). Fewer than 2 runs: no
-/// epochs.
-EnsembleNees ensemble_nees(const std::vector<std::vector<RunEpoch>>& runs, double from_s);
+/// The ensemble test over runs (each sorted by time). bin_s = 0: an epoch is a stamp present in every run.
+/// bin_s > 0: an epoch is a bin [k bin_s, (k+1) bin_s) and each run's last sample in it stands for the run
+/// there (estimators whose fixes fall at other stamps in other seeds, e.g. after a skipped ping); one
+/// sample per run and bin keeps the runs independent, so the band is still chi-square(2M)/M. Epochs
+/// missing from a run, or with a NaN NEES in one, are left out. Fewer than 2 runs: no epochs.
+EnsembleNees ensemble_nees(const std::vector<std::vector<RunEpoch>>& runs, double from_s, double bin_s = 0);
+
+/// The median spacing of consecutive samples over the runs (0 without two samples in any run): the bin
+/// of an estimator's ensemble.
+double median_spacing_s(const std::vector<std::vector<RunEpoch>>& runs);
 
 /// A run's epochs from one of its CSV files (nav.csv or fix_<name>.csv: columns t_s, horizontal_error_m,
 /// nees; empty or "nan" cells are NaN). every_s > 0 keeps only stamps that are whole multiples of it (the

@@ -77,10 +77,14 @@ void add_ensemble(const std::string& name, const std::vector<fs::path>& run_dirs
     if (!fs::exists(csv)) continue;
     runs.push_back(eval::read_run_epochs(csv, name == "ins" ? 1.0 : 0.0));
   }
-  const auto e = eval::ensemble_nees(runs, burn_in_s);
+  // The INS: exact whole seconds. An estimator: bins of its median fix spacing (its fixes fall at other
+  // stamps in other seeds when a ping is skipped or decimated differently).
+  const double bin_s = name == "ins" ? 0.0 : eval::median_spacing_s(runs);
+  const auto e = eval::ensemble_nees(runs, burn_in_s, bin_s);
   auto pct = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
   nav["ensemble_runs"] = e.runs;
   nav["ensemble_epochs"] = e.all.epochs;
+  nav["ensemble_bin_s"] = e.bin_s;
   nav["ensemble_band_95"] = e.runs >= 2 ? ordered_json({e.band_low, e.band_high}) : ordered_json(nullptr);
   nav["ensemble_nees_within_95_pct"] = pct(e.all.within_pct);
   nav["ensemble_nees_below_pct"] = pct(e.all.below_pct);
@@ -172,6 +176,7 @@ int run_montecarlo(const MonteCarloOptions& options) {
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
   ProcessGroup children;
+  const std::string exe = self_exe();  // every run of the campaign with the same binary
   std::vector<fs::path> metrics;
   int next = 0, done = 0, failed = 0;
   std::map<std::string, uint64_t> seed_of;
@@ -192,7 +197,15 @@ int run_montecarlo(const MonteCarloOptions& options) {
         args.push_back(s);
       }
       const std::string name = "run-" + std::to_string(seed);
-      children.spawn({name, self_exe(), args, dir / "terrlab.log"});
+      try {
+        children.spawn({name, exe, args, dir / "terrlab.log"});
+      } catch (const std::exception& e) {
+        // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
+        children.shutdown(std::chrono::milliseconds(3000));
+        std::cerr << "terrlab montecarlo: cannot start " << name << ": " << e.what() << "; " << done << " of "
+                  << options.runs << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
+        return kRunFailed;
+      }
       seed_of[name] = seed;
       ++next;
     }

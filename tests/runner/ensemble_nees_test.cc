@@ -128,6 +128,22 @@ TEST(EnsembleNees, EpochsMissingFromARunOrUndefinedAreLeftOut) {
   EXPECT_TRUE(ensemble_nees({runs[0]}, 0).epochs.empty());  // one run is no ensemble
 }
 
+TEST(EnsembleNees, FixesAtDifferentStampsInDifferentSeedsMeetInBins) {
+  // Three seeds with fixes about every 10 s, shifted by a skipped ping in two of them: no stamp is common,
+  // every 10 s bin holds one fix of each (the second fix of seed 3 in bin 10-20 s replaces its first).
+  std::vector<std::vector<RunEpoch>> runs = {
+      {{1'000'000'000, 1.0, 1}, {11'000'000'000, 2.0, 1}, {21'000'000'000, 3.0, 1}},
+      {{1'500'000'000, 1.0, 1}, {11'500'000'000, 2.0, 1}, {21'500'000'000, 3.0, 1}},
+      {{2'000'000'000, 1.0, 1}, {12'000'000'000, 9.0, 1}, {19'000'000'000, 2.0, 1}, {29'000'000'000, 3.0, 1}}};
+  EXPECT_TRUE(ensemble_nees(runs, 0).epochs.empty());
+  EXPECT_NEAR(median_spacing_s(runs), 10.0, 1e-12);
+  const auto e = ensemble_nees(runs, 0, 10.0);
+  ASSERT_EQ(e.epochs.size(), 3u);
+  EXPECT_EQ(e.epochs[1].t_ns, 10'000'000'000);
+  EXPECT_NEAR(e.epochs[1].nees_mean, 2.0, 1e-12);
+  EXPECT_NEAR(e.epochs[2].nees_mean, 3.0, 1e-12);
+}
+
 namespace fs = std::filesystem;
 
 /// A run folder as terrlab run leaves it: metrics.json and the CSV files the ensemble reads.
