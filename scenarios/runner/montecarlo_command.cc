@@ -176,7 +176,7 @@ int run_montecarlo(const MonteCarloOptions& options) {
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
   ProcessGroup children;
-  const std::string exe = self_exe();  // every run of the campaign with the same binary
+  const std::string exe = self_exe();  // resolved once: a rebuild during the campaign leaves /proc/self/exe "(deleted)"
   std::vector<fs::path> metrics;
   int next = 0, done = 0, failed = 0;
   std::map<std::string, uint64_t> seed_of;
