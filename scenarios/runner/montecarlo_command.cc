@@ -77,9 +77,10 @@ void add_ensemble(const std::string& name, const std::vector<fs::path>& run_dirs
     if (!fs::exists(csv)) continue;
     runs.push_back(eval::read_run_epochs(csv, name == "ins" ? 1.0 : 0.0));
   }
-  // The INS: exact whole seconds. An estimator: bins of its median fix spacing (its fixes fall at other
-  // stamps in other seeds when a ping is skipped or decimated differently).
-  const double bin_s = name == "ins" ? 0.0 : eval::median_spacing_s(runs);
+  // The INS: exact whole seconds. An estimator: bins of 1.5 times its median fix spacing (its fixes fall at
+  // other stamps in other seeds when a ping is skipped or decimated differently; on the default loop's 10
+  // seeds, bins of 1x the spacing had a fix of every run in 27 of 90, of 1.5x in 55 of 60, of 2x in 44 of 45).
+  const double bin_s = name == "ins" ? 0.0 : 1.5 * eval::median_spacing_s(runs);
   const auto e = eval::ensemble_nees(runs, burn_in_s, bin_s);
   auto pct = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
   nav["ensemble_runs"] = e.runs;
