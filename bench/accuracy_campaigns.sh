@@ -8,8 +8,10 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$here/runs/accuracy}"
 seeds="${2:-10}"
-terrlab="$here/build/release/bin/terrlab"
-if [ -x "$terrlab" ]; then  # only what a run needs (not the tests)
+terrlab="${TERRLAB_BIN:-$here/build/release/bin}/terrlab"  # TERRLAB_BIN: a copy, to keep building meanwhile
+if [ -n "${TERRLAB_BIN:-}" ]; then
+  :
+elif [ -x "$terrlab" ]; then  # only what a run needs (not the tests)
   cmake --build "$here/build/release" --target terrlab vehicle_sim sensor_sim ins_bridge terrain_nav > /dev/null
 else
   "$here/terrlab" build
@@ -26,12 +28,12 @@ campaign() {  # NAME SCENARIO [--set ...]
 }
 
 campaign default default.yaml
+campaign flat_plain flat_plain.yaml --set duration_s=300 --set evaluation.burn_in_s=100
+campaign self_similar self_similar.yaml --set duration_s=300 --set evaluation.burn_in_s=100
 campaign default_open default.yaml --set 'ins.aiding=[]'
 campaign monterey_dvl monterey_dvl.yaml
 campaign basic_straight_line basic_straight_line.yaml
 campaign real_trajectory real_trajectory.yaml
-campaign flat_plain flat_plain.yaml --set duration_s=300 --set evaluation.burn_in_s=100
-campaign self_similar self_similar.yaml --set duration_s=300 --set evaluation.burn_in_s=100
 
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
