@@ -180,27 +180,32 @@ def residual_figure(run_dir):
             "(by truth: sensor and DTM errors; by navigation: also the navigation error)")
 
 
-def pcrb_over_runs(out_dir, name):
-    """The posterior Cramer-Rao bound of `name` as an RMS over the runs at each stamp they share
-    (run-*/pcrb_<name>.csv, column pcrb_sigma_m), or None without bound files."""
-    sums = {}
-    runs = 0
+def pcrb_over_runs(out_dir, name, times, bin_s):
+    """The posterior Cramer-Rao bound of `name` as an RMS over the runs at the ensemble's epochs `times`:
+    each run's last bound (run-*/pcrb_<name>.csv, column pcrb_sigma_m) before the epoch's bin ends, as the
+    ensemble takes each run's last fix in the bin. None without bound files."""
+    import bisect
+    runs = []
     for d in sorted(os.listdir(out_dir)):
         path = os.path.join(out_dir, d, "pcrb_" + name + ".csv")
         if not os.path.exists(path):
             continue
-        runs += 1
-        for r in read_csv(path):
-            cell = r.get("pcrb_sigma_m", "")
-            v = float(cell) if cell not in ("", "nan") else math.nan
-            if not math.isfinite(v):
-                continue
-            s = sums.setdefault(float(r["t_s"]), [0, 0.0])
-            s[0] += 1
-            s[1] += v * v
-    if runs == 0:
+        rows = read_csv(path)
+        runs.append((col(rows, "t_s"), col(rows, "pcrb_sigma_m")))
+    if not runs:
         return None
-    return sorted((t, math.sqrt(s[1] / s[0])) for t, s in sums.items() if s[0] == runs)
+    out = []
+    for t in times:
+        end = t + (bin_s if bin_s > 0 else 1e-6)
+        sq, n = 0.0, 0
+        for ts, sig in runs:
+            i = bisect.bisect_left(ts, end) - 1
+            if i >= 0 and math.isfinite(sig[i]):
+                sq += sig[i] ** 2
+                n += 1
+        if n == len(runs):
+            out.append((t, math.sqrt(sq / n)))
+    return out
 
 
 def campaign_page(out_dir):
@@ -248,7 +253,7 @@ def campaign_page(out_dir):
             images.append((fname, f"Ensemble NEES of {name} with its 95 % band"))
             fig, ax = plt.subplots(figsize=(9, 3.5))
             ax.plot(t, col(rows, "rms_error_m"), lw=1, label=f"{name}: RMS error over the runs")
-            bound = pcrb_over_runs(out_dir, name)
+            bound = pcrb_over_runs(out_dir, name, t, navs[name].get("ensemble_bin_s") or 0)
             if bound:
                 ax.plot([b[0] for b in bound], [b[1] for b in bound], "k--", lw=1, label="PCRB (RMS over the runs)")
             ax.set_xlabel("time [s]")
