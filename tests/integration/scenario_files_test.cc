@@ -1,5 +1,5 @@
 /// The shipped scenarios of issue 8 through the real terrlab command (shortened where the figure allows):
-/// Monterey with PMF and PF converging and staying converged (compared with Anonsen et al.'s 10-15 m),
+/// Monterey with PMF and PF at Anonsen et al.'s 10-15 m after the burn-in,
 /// the navigation and pings of that run replayed into the estimators reproducing their fixes, the hard
 /// cases without overconfident false fixes, TerrLab's basic simulator, and the trajectory-file simulator.
 #include <gtest/gtest.h>
@@ -52,7 +52,7 @@ std::string rows_until(const fs::path& file, double t_max) {
 
 // One Monterey run serves the accuracy check and, as the recording, the replay check (ctest runs every
 // test in its own process, so they are one test).
-TEST(Monterey, PmfAndPfConvergeAtAnonsensAccuracyAndTheirReplayReproducesThem) {
+TEST(Monterey, PmfAndPfReachAnonsensAccuracyAfterBurnInAndTheirReplayReproducesThem) {
   const auto mont = fresh_dir("monterey");
   const auto metrics = run_scenario("monterey_dvl.yaml", mont);
   ASSERT_TRUE(metrics.contains("estimators")) << metrics.dump(2);
