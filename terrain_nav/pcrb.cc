@@ -42,7 +42,7 @@ Eigen::Matrix3d PcrbRecursion::bound() const {
 }
 
 BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_true, const terrain::Map& map,
-                                 const EstimatorConfig& config) {
+                                 const EstimatorConfig& config, const terrain::Map* gradient_map) {
   BeamInformation info;
   const std::size_t nb = meas.beams.size();
   std::vector<terrain::NorthEast> pts(nb);
@@ -51,6 +51,14 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
   }
   terrain::MapSamples s;
   map.query_batch(pts, terrain::MapFields::kStd | terrain::MapFields::kGradient, s);
+  if (gradient_map != nullptr) {
+    terrain::MapSamples g;
+    gradient_map->query_batch(pts, terrain::MapFields::kGradient, g);
+    for (std::size_t b = 0; b < nb; ++b) {
+      s.ddepth_dnorth[b] = g.status[b] == terrain::MapStatus::kOk ? g.ddepth_dnorth[b] : std::nan("");
+      s.ddepth_deast[b] = g.status[b] == terrain::MapStatus::kOk ? g.ddepth_deast[b] : std::nan("");
+    }
+  }
   // Fisher information of a location in Gaussian noise is 1/sigma^2; of a Student-t of scale sigma,
   // (nu + 1) / ((nu + 3) sigma^2).
   const double c = config.pdf == MeasurementPdf::kStudentT ? (config.student_nu + 1.0) / (config.student_nu + 3.0) : 1.0;
@@ -83,8 +91,10 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
   return info;
 }
 
-PcrbTracker::PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map)
-    : config_(config), map_(std::move(map)), batch_(config.batch_pings), decimator_(config.decimation) {}
+PcrbTracker::PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map,
+                         std::shared_ptr<const terrain::Map> gradient_map)
+    : config_(config), map_(std::move(map)), gradient_map_(std::move(gradient_map)), batch_(config.batch_pings),
+      decimator_(config.decimation) {}
 
 void PcrbTracker::navigation_jump(const Eigen::Vector2d& jump_NE_m) {
   if (!initialised_ || !jump_NE_m.allFinite()) return;
@@ -148,7 +158,7 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
   if (meas->beams.empty()) return std::nullopt;
   recursion_.predict(pending_Q_);
   pending_Q_.setZero();
-  const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_);
+  const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_, gradient_map_.get());
   off_map_ += info.off_map;
   if (info.no_gradient > 0) {
     problem_ = "the DTM (" + std::string(map_->name()) + " Map) gave no gradient at a footprint";

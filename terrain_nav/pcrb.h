@@ -66,9 +66,12 @@ struct BeamInformation {
 };
 
 /// `config` gives extra_std_m, the pdf (Gaussian / Student-t), the profile mode and whether the depth
-/// bias is a state (pmf3d, pf3d).
+/// bias is a state (pmf3d, pf3d). `map` gives the variance (its std_m) and where the DTM has data;
+/// `gradient_map`, when given, the slope: the DTM without its node noise (the truth on the DTM's grid).
+/// The filters' map carries the node noise as a variance, and its noisy slopes are no information about
+/// the seabed: on a flat plain with 0.5 m node noise at 10 m spacing they alone made a 6 m "bound".
 BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_true_NE, const terrain::Map& map,
-                                 const EstimatorConfig& config);
+                                 const EstimatorConfig& config, const terrain::Map* gradient_map = nullptr);
 
 /// The bound at one update of the estimator.
 struct PcrbEpoch {
@@ -83,7 +86,9 @@ struct PcrbEpoch {
 /// solution at its stamp and the TRUE horizontal position at that stamp, and the navigation jumps.
 class PcrbTracker {
  public:
-  PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map);
+  /// gradient_map: see beam_information (nullptr: the slopes of `map`).
+  PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map,
+              std::shared_ptr<const terrain::Map> gradient_map = nullptr);
   PcrbTracker(const PcrbTracker&) = delete;
   PcrbTracker& operator=(const PcrbTracker&) = delete;
 
@@ -105,6 +110,7 @@ class PcrbTracker {
  private:
   EstimatorConfig config_;
   std::shared_ptr<const terrain::Map> map_;
+  std::shared_ptr<const terrain::Map> gradient_map_;
   PcrbRecursion recursion_;
   BatchProcessor batch_;
   Decimator decimator_;

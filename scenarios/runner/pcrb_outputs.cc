@@ -80,8 +80,10 @@ std::optional<nav::Nav> nav_at(const std::vector<nav::Nav>& navs, std::int64_t t
 /// The bound of one estimator along the recorded track; nullopt (with the reason logged) where it
 /// cannot be computed.
 std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& name, const nav::EstimatorConfig& config,
-                                                           std::shared_ptr<const terrain::Map> map, const Recording& rec) {
-  nav::PcrbTracker tracker(config, map);
+                                                           std::shared_ptr<const terrain::Map> map,
+                                                           std::shared_ptr<const terrain::Map> gradient_map,
+                                                           const Recording& rec) {
+  nav::PcrbTracker tracker(config, map, std::move(gradient_map));
   std::vector<nav::PcrbEpoch> epochs;
   std::size_t next_nav = 1;  // navigation samples up to here have been seen (their jumps applied)
   for (const msg::BathyPing& p : rec.pings) {
@@ -160,6 +162,7 @@ void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimator
     std::optional<nav::NodeConfig> config;
     std::string problem;
     std::shared_future<nav::NodeDtm> dtm;
+    std::optional<std::shared_future<nav::NodeDtm>> noise_free;  ///< the slopes (pcrb.h beam_information)
   };
   std::map<std::string, Job> jobs;
   std::map<std::string, std::shared_future<nav::NodeDtm>> dtms;
@@ -182,6 +185,17 @@ void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimator
         it = dtms.emplace(key, std::async(std::launch::async, nav::build_node_dtm, *job.config).share()).first;
       }
       job.dtm = it->second;
+      // A DTM made from the truth with node noise: the bound takes its slopes from the same DTM without
+      // the noise. A survey file's errors are unknown: its own slopes.
+      if (job.config->terrain.dtm.from == terrain::DtmSource::kTruth && job.config->terrain.dtm.node_std_m > 0) {
+        nav::NodeConfig clean = *job.config;
+        clean.terrain.dtm.node_std_m = 0;
+        auto c = dtms.find(key + "\nnoise-free");
+        if (c == dtms.end()) {
+          c = dtms.emplace(key + "\nnoise-free", std::async(std::launch::async, nav::build_node_dtm, clean).share()).first;
+        }
+        job.noise_free = c->second;
+      }
     } catch (const std::exception& e) {
       job.config.reset();
       job.problem = e.what();
@@ -193,7 +207,8 @@ void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimator
     std::optional<std::vector<nav::PcrbEpoch>> epochs;
     if (job.config) {
       try {
-        epochs = estimator_bound(name, job.config->estimator, job.dtm.get().map, rec);
+        epochs = estimator_bound(name, job.config->estimator, job.dtm.get().map,
+                                 job.noise_free ? job.noise_free->get().map : nullptr, rec);
       } catch (const std::exception& e) {
         job.problem = e.what();
       }

@@ -213,6 +213,36 @@ TEST(Pcrb, FlatTerrainGrowsWithoutBoundByTheDriftAlone) {
   EXPECT_NEAR(per_s, 2 * drift * drift, 1e-9);
 }
 
+TEST(Pcrb, NodeNoiseOfTheDtmIsVarianceNotSlope) {
+  // A flat seabed whose DTM carries 0.5 m node noise: the noisy slopes are no information. With the
+  // noise-free DTM as gradient map the bound is the flat terrain's (prior and drift), the noise only in
+  // the variance; with the noisy DTM's own slopes it would be a fraction of it.
+  terrain::GridGeometry g;
+  g.north0_m = g.east0_m = -2000;
+  g.dnorth_m = g.deast_m = 10;
+  g.rows = g.cols = 401;
+  auto noisy = std::make_shared<terrain::Grid>(terrain::LocalFrame(kOrigin), g);
+  RandomStream draws(3, "test/pcrb_node_noise");
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) noisy->set_depth_m(r, c, static_cast<float>(100.0 + draws.normal(0.0, 0.5)));
+  }
+  noisy->set_uniform_node_std_m(static_cast<float>(kNodeStd));
+  const std::shared_ptr<const terrain::Map> noisy_map =
+      terrain::make_map(noisy, terrain::Interpolation::kBilinear, terrain::MapErrorModel{1.0, 0.0});
+  const auto clean_map = plane_map(0.0, 0.0);
+  const auto c = config(0.2);
+  PcrbTracker honest(c, noisy_map, clean_map), fooled(c, noisy_map);
+  std::optional<PcrbEpoch> a, b;
+  for (const Input& in : run(*clean_map, 600)) {
+    if (auto e = honest.process(in.nav, in.bat, SensorModel{}, in.p_true)) a = e;
+    if (auto e = fooled.process(in.nav, in.bat, SensorModel{}, in.p_true)) b = e;
+  }
+  ASSERT_TRUE(a && b);
+  const double var = kPriorStd * kPriorStd + 599 * 0.2 * 0.2;
+  EXPECT_NEAR(a->bound_NE_m2(0, 0), var, 1e-6 * var);
+  EXPECT_LT(b->bound_NE_m2(0, 0), 0.5 * var) << "the noisy slopes would have claimed information";
+}
+
 TEST(Pcrb, RelativeProfilesOnAPlaneCarryNoInformation) {
   // A plane shifted sideways is the same plane lowered: with the level removed nothing is left.
   const auto map = plane_map(0.05, 0.05);
