@@ -18,6 +18,7 @@ terrlab_library(terrlab_terrain
     triangle_mesh.cc
     bullet_heightfield.cc
     sounding_grid.cc
+    nodata_fill.cc
     terrain_config.cc
   DEPS
     Eigen3::Eigen

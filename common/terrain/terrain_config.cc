@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fnmatch.h>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -10,6 +11,7 @@
 #include "common/core/random_stream.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/gdal_raster.h"
+#include "common/terrain/nodata_fill.h"
 #include "common/terrain/raster_to_grid.h"
 #include "common/terrain/terrain_error.h"
 
@@ -200,7 +202,11 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
     t.get("source", source, Check::choices({"synthetic", "file"}));
     c.truth.source = source == "file" ? TruthSource::kFile : TruthSource::kSynthetic;
     read_origin(t, c.truth);
+    c.truth.nodata_where = t.where("nodata");
     if (c.truth.source == TruthSource::kSynthetic) {
+      for (const char* key : {"nodata", "land_elevation_m", "background"}) {
+        if (t.has(key)) t.fail(key, "only with source: file (a synthetic truth has no holes)");
+      }
       if (t.has("path")) t.fail("path", "only with source: file");
       if (t.has("spacing_m")) t.fail("spacing_m", "only with source: file (synthetic: use synthetic.spacing_m)");
       c.truth.where = t.where("synthetic");
@@ -213,6 +219,17 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
         double spacing = 0.0;
         t.get("spacing_m", spacing, Check::positive());
         c.truth.spacing_m = spacing;
+      }
+      std::string nodata = "error";
+      t.get("nodata", nodata, Check::choices({"error", "land", "fill"}));
+      c.truth.nodata = nodata == "land" ? NodataPolicy::kLand : nodata == "fill" ? NodataPolicy::kFill : NodataPolicy::kError;
+      if (t.has("land_elevation_m") && c.truth.nodata != NodataPolicy::kLand) t.fail("land_elevation_m", "only with nodata: land");
+      t.get("land_elevation_m", c.truth.land_elevation_m, Check::range(0.0, 9000.0));
+      if (t.has("background")) {
+        if (c.truth.nodata != NodataPolicy::kFill) t.fail("background", "only with nodata: fill");
+        Section b = t.section("background");
+        c.truth.background_paths = read_paths(b, base_dir);
+        b.finish();
       }
     }
     t.finish();
@@ -238,6 +255,13 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
     std::string interpolation = "bilinear";
     d.get("interpolation", interpolation, Check::choices({"nearest", "bilinear", "bicubic"}));
     c.dtm.interpolation = parse_interpolation(interpolation);
+    if (d.has("background")) {
+      c.dtm.background_where = d.where("background");
+      Section b = d.section("background");
+      c.dtm.background_paths = read_paths(b, base_dir);
+      b.get("node_std_m", c.dtm.background_node_std_m, Check::non_negative());
+      b.finish();
+    }
     d.finish();
   }
   terrain.finish();
@@ -255,6 +279,13 @@ GridFromRasterOptions raster_options(std::optional<double> spacing_m, std::optio
   return o;
 }
 
+/// A length for messages: up to millimetres, no trailing zeros.
+std::string metres(double v) {
+  std::ostringstream o;
+  o << std::round(v * 1000.0) / 1000.0;
+  return o.str();
+}
+
 std::vector<std::string> as_strings(const std::vector<fs::path>& paths) {
   std::vector<std::string> out;
   out.reserve(paths.size());
@@ -270,7 +301,16 @@ TerrainConfig read_terrain_config(Section terrain, const fs::path& base_dir) {
   return read(std::move(terrain), base_dir);
 }
 
-std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64_t scenario_seed) {
+const char* to_string(NodataPolicy p) {
+  switch (p) {
+    case NodataPolicy::kError: return "error";
+    case NodataPolicy::kLand: return "land";
+    case NodataPolicy::kFill: return "fill";
+  }
+  return "?";
+}
+
+std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config, std::uint64_t scenario_seed) {
   const TruthConfig& t = config.truth;
   std::optional<GeoPoint> origin;
   if (t.origin_lat_deg && t.origin_lon_deg) origin = GeoPoint{deg_to_rad(*t.origin_lat_deg), deg_to_rad(*t.origin_lon_deg)};
@@ -294,30 +334,103 @@ std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64
   }
 }
 
+std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64_t scenario_seed) {
+  auto surveyed = build_truth_as_surveyed(config, scenario_seed);
+  const TruthConfig& t = config.truth;
+  const std::size_t holes = surveyed->nodata_count();
+  if (holes == 0) return surveyed;
+  const std::string counted = std::to_string(holes) + " of " + std::to_string(surveyed->geometry().node_count()) +
+                              " nodes without data";
+  if (t.nodata == NodataPolicy::kError) {
+    throw config::Error(t.nodata_where + ": key 'terrain.truth.nodata': the truth (" + surveyed->source() + ") has " +
+                        counted + " (land or survey gaps) and nodata is 'error'; set terrain.truth.nodata to "
+                        "'land' (solid land at land_elevation_m) or 'fill' (background raster, then a smooth fill)");
+  }
+  Grid grid = *surveyed;
+  std::string how;
+  if (t.nodata == NodataPolicy::kLand) {
+    fill_nodata_constant(grid, static_cast<float>(-t.land_elevation_m));
+    how = "land at +" + metres(t.land_elevation_m) + " m";
+  } else {
+    std::size_t from_background = 0;
+    if (!t.background_paths.empty()) {
+      try {
+        from_background = fill_nodata_from_background(grid, read_rasters(as_strings(t.background_paths)));
+      } catch (const TerrainError& e) {
+        rethrow_as_config(t.nodata_where, "terrain.truth.background.path", e);
+      }
+    }
+    std::size_t smooth = 0;
+    try {
+      smooth = fill_nodata_smooth(grid);
+    } catch (const TerrainError& e) {
+      rethrow_as_config(t.nodata_where, "terrain.truth.nodata", e);
+    }
+    if (grid.nodata_count() > 0) {
+      throw config::Error(t.nodata_where + ": key 'terrain.truth.nodata': the fill left " +
+                          std::to_string(grid.nodata_count()) + " nodes without data");
+    }
+    how = "filled: " + std::to_string(from_background) + " from background, " + std::to_string(smooth) + " smooth";
+  }
+  grid.set_source(surveyed->source() + " (" + counted + ", " + how + ")");
+  return std::make_shared<const Grid>(std::move(grid));
+}
+
+void validate_terrain(const TerrainConfig& config) {
+  // A file truth does not depend on the seed.
+  if (config.truth.source == TruthSource::kFile) build_truth(config, 0);
+  if (!config.dtm.background_paths.empty()) {
+    try {
+      read_rasters(as_strings(config.dtm.background_paths));
+    } catch (const TerrainError& e) {
+      rethrow_as_config(config.dtm.background_where, "terrain.dtm.background.path", e);
+    }
+  }
+}
+
 std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed) {
   const DtmConfig& d = config.dtm;
   RandomStream stream(scenario_seed, "terrain/dtm");
+  Grid dtm;
   if (d.from == DtmSource::kTruth) {
     DtmSimSpec spec;
     spec.spacing_m = d.spacing_m.value_or(DtmConfig::kDefaultSpacingM);
     spec.node_std_m = d.node_std_m;
     spec.node_correlation = d.node_correlation;
+    // The filters' DTM keeps the survey's holes: simulate it from the truth before its nodata policy.
+    std::shared_ptr<const Grid> surveyed;
+    if (config.truth.source == TruthSource::kFile && config.truth.nodata != NodataPolicy::kError) {
+      surveyed = build_truth_as_surveyed(config, scenario_seed);
+    }
     try {
-      return std::make_shared<const Grid>(simulate_dtm(truth, spec, stream.next_u64()));
+      dtm = simulate_dtm(surveyed ? *surveyed : truth, spec, stream.next_u64());
+    } catch (const std::invalid_argument& e) {
+      rethrow_as_config(d.where, "terrain.dtm", e);
+    }
+  } else {
+    try {
+      const Raster raster = read_rasters(as_strings(d.paths));
+      GridFromRasterOptions o = raster_options(d.spacing_m, truth.frame().origin());
+      o.node_std_m = d.node_std_m;
+      dtm = raster_to_grid(raster, o);
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.where, "terrain.dtm.path", e);
     } catch (const std::invalid_argument& e) {
       rethrow_as_config(d.where, "terrain.dtm", e);
     }
   }
-  try {
-    const Raster raster = read_rasters(as_strings(d.paths));
-    GridFromRasterOptions o = raster_options(d.spacing_m, truth.frame().origin());
-    o.node_std_m = d.node_std_m;
-    return std::make_shared<const Grid>(raster_to_grid(raster, o));
-  } catch (const TerrainError& e) {
-    rethrow_as_config(d.where, "terrain.dtm.path", e);
-  } catch (const std::invalid_argument& e) {
-    rethrow_as_config(d.where, "terrain.dtm", e);
+  if (!d.background_paths.empty() && dtm.nodata_count() > 0) {
+    try {
+      const std::size_t holes = dtm.nodata_count();
+      const std::size_t filled = fill_nodata_from_background(dtm, read_rasters(as_strings(d.background_paths)),
+                                                             static_cast<float>(d.background_node_std_m));
+      dtm.set_source(dtm.source() + " (" + std::to_string(filled) + " of " + std::to_string(holes) +
+                     " holes from the background, std " + metres(d.background_node_std_m) + " m)");
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
+    }
   }
+  return std::make_shared<const Grid>(std::move(dtm));
 }
 
 std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm) {

@@ -9,6 +9,12 @@
 ///       path: [tiles/*.tif]          # file: one path or a list; '*' and '?' allowed in the file name
 ///       spacing_m: 5                 # file: grid spacing (default: the raster's native ground spacing)
 ///       origin: {lat_deg: 36.8, lon_deg: -121.82}   # frame origin (file: default the raster centre)
+///       nodata: error                # file: what the truth's nodes without data are (land, survey gaps):
+///                                    #   error (default): a truth with holes is a config error
+///                                    #   land: solid land at land_elevation_m (hull contact, rays hit it)
+///                                    #   fill: from background where it has data, then GDAL's FillNodata
+///       land_elevation_m: 2          # land: height of the land above the datum (depth -2 m)
+///       background: {path: regional.tif}   # fill: a coarser raster (any CRS) under the survey
 ///       synthetic: {size_north_m, size_east_m, spacing_m, base_depth_m, slope_north, slope_east,
 ///                   fractal: {amplitude_m, roughness, wavelength_m},
 ///                   seamounts: [{north_m, east_m, height_m, radius_m}],
@@ -25,6 +31,12 @@
 ///       node_std_m: 0.5              # truth: noise std added and stored; file: stored accuracy only
 ///       node_correlation: 0.0        # [0, 1): correlation of neighbouring node errors (both uses)
 ///       interpolation: bilinear      # nearest | bilinear | bicubic (the Map plug-in)
+///       background: {path: regional.tif, node_std_m: 2}   # fills the DTM's holes (inside its
+///                                    # footprint) from a coarser DTM with its larger node std
+///
+/// The filters' DTM keeps its holes (land, gaps of the survey): a DTM made from a truth with holes
+/// is made from the truth as surveyed, before its nodata policy, so the filters never read land or
+/// a smooth fill as a measured depth. Only dtm.background fills it.
 ///
 /// Relative paths are relative to the folder of the YAML file the key was read from (the scenario
 /// file; for a --set value or a document not read from a file: the current directory), unless the
@@ -48,6 +60,9 @@ namespace terrlab::terrain {
 
 enum class TruthSource { kSynthetic, kFile };
 enum class DtmSource { kTruth, kFile };
+/// `terrain.truth.nodata`.
+enum class NodataPolicy { kError, kLand, kFill };
+const char* to_string(NodataPolicy p);
 
 /// `terrain.truth`.
 struct TruthConfig {
@@ -59,6 +74,12 @@ struct TruthConfig {
   std::optional<double> origin_lon_deg;
   SyntheticSeabedSpec synthetic;
   std::string where;  ///< "file:line" of `synthetic` or `path`, for errors found when building
+  NodataPolicy nodata = NodataPolicy::kError;
+  double land_elevation_m = kDefaultLandElevationM;        ///< land: above the datum (depth = -this)
+  std::vector<std::filesystem::path> background_paths;     ///< fill: optional coarser raster(s)
+  std::string nodata_where;  ///< "file:line" of `nodata` (or of the section), for the hole check
+
+  static constexpr double kDefaultLandElevationM = 2.0;
 };
 
 /// `terrain.dtm`.
@@ -70,9 +91,13 @@ struct DtmConfig {
   double node_correlation = 0.0;
   Interpolation interpolation = Interpolation::kBilinear;
   std::string where;  ///< "file:line" of `path` (file) or of the section, for errors found when building
+  std::vector<std::filesystem::path> background_paths;  ///< optional coarser DTM for the holes
+  double background_node_std_m = kDefaultBackgroundNodeStdM;
+  std::string background_where;
 
   /// DTM spacing used with from: truth.
   static constexpr double kDefaultSpacingM = 10.0;
+  static constexpr double kDefaultBackgroundNodeStdM = 2.0;
 };
 
 struct TerrainConfig {
@@ -93,13 +118,25 @@ TerrainConfig read_terrain_config(terrlab::config::Section terrain, const std::f
 
 /// The true terrain (what sensors and the hull hit), in its local N/E/D frame. Deterministic from
 /// (config, seed): synthetic relief from RandomStream(seed, "terrain/truth"), or the file(s)
-/// mosaicked and gridded. Throws config::Error (naming the section's file:line) when the files
-/// cannot be read or mosaicked, or the synthetic relief comes out above the surface.
+/// mosaicked and gridded, with truth.nodata applied (no holes left). Throws config::Error (naming
+/// the section's file:line) when the files cannot be read or mosaicked, the synthetic relief comes
+/// out above the surface, or the truth has holes with nodata: error (naming 'terrain.truth.nodata'
+/// and how many nodes) or holes a fill could not reach.
 std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64_t scenario_seed);
+
+/// The true terrain as surveyed: like build_truth but before truth.nodata (holes kept as NaN).
+std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config, std::uint64_t scenario_seed);
+
+/// What the scenario loader checks before any process starts: builds the truth of a file source
+/// (so holes with nodata: error, unreadable background files and unfillable holes are exit-2
+/// errors naming the key) and reads the DTM's background files. Synthetic truths are not built.
+void validate_terrain(const TerrainConfig& config);
 
 /// The DTM grid the filters carry (never the truth itself unless dtm.from: truth with node_std_m: 0),
 /// noise from RandomStream(seed, "terrain/dtm"). A DTM from a file is laid in the truth's frame
-/// (same origin), so N/E positions mean the same in both. Throws config::Error like build_truth.
+/// (same origin), so N/E positions mean the same in both. From a file truth with a nodata policy
+/// the DTM is simulated from the truth as surveyed (holes kept; the files are read again); then
+/// dtm.background fills its holes. Throws config::Error like build_truth.
 std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed);
 
 /// The Map plug-in of dtm.interpolation over the DTM, with dtm.node_correlation as its error model.

@@ -41,6 +41,8 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
   holder[key] = copy;
   absolutize(holder, {key, "truth", "path"}, dir);
   absolutize(holder, {key, "dtm", "path"}, dir);
+  absolutize(holder, {key, "truth", "background", "path"}, dir);
+  absolutize(holder, {key, "dtm", "background", "path"}, dir);
   absolutize(holder, {key, "file"}, dir);
   absolutize(holder, {key, "external", "csv"}, dir);
   absolutize(holder, {key, "trajectory", "position_csv"}, dir);
@@ -51,7 +53,8 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
 }  // namespace
 
 void read_component_sections(config::Section root, const fs::path& scenario_dir) {
-  if (root.has("terrain")) terrain::read_terrain_config(root.section("terrain"), scenario_dir);
+  // The truth of a file is built here, so holes without a nodata policy are exit 2 before any start.
+  if (root.has("terrain")) terrain::validate_terrain(terrain::read_terrain_config(root.section("terrain"), scenario_dir));
   if (root.has("vehicle")) {
     const auto v = vehicle::read_vehicle_config(root.section("vehicle"));
     if (v.trajectory) {
