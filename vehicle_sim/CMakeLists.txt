@@ -14,6 +14,7 @@ terrlab_library(terrlab_vehicle
     vehicle_config.cc
     vehicle_simulator.cc
     trajectory_file.cc
+    land_crossing.cc
   DEPS
     terrlab_core
     terrlab_config

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "common/core/rotations.h"
+#include "common/terrain/nodata_fill.h"
 #include "tests/sensor_sim/test_terrains.h"
 
 namespace terrlab::sensor {
@@ -129,6 +130,27 @@ TEST(SensorSimulator, VerticalStepSeenFromAForwardLookingBeam) {
   SensorSimulator nadir(quiet(SensorType::kAltimeter), tracer, 1);
   EXPECT_NEAR(nadir.ping(SimTime(0), at(-5.0, 0, 30.0)).beams[0].triple[0], 70.0, 1e-9);
   EXPECT_NEAR(nadir.ping(SimTime(0), at(5.0, 0, 30.0)).beams[0].triple[0], 50.0, 1e-9);
+}
+
+TEST(SensorSimulator, RaysTowardLandHitItTheCoastIsAWallNotAHole) {
+  // An island stored as nodata 100 m north, radius 50 m; a beam 5 deg below the horizon from 5 m depth.
+  auto island = [](double n, double e) { return std::hypot(n - 100.0, e) < 50.0 ? std::nan("") : 40.0; };
+  auto holes = make_terrain(50, 5.0, island);  // +-250 m
+  auto land = std::make_shared<terrain::Grid>(*holes);
+  ASSERT_GT(terrain::fill_nodata_constant(*land, -2.0F), 100U);  // terrain.truth.nodata: land
+  SensorConfig c = quiet(SensorType::kSingleBeam);
+  c.max_range_m = 500;
+  c.rpy_B_S_rad = Eigen::Vector3d(0, deg_to_rad(85.0), 0);
+  SensorSimulator through(c, tracer_for(holes), 1);
+  SensorSimulator wall(c, tracer_for(land), 1);
+  const SimPing p_holes = through.ping(SimTime(0), at(0, 0, 5.0));
+  const SimPing p_land = wall.ping(SimTime(0), at(0, 0, 5.0));
+  // Through a hole the ray finds nothing before leaving the terrain; the land stops it at the coast
+  // (the face between the 40 m node at 50 m north and the land node at 55 m: about 53.6 m north).
+  EXPECT_TRUE(!p_holes.beams[0].valid || p_holes.beams[0].triple[0] > 200.0);
+  ASSERT_TRUE(p_land.beams[0].valid);
+  EXPECT_GT(p_land.beams[0].triple[0], 49.0);
+  EXPECT_LT(p_land.beams[0].triple[0], 55.0);
 }
 
 TEST(SensorSimulator, WideBeamClosestRangeOnASlopeIsShorterByTheConeGeometry) {

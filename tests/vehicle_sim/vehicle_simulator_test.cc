@@ -8,7 +8,9 @@
 #include <cmath>
 #include <iostream>
 
+#include "common/terrain/nodata_fill.h"
 #include "tests/vehicle_sim/test_vehicle.h"
+#include "vehicle_sim/land_crossing.h"
 
 namespace terrlab::vehicle {
 namespace {
@@ -203,6 +205,44 @@ TEST(VehicleSimulator, SeabedContactIsReportedAndTheHullStaysOnTheTerrain) {
   EXPECT_TRUE(contact);
   EXPECT_GE(sim.contact_onsets(), 1);
   EXPECT_LT(worst, 0.05);  // no tunnelling: at most the contact solver's slop
+}
+
+TEST(VehicleSimulator, SteeredIntoAnIslandTheHullRecordsContactAndThePathIsFlagged) {
+  // A survey's island (nodata) made land by terrain.truth.nodata: land (2 m above the datum).
+  auto grid = std::make_shared<terrain::Grid>(*flat_seabed(30.0, 1000.0));
+  for (int r = 0; r < grid->rows(); ++r) {
+    for (int c = 0; c < grid->cols(); ++c) {
+      const terrain::NorthEast p = grid->node_position(r, c);
+      if (std::hypot(p.north_m, p.east_m - 300.0) < 80.0) grid->set_depth_m(r, c, terrain::Grid::kNoData);
+    }
+  }
+  ASSERT_GT(terrain::fill_nodata_constant(*grid, -2.0F), 100U);
+  VehicleConfig c = base_config();
+  c.start.depth_m = 10;
+  c.guidance.depth_m = 10;
+  c.guidance.waypoints = {{0, 450}};
+  c.start.heading_deg = 90;
+  VehicleSimulator sim(c, remus(), grid, 1);
+  std::vector<Waypoint> planned{{0, 0}};  // the start, then the path
+  planned.insert(planned.end(), sim.path().begin(), sim.path().end());
+  const std::vector<LandCrossing> crossings = find_land_crossings(planned, *grid);
+  ASSERT_EQ(crossings.size(), 1U);
+  EXPECT_NEAR(crossings[0].at.east_m, 220.0, 6.0);
+  EXPECT_NEAR(crossings[0].depth_m, -2.0, 1e-6);
+  SeabedSurface surface(grid);
+  double worst = -1e9, closest = 1e9;
+  for (int i = 0; i < 20000; ++i) {
+    const TruthSample& t = sim.step();
+    worst = std::max(worst, t.p_N_m.z() + 0.0955 - *surface.depth_m(t.p_N_m.x(), t.p_N_m.y()));
+    closest = std::min(closest, std::hypot(t.p_N_m.x(), t.p_N_m.y() - 300.0));
+  }
+  std::cout << "island run: " << sim.contact_onsets() << " contact onsets, closest to the island centre " << closest
+            << " m (coast at 80 m), deepest penetration of the hull " << worst << " m\n";
+  EXPECT_GE(sim.contact_onsets(), 1);
+  EXPECT_GT(closest, 70.0);  // stopped by the coast (a 10 m cell wide wall), not through it
+  EXPECT_LT(worst, 0.05);
+  // A path clear of the island is not flagged.
+  EXPECT_TRUE(find_land_crossings({{-300, 0}, {-300, 450}}, *grid).empty());
 }
 
 TEST(VehicleSimulator, SameSeedSameTruthDifferentSeedDifferentNoise) {

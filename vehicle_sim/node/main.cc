@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -18,6 +19,7 @@
 #include "common/dds/lockstep_participant.h"
 #include "common/dds/node_options.h"
 #include "common/terrain/terrain_config.h"
+#include "vehicle_sim/land_crossing.h"
 #include "vehicle_sim/node/truth_messages.h"
 #include "vehicle_sim/trajectory_file.h"
 #include "vehicle_sim/vehicle_config.h"
@@ -35,11 +37,11 @@ fs::path executable_dir() {
 }
 
 void write_metrics(const fs::path& file, const std::optional<vehicle::CrossTrackSummary>& ct, int contacts,
-                   bool finished) {
+                   bool finished, std::size_t land_crossings) {
   std::ofstream out(file);
   out.precision(10);
   out << "{\n  \"vehicle\": {\n    \"seabed_contacts\": " << contacts << ",\n    \"path_finished\": "
-      << (finished ? "true" : "false");
+      << (finished ? "true" : "false") << ",\n    \"path_legs_over_land\": " << land_crossings;
   if (ct) {
     out << ",\n    \"cross_track\": {\"samples\": " << ct->samples << ", \"rms_m\": " << ct->rms_m
         << ", \"mean_m\": " << ct->mean_m << ", \"p95_m\": " << ct->p95_m << ", \"max_m\": " << ct->max_m << "}";
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   double step_s = 0.1;
   std::unique_ptr<vehicle::VehicleSimulator> sim;
   std::unique_ptr<vehicle::TrueTrajectory> trajectory;
+  std::vector<vehicle::LandCrossing> land_crossings;
   try {
     if (node.config_file.empty()) throw config::Error("vehicle_sim: --config FILE is required");
     auto doc = config::Document::from_file(node.config_file);
@@ -107,6 +110,16 @@ int main(int argc, char** argv) {
       spdlog::info("{}: {} ({}), dynamics at {} Hz, steering on {}, {} waypoints, terrain {}", node.participant.name,
                    params.name, vehicle::vehicle_file(config, executable_dir()).string(), config.rate_hz,
                    sim->steers_on_nav() ? "nav" : "truth", sim->path().size(), truth->source());
+      // From the start to the first waypoint, then along the path.
+      std::vector<vehicle::Waypoint> planned{{sim->truth().p_N_m.x(), sim->truth().p_N_m.y()}};
+      planned.insert(planned.end(), sim->path().begin(), sim->path().end());
+      land_crossings = vehicle::find_land_crossings(planned, *truth);
+      for (const auto& c : land_crossings) {
+        spdlog::warn("{}: the planned path crosses land on the leg to waypoint {} (path point {} of {}), first at "
+                     "north {:.1f} m, east {:.1f} m (terrain {:.1f} m above the datum): the hull will hit the coast",
+                     node.participant.name, c.leg, c.leg, sim->path().size(), c.at.north_m - sim->terrain_centre().north_m,
+                     c.at.east_m - sim->terrain_centre().east_m, -c.depth_m);
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
@@ -128,7 +141,7 @@ int main(int argc, char** argv) {
           next += period;
         }
       });
-      write_metrics(fs::path(node.config_file).replace_extension(".metrics.json"), std::nullopt, 0, true);
+      write_metrics(fs::path(node.config_file).replace_extension(".metrics.json"), std::nullopt, 0, true, 0);
       return 0;
     } catch (const std::exception& e) {
       spdlog::error("{}: {}", node.participant.name, e.what());
@@ -178,7 +191,7 @@ int main(int argc, char** argv) {
     }
     fs::path metrics = node.config_file;
     metrics.replace_extension(".metrics.json");
-    write_metrics(metrics, ct, sim->contact_onsets(), sim->path_finished());
+    write_metrics(metrics, ct, sim->contact_onsets(), sim->path_finished(), land_crossings.size());
     spdlog::info("{}: finished, {} seabed contacts", node.participant.name, sim->contact_onsets());
     return 0;
   } catch (const std::exception& e) {
