@@ -76,7 +76,19 @@ UpdateReport Estimator::update(const Meas& meas, const terrain::Map& map) {
     std::erase_if(clean.beams, [](const MeasBeam& b) { return !b.d_N_m.allFinite() || !std::isfinite(b.var_depth_m2); });
     use = &clean;
   }
+  // Holes of the DTM (land, survey gaps) at the current estimate: counted, skipped by every filter.
+  const Eigen::Vector2d delta = do_estimate().delta_NE_m;
+  const terrain::NorthEast p_nav = map.frame().to_local(terrain::GeoPoint{use->lat_rad, use->lon_rad});
+  hole_points_.resize(use->beams.size());
+  for (std::size_t i = 0; i < use->beams.size(); ++i) {
+    hole_points_[i] = {p_nav.north_m + delta.x() + use->beams[i].d_N_m.x(), p_nav.east_m + delta.y() + use->beams[i].d_N_m.y()};
+  }
+  map.query_batch(hole_points_, terrain::MapFields::kDepth, hole_samples_);
+  const auto in_holes = static_cast<std::size_t>(std::count(hole_samples_.status.begin(), hole_samples_.status.end(),
+                                                            terrain::MapStatus::kNoData));
+  counters_.beams_in_dtm_holes += in_holes;
   rep = do_update(*use, map);
+  rep.beams_in_dtm_holes = in_holes;
   if (!rep.applied) {
     ++counters_.skipped_off_map;
     last_off_map_ = true;

@@ -55,6 +55,9 @@ struct Counters {
   std::size_t skipped_bad_nav = 0;
   std::size_t skipped_out_of_order = 0;
   std::size_t resamples = 0;  ///< particle filters
+  /// Beams whose footprint (placed at the estimate before the update) fell in a hole of the DTM:
+  /// every filter skips a beam for each hypothesis where the Map answers no data, never reads it.
+  std::size_t beams_in_dtm_holes = 0;
   std::size_t skipped() const {
     return skipped_no_valid_beams + skipped_off_map + skipped_bad_nav + skipped_out_of_order;
   }
@@ -65,6 +68,7 @@ struct UpdateReport {
   std::string skipped;        ///< why not applied ("" if applied)
   std::size_t beams_used = 0;
   double chi2_per_beam = 0.0; ///< fit at the estimate (status logic)
+  std::size_t beams_in_dtm_holes = 0;  ///< at the estimate before the update (Counters)
 };
 
 /// A picture of the belief (FilterSnapshot): a density grid or a particle cloud, in delta space.
@@ -122,6 +126,8 @@ class Estimator {
   bool reset_done_ = false;
   bool last_off_map_ = false;
   int high_chi2_run_ = 0;
+  terrain::MapSamples hole_samples_;
+  std::vector<terrain::NorthEast> hole_points_;
 };
 
 /// The estimator of a configuration (validated first; throws std::invalid_argument).

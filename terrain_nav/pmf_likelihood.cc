@@ -64,6 +64,17 @@ void accumulate_row_strided(const float* dA, const float* dB, const float* vA, c
   }
 }
 
+/// Fractions within 1e-6 of 0 or 1 become exactly 0 (moving to the next node for 1).
+void snap_to_corner(double& f, int& base) {
+  constexpr double kSnap = 1e-6;
+  if (f < kSnap) {
+    f = 0.0;
+  } else if (f > 1.0 - kSnap) {
+    f = 0.0;
+    ++base;
+  }
+}
+
 std::pair<double, double> min_max(const std::vector<double>& v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return {*lo, *hi};
@@ -152,6 +163,8 @@ void GridLikelihood::build_lattice(const terrain::Map& map, const terrain::North
   const std::size_t n = lattice.size();
   lat_depth_.resize(n);
   lat_var_.resize(n);
+  lattice_has_holes_ = std::find(samples_.status.begin(), samples_.status.end(), terrain::MapStatus::kNoData) !=
+                       samples_.status.end();
   for (std::size_t i = 0; i < n; ++i) {
     if (samples_.status[i] == terrain::MapStatus::kOk) {
       lat_depth_[i] = static_cast<float>(samples_.depth_m[i]);
@@ -193,7 +206,14 @@ void GridLikelihood::stats(const terrain::Map& map, const terrain::NorthEast& ce
       const double u = std::max(0.0, (beams.north_m[b] - n_lo) / lat_dn_), v = std::max(0.0, (beams.east_m[b] - e_lo) / lat_de_);
       base_r[b] = static_cast<int>(std::floor(u));
       base_c[b] = static_cast<int>(std::floor(v));
-      const double fn = u - base_r[b], fe = v - base_c[b];
+      double fn = u - base_r[b], fe = v - base_c[b];
+      if (lattice_has_holes_) {
+        // A hole corner must never leak into a valid-looking variance through a weight of 1e-15
+        // (1e20 x 1e-15 < kValidVarMax, and the second-order log below then explodes): snap
+        // weights under 1e-6 of a lattice cell (micrometres) to a corner.
+        snap_to_corner(fn, base_r[b]);
+        snap_to_corner(fe, base_c[b]);
+      }
       bw[b] = {static_cast<float>((1 - fn) * (1 - fe)), static_cast<float>((1 - fn) * fe),
                static_cast<float>(fn * (1 - fe)), static_cast<float>(fn * fe), static_cast<float>(beams.z_m[b]),
                static_cast<float>(beams.var_m2[b]), static_cast<float>(1.0 / (beams.var_m2[b] + vbar))};

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/terrain/make_map.h"
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/terrain_navigator.h"
 #include "tests/terrain_nav/nav_sim.h"
@@ -257,6 +258,35 @@ TEST_P(EstimatorContract, BadInputIsSkippedCountedAndSurvived) {
   ASSERT_TRUE(last.has_value());
   const double err = (last->estimate.delta_NE_m - spec.nav_error_NE_m).norm();
   EXPECT_LT(err, 10.0) << "the filter keeps running after bad input";
+}
+
+TEST_P(EstimatorContract, BeamsOverDtmHolesAreSkippedCountedAndNeverFused) {
+  // Two 30 m holes in the DTM (land, survey gaps): one on the true track, one on the navigated one.
+  const test::World& w = rough();
+  auto holed = std::make_shared<terrain::Grid>(*w.dtm);
+  for (int r = 0; r < holed->rows(); ++r) {
+    for (int c = 0; c < holed->cols(); ++c) {
+      const terrain::NorthEast p = holed->node_position(r, c);
+      if (std::hypot(p.north_m + 230.0, p.east_m + 230.0) < 30.0 || std::hypot(p.north_m + 290.0, p.east_m + 160.0) < 30.0) {
+        holed->set_depth_m(r, c, terrain::Grid::kNoData);
+      }
+    }
+  }
+  test::World h = w;
+  h.dtm = holed;
+  h.dtm_map = terrain::make_map(holed, terrain::Interpolation::kBilinear, terrain::MapErrorModel{0.0, 0.0});
+  test::RunSpec spec;
+  spec.pings = 100;
+  const RunResult r = run(GetParam(), h, test::dvl(), spec, dvl_config());
+  ASSERT_TRUE(r.any_fix);
+  std::printf("[holes] %-22s error %.2f m, %zu beams in DTM holes, %zu updates\n", GetParam().label.c_str(), r.error_m,
+              r.counters.beams_in_dtm_holes, r.counters.updates);
+  EXPECT_GT(r.counters.beams_in_dtm_holes, 0U);
+  EXPECT_TRUE(r.last.estimate.delta_NE_m.allFinite());
+  EXPECT_TRUE(r.last.estimate.cov_NE_m2.allFinite());
+  EXPECT_LT(r.error_m, 15.0);
+  // Without holes nothing is counted.
+  EXPECT_EQ(run(GetParam(), w, test::dvl(), spec, dvl_config()).counters.beams_in_dtm_holes, 0U);
 }
 
 TEST_P(EstimatorContract, FollowsANavigationJump) {
