@@ -32,3 +32,4 @@ add_dependencies(external_equipment_test example_dvl_publisher)
 # The soak test: 2 simulated hours of the closed loop (several minutes of wall time): ctest -L soak.
 terrlab_test(soak_test SOURCES soak_test.cc DEPS terrlab_test_command nlohmann_json::nlohmann_json LABELS soak TIMEOUT 2400)
 add_dependencies(soak_test terrlab)
+terrlab_integration_test(survey_test nlohmann_json::nlohmann_json GDAL::GDAL)

@@ -4,6 +4,7 @@
 /// and a coarse regional background in another CRS. Values are elevations (GeoTIFF convention):
 /// depth = -value; nodata -9999.
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,10 +42,11 @@ inline bool survey_has_data(SurveyShape shape, double x_m, double y_m) {
 }
 
 /// Writes a GeoTIFF in UTM 31N (EPSG:32631) centred at easting 517000, northing 4657000 (near the
-/// Medes Islands), `cells` x `cells` of `spacing_m`, north-up. x/y above are metres from the centre.
-/// Returns "" if GDAL could not write it.
-inline std::string write_utm_survey(const std::string& path, SurveyShape shape, int cells = 81,
-                                    double spacing_m = 10.0) {
+/// Medes Islands), `cells` x `cells` of `spacing_m`, north-up, with depth(x, y) where has_data(x, y)
+/// (x east, y north, metres from the centre). Returns "" if GDAL could not write it.
+inline std::string write_utm_raster(const std::string& path, int cells, double spacing_m,
+                                    const std::function<double(double, double)>& depth_m,
+                                    const std::function<bool(double, double)>& has_data) {
   GDALAllRegister();
   GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
   std::unique_ptr<GDALDataset> ds(gtiff->Create(path.c_str(), cells, cells, 1, GDT_Float32, nullptr));
@@ -60,8 +62,7 @@ inline std::string write_utm_survey(const std::string& path, SurveyShape shape, 
     for (int c = 0; c < cells; ++c) {
       const double x = -half + (c + 0.5) * spacing_m;
       const double y = half - (r + 0.5) * spacing_m;
-      v[static_cast<std::size_t>(r * cells + c)] =
-          survey_has_data(shape, x, y) ? static_cast<float>(-survey_depth_m(x, y)) : -9999.0F;
+      v[static_cast<std::size_t>(r * cells + c)] = has_data(x, y) ? static_cast<float>(-depth_m(x, y)) : -9999.0F;
     }
   }
   GDALRasterBand* band = ds->GetRasterBand(1);
@@ -70,6 +71,13 @@ inline std::string write_utm_survey(const std::string& path, SurveyShape shape, 
     return {};
   }
   return path;
+}
+
+/// The shapes above over survey_depth_m.
+inline std::string write_utm_survey(const std::string& path, SurveyShape shape, int cells = 81,
+                                    double spacing_m = 10.0) {
+  return write_utm_raster(path, cells, spacing_m, survey_depth_m,
+                          [shape](double x, double y) { return survey_has_data(shape, x, y); });
 }
 
 /// A coarse background over (and beyond) the same area in WGS84 geographic (EPSG:4326), about 40 m
