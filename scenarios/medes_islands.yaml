@@ -15,12 +15,12 @@ terrain:
   dtm: {from: truth, spacing_m: 10, node_std_m: 0.3, interpolation: bilinear}
 vehicle:
   model: remus100
-  start: {north_m: -700, east_m: 420, depth_m: 20, heading_deg: 0, speed_mps: 1.5}
+  start: {north_m: -700, east_m: 490, depth_m: 20, heading_deg: 0, speed_mps: 1.5}
   guidance:
     steer_on: nav
     altitude_m: 15
     speed_mps: 1.5
-    waypoints: [{north_m: 700, east_m: 420}]
+    waypoints: [{north_m: 700, east_m: 490}]
 ins:
   model: strapdown
   aiding: [pmf]

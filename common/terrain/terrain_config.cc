@@ -223,8 +223,13 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
       std::string nodata = "error";
       t.get("nodata", nodata, Check::choices({"error", "land", "fill"}));
       c.truth.nodata = nodata == "land" ? NodataPolicy::kLand : nodata == "fill" ? NodataPolicy::kFill : NodataPolicy::kError;
-      if (t.has("land_elevation_m") && c.truth.nodata != NodataPolicy::kLand) t.fail("land_elevation_m", "only with nodata: land");
-      t.get("land_elevation_m", c.truth.land_elevation_m, Check::range(0.0, 9000.0));
+      // Read (and so written into the resolved scenario) only with land, so the participants' copies
+      // of the section stay valid.
+      if (c.truth.nodata == NodataPolicy::kLand) {
+        t.get("land_elevation_m", c.truth.land_elevation_m, Check::range(0.0, 9000.0));
+      } else if (t.has("land_elevation_m")) {
+        t.fail("land_elevation_m", "only with nodata: land");
+      }
       if (t.has("background")) {
         if (c.truth.nodata != NodataPolicy::kFill) t.fail("background", "only with nodata: fill");
         Section b = t.section("background");

@@ -110,8 +110,9 @@ TEST(Survey, SwathSurveyWithMostlyNodataFilledRunsTheClosedLoopAndTheFiltersSkip
          "terrain:\n  truth: {source: file, path: swath.tif, nodata: fill}\n"
          "  dtm: {from: truth, spacing_m: 10, node_std_m: 0.3}\n"
          "vehicle:\n  model: remus100\n"
-         "  start: {north_m: -500, east_m: -500, depth_m: 60, heading_deg: 45, speed_mps: 1.5}\n"
-         "  guidance: {steer_on: nav, altitude_m: 20, speed_mps: 1.5, waypoints: [{north_m: 700, east_m: 700}]}\n";
+         // Along the swath, 170 m off its centre line: the multibeam's outer beams reach past its edge.
+         "  start: {north_m: -620, east_m: -380, depth_m: 60, heading_deg: 45, speed_mps: 1.5}\n"
+         "  guidance: {steer_on: nav, altitude_m: 20, speed_mps: 1.5, waypoints: [{north_m: 580, east_m: 820}]}\n";
     // ins, sensors and navigation as in the Medes scenario.
     f << scenario.substr(scenario.find("\nins:") + 1);
   }

@@ -252,6 +252,22 @@ TEST(TruthNodata, KeysOutOfPlaceAreErrors) {
   EXPECT_NE(config_error([&] { validate_terrain(junk_bg); }).find("terrain.truth.background.path"), std::string::npos);
 }
 
+TEST(TruthNodata, TheResolvedSectionReadsBackAsIs) {
+  // What the runner hands each participant: the section with every default filled in.
+  TempDir dir("nodata_resolved");
+  const std::string survey = testing::write_utm_survey(dir.file("swath.tif"), SurveyShape::kSwath);
+  for (const char* policy : {"error", "land", "fill"}) {
+    auto doc = config::Document::from_string(
+        "terrain:\n  truth: {source: file, path: " + survey + ", nodata: " + policy + "}\n", "survey.yaml");
+    auto root = doc.root();
+    read_terrain_config(root.section("terrain"));
+    root.finish();
+    const std::string resolved = doc.resolved_text();
+    EXPECT_EQ(resolved.find("land_elevation_m") != std::string::npos, std::string(policy) == "land") << resolved;
+    EXPECT_NO_THROW(parse(resolved)) << policy << ":\n" << resolved;
+  }
+}
+
 TEST(TruthNodata, MedesIslandsAsLand) {
   const std::string medes = testing::shared_data("medes/medes_bathy_10m_utm31n.asc");
   if (medes.empty()) GTEST_SKIP() << "no ../shared/data/medes";
