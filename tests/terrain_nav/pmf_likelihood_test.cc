@@ -1,10 +1,13 @@
 /// The grid likelihood: the streaming lattice lookup against the Map's own answers (exact), the
 /// relative/absolute/bias forms from the stats against the per-beam residual path, off-map beams.
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "common/core/random_stream.h"
+#include "common/terrain/make_map.h"
 #include "terrain_nav/pmf_likelihood.h"
 #include "tests/terrain_nav/nav_sim.h"
 
@@ -61,6 +64,45 @@ TEST_F(Likelihood, LatticeAgreesWithExactLookups) {
     for (std::size_t k = 0; k < exact.size(); ++k) max_ds1 = std::max(max_ds1, static_cast<double>(std::abs(exact.s1[k] / exact.s0[k] - lattice.s1[k] / lattice.s0[k])));
     EXPECT_LT(max_ds1, 0.3) << "cell " << cell;
     EXPECT_EQ(*std::min_element(lattice.n.begin(), lattice.n.end()), 16.0F);
+  }
+}
+
+TEST_F(Likelihood, LatticeAgreesWithExactLookupsOverDtmHoles) {
+  // A DTM with holes (land, survey gaps) and beams a hair off the lattice lines (as real footprints
+  // often are): a hole corner must not leak into a cell through a ~1e-10 weight (it once gave cells a
+  // log-likelihood of +1e12 and the PMF slid into the hole).
+  auto holed = std::make_shared<terrain::Grid>(*world().dtm);
+  const terrain::NorthEast centre{100.0, -50.0};
+  for (int r = 0; r < holed->rows(); ++r) {
+    for (int c = 0; c < holed->cols(); ++c) {
+      const terrain::NorthEast p = holed->node_position(r, c);
+      if (std::hypot(p.north_m - 120.0, p.east_m + 40.0) < 25.0 || std::hypot(p.north_m - 60.0, p.east_m + 90.0) < 12.0) {
+        holed->set_depth_m(r, c, terrain::Grid::kNoData);
+      }
+    }
+  }
+  const auto map = terrain::make_map(holed, terrain::Interpolation::kBilinear, terrain::MapErrorModel{0.2, 0.0});
+  BeamSoA beams = some_beams(16, 1);
+  for (std::size_t b = 0; b < beams.size(); ++b) {
+    beams.north_m[b] = -40.0 + 2.5 * static_cast<double>(b) + 1e-10 * static_cast<double>(b);
+    beams.east_m[b] = 30.0 - 5.0 * static_cast<double>(b % 5) - 1e-11 * static_cast<double>(b);
+  }
+  const terrain::OffsetGrid cells{-60, -60, 2.5, 2.5, 49, 49};
+  GridLikelihood lik;
+  CellStats exact, lattice;
+  lik.stats(*map, centre, cells, beams, MapLookup::kExact, 2.5, exact);
+  lik.stats(*map, centre, cells, beams, MapLookup::kLattice, 2.5, lattice);
+  std::vector<double> le, ll;
+  gaussian_loglik(exact, ProfileMode::kRelativeMean, 0.0, le);
+  gaussian_loglik(lattice, ProfileMode::kRelativeMean, 0.0, ll);
+  ASSERT_LT(*std::min_element(lattice.n.begin(), lattice.n.end()), 16.0F) << "the holes must be met";
+  const double max_exact = *std::max_element(le.begin(), le.end());
+  const double max_lattice = *std::max_element(ll.begin(), ll.end());
+  EXPECT_LT(std::abs(max_lattice - max_exact), 5.0) << max_lattice << " vs " << max_exact;
+  for (std::size_t k = 0; k < ll.size(); ++k) {
+    ASSERT_TRUE(std::isfinite(ll[k])) << k;
+    // Missing decisions agree but for beams within 1e-6 of a lattice cell of a hole's edge.
+    EXPECT_NEAR(lattice.n[k], exact.n[k], 2.0F) << k;
   }
 }
 
