@@ -89,6 +89,22 @@ TEST(Survey, VehicleSteeredIntoAnIslandRecordsContactAndIsWarned) {
   EXPECT_GE(v["vehicle"]["seabed_contacts"].get<int>(), 1);
 }
 
+TEST(Survey, NavoBagWithHalfItsRasterEmptyFilledRunsTheClosedLoop) {
+  if (!fs::exists(fs::path(TERRLAB_SOURCE_DIR) / "../shared/data/navo_bag/JD211_public_Release_1-4_UTM.bag")) {
+    GTEST_SKIP() << "no ../shared/data/navo_bag";
+  }
+  const auto out = fresh_dir();
+  const auto r = run_scenario(std::string(TERRLAB_SOURCE_DIR) + "/scenarios/navo_swath.yaml", out,
+                              {"--set", "duration_s=300"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = nlohmann::json::parse(read_file(out / "metrics.json"));
+  expect_finite_estimators(m);
+  const std::string log = read_file(out / "logs" / "vehicle_sim.log");
+  EXPECT_NE(log.find("smooth"), std::string::npos) << log;
+  // A nearly flat seabed: no fix, but no overconfidence either.
+  for (const auto& [name, e] : m["estimators"].items()) EXPECT_EQ(e["overconfident_fixes"].get<int>(), 0) << name;
+}
+
 /// A rough seabed for a swath 400 m wide along the north-east diagonal of a 2.4 km raster (77 % nodata).
 double swath_depth_m(double x, double y) {
   return 80.0 + 10.0 * std::sin(x / 150.0) * std::cos(y / 120.0) + 4.0 * std::sin(x / 37.0 + y / 53.0) +

@@ -3,6 +3,7 @@
 // Medes survey of ../shared/data (islands as nodata).
 #include "common/terrain/nodata_fill.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -287,6 +288,29 @@ TEST(TruthNodata, MedesIslandsAsLand) {
   // Smooth fill of the islands as well.
   const auto filled = build_truth(parse("terrain:\n  truth: {source: file, path: " + medes + ", nodata: fill}\n"), 1);
   EXPECT_EQ(filled->nodata_count(), 0U);
+}
+
+TEST(TruthNodata, NavoBagSwathWithMostlyNodataIsFilled) {
+  // The NAVOCEANO BAG: a multibeam survey whose raster is more than half empty.
+  const std::string bag = testing::shared_data("navo_bag/JD211_public_Release_1-4_UTM.bag");
+  if (bag.empty()) GTEST_SKIP() << "no ../shared/data/navo_bag";
+  const TerrainConfig c = parse("terrain:\n  truth: {source: file, path: " + bag + ", nodata: fill}\n"
+                                "  dtm: {from: truth, spacing_m: 10, node_std_m: 0.3}\n");
+  const auto surveyed = build_truth_as_surveyed(c, 1);
+  const double share = static_cast<double>(surveyed->nodata_count()) / static_cast<double>(surveyed->geometry().node_count());
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto truth = build_truth(c, 1);
+  const double fill_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "NAVO BAG: " << surveyed->rows() << " x " << surveyed->cols() << " nodes, " << 100.0 * share
+            << " % without data; truth with the fill built in " << fill_s << " s (read + grid + fill)\n";
+  EXPECT_GT(share, 0.5);
+  EXPECT_EQ(truth->nodata_count(), 0U);
+  const auto [lo, hi] = truth->depth_range_m();
+  const auto [slo, shi] = surveyed->depth_range_m();
+  EXPECT_GE(lo, slo - 1e-3);  // inverse-distance fill stays within the data's range
+  EXPECT_LE(hi, shi + 1e-3);
+  const auto dtm = build_dtm(c, *truth, 1);
+  EXPECT_GT(static_cast<double>(dtm->nodata_count()) / static_cast<double>(dtm->geometry().node_count()), 0.4);
 }
 
 }  // namespace
