@@ -291,10 +291,11 @@ TEST(TruthNodata, MedesIslandsAsLand) {
 }
 
 TEST(TruthNodata, NavoBagSwathWithMostlyNodataIsFilled) {
-  // The NAVOCEANO BAG: a multibeam survey whose raster is more than half empty.
+  // The NAVOCEANO BAG: a multibeam survey whose raster is more than half empty. Gridded at 10 m as in
+  // scenarios/navo_swath.yaml (at its native 2 m, 2.3 M nodes, the fill took 21-31 s on this machine).
   const std::string bag = testing::shared_data("navo_bag/JD211_public_Release_1-4_UTM.bag");
   if (bag.empty()) GTEST_SKIP() << "no ../shared/data/navo_bag";
-  const TerrainConfig c = parse("terrain:\n  truth: {source: file, path: " + bag + ", nodata: fill}\n"
+  const TerrainConfig c = parse("terrain:\n  truth: {source: file, path: " + bag + ", spacing_m: 10, nodata: fill}\n"
                                 "  dtm: {from: truth, spacing_m: 10, node_std_m: 0.3}\n");
   const auto surveyed = build_truth_as_surveyed(c, 1);
   const double share = static_cast<double>(surveyed->nodata_count()) / static_cast<double>(surveyed->geometry().node_count());
