@@ -3,7 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/core/rotations.h"
+
 namespace terrlab::vehicle {
+
+std::vector<Waypoint> guidance_path(const GuidanceConfig& gc, const Waypoint& centre) {
+  std::vector<Waypoint> path;
+  if (gc.lawnmower) {
+    const LawnmowerConfig& l = *gc.lawnmower;
+    path = lawnmower_waypoints({{centre.north_m + l.north_m, centre.east_m + l.east_m}, deg_to_rad(l.heading_deg),
+                                l.leg_length_m, l.spacing_m, l.legs, l.to_starboard});
+  } else {
+    for (const auto& w : gc.waypoints) path.push_back({centre.north_m + w.north_m, centre.east_m + w.east_m});
+  }
+  return path;
+}
+
+std::vector<Waypoint> planned_track(const VehicleConfig& config, const terrain::Grid& truth) {
+  const terrain::GridGeometry& g = truth.geometry();
+  const Waypoint centre{0.5 * (g.north0_m + g.north_max_m()), 0.5 * (g.east0_m + g.east_max_m())};
+  const StartConfig& st = config.start;
+  Waypoint start{centre.north_m + st.north_m.value_or(0.0), centre.east_m + st.east_m.value_or(0.0)};
+  if (st.lat_deg && st.lon_deg) {
+    const terrain::NorthEast ne = truth.frame().to_local({deg_to_rad(*st.lat_deg), deg_to_rad(*st.lon_deg)});
+    start = {ne.north_m, ne.east_m};
+  }
+  std::vector<Waypoint> track{start};
+  const std::vector<Waypoint> path = guidance_path(config.guidance, centre);
+  track.insert(track.end(), path.begin(), path.end());
+  return track;
+}
 
 std::vector<LandCrossing> find_land_crossings(const std::vector<Waypoint>& path, const terrain::Grid& truth) {
   std::vector<LandCrossing> out;

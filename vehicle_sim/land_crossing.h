@@ -9,8 +9,16 @@
 
 #include "common/terrain/grid.h"
 #include "vehicle_sim/lawnmower.h"
+#include "vehicle_sim/vehicle_config.h"
 
 namespace terrlab::vehicle {
+
+/// The path guidance follows, in the terrain frame (north/east from the frame origin): the waypoints or
+/// the lawnmower's, from the terrain centre (what VehicleSimulator steers along). Empty without either.
+std::vector<Waypoint> guidance_path(const GuidanceConfig& guidance, const Waypoint& terrain_centre);
+
+/// The whole planned track: the start position (vehicle.start) and then guidance_path.
+std::vector<Waypoint> planned_track(const VehicleConfig& config, const terrain::Grid& truth);
 
 /// The first land point of one leg of the path.
 struct LandCrossing {

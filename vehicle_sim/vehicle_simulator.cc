@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/config/config.h"
+#include "vehicle_sim/land_crossing.h"
 
 namespace terrlab::vehicle {
 namespace {
@@ -70,13 +71,7 @@ VehicleSimulator::VehicleSimulator(const VehicleConfig& config, const VehiclePar
   dyn_.reset({north, east, st.depth_m}, Euler{0, 0, deg_to_rad(st.heading_deg)}, nu);
 
   const GuidanceConfig& gc = config.guidance;
-  if (gc.lawnmower) {
-    const LawnmowerConfig& l = *gc.lawnmower;
-    path_ = lawnmower_waypoints({{centre_.north_m + l.north_m, centre_.east_m + l.east_m},
-                                 deg_to_rad(l.heading_deg), l.leg_length_m, l.spacing_m, l.legs, l.to_starboard});
-  } else {
-    for (const auto& w : gc.waypoints) path_.push_back({centre_.north_m + w.north_m, centre_.east_m + w.east_m});
-  }
+  path_ = guidance_path(gc, centre_);
   if (!path_.empty()) {
     guidance_.emplace(path_, LosSettings{gc.lookahead_m, gc.acceptance_radius_m, gc.integral_gain});
     guidance_->start(north, east);

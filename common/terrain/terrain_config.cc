@@ -381,9 +381,10 @@ std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64
   return std::make_shared<const Grid>(std::move(grid));
 }
 
-void validate_terrain(const TerrainConfig& config) {
+std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config) {
   // A file truth does not depend on the seed.
-  if (config.truth.source == TruthSource::kFile) build_truth(config, 0);
+  std::shared_ptr<const Grid> truth;
+  if (config.truth.source == TruthSource::kFile) truth = build_truth(config, 0);
   if (!config.dtm.background_paths.empty()) {
     try {
       read_rasters(as_strings(config.dtm.background_paths));
@@ -391,6 +392,7 @@ void validate_terrain(const TerrainConfig& config) {
       rethrow_as_config(config.dtm.background_where, "terrain.dtm.background.path", e);
     }
   }
+  return truth;
 }
 
 std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed) {

@@ -130,7 +130,8 @@ std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config,
 /// What the scenario loader checks before any process starts: builds the truth of a file source
 /// (so holes with nodata: error, unreadable background files and unfillable holes are exit-2
 /// errors naming the key) and reads the DTM's background files. Synthetic truths are not built.
-void validate_terrain(const TerrainConfig& config);
+/// Returns the truth it built (file sources), null otherwise.
+std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config);
 
 /// The DTM grid the filters carry (never the truth itself unless dtm.from: truth with node_std_m: 0),
 /// noise from RandomStream(seed, "terrain/dtm"). A DTM from a file is laid in the truth's frame

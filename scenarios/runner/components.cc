@@ -1,11 +1,15 @@
 #include "scenarios/runner/components.h"
 
+#include <memory>
 #include <set>
+
+#include <spdlog/spdlog.h>
 
 #include "common/terrain/terrain_config.h"
 #include "ins_bridge/ins_config.h"
 #include "sensor_sim/sensor_config.h"
 #include "terrain_nav/estimator_config.h"
+#include "vehicle_sim/land_crossing.h"
 #include "vehicle_sim/trajectory_file.h"
 #include "vehicle_sim/vehicle_config.h"
 
@@ -54,9 +58,22 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
 
 void read_component_sections(config::Section root, const fs::path& scenario_dir) {
   // The truth of a file is built here, so holes without a nodata policy are exit 2 before any start.
-  if (root.has("terrain")) terrain::validate_terrain(terrain::read_terrain_config(root.section("terrain"), scenario_dir));
+  std::shared_ptr<const terrain::Grid> truth;
+  if (root.has("terrain")) truth = terrain::validate_terrain(terrain::read_terrain_config(root.section("terrain"), scenario_dir));
   if (root.has("vehicle")) {
     const auto v = vehicle::read_vehicle_config(root.section("vehicle"));
+    // Land (terrain.truth.nodata: land) on the planned track: said here, on the terminal, before the run.
+    if (truth && !v.trajectory) {
+      const auto track = vehicle::planned_track(v, *truth);
+      const terrain::GridGeometry& g = truth->geometry();
+      const double centre_n = 0.5 * (g.north0_m + g.north_max_m()), centre_e = 0.5 * (g.east0_m + g.east_max_m());
+      for (const auto& c : vehicle::find_land_crossings(track, *truth)) {
+        spdlog::warn("{}: key 'vehicle.guidance': the planned track crosses land on the leg to path point {} of {}, "
+                     "first at north {:.1f} m, east {:.1f} m from the terrain centre ({:.1f} m above the datum)",
+                     root.where("vehicle"), c.leg, track.size() - 1, c.at.north_m - centre_n, c.at.east_m - centre_e,
+                     -c.depth_m);
+      }
+    }
     if (v.trajectory) {
       double duration_s = 0;
       root.get("duration_s", duration_s);

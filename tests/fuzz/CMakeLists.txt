@@ -25,6 +25,7 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
   ${PROJECT_SOURCE_DIR}/vehicle_sim/ocean_current.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/trajectory_file.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/seabed_surface.cc
+  ${PROJECT_SOURCE_DIR}/vehicle_sim/land_crossing.cc
   ${PROJECT_SOURCE_DIR}/sensor_sim/sensor_config.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/ins_config.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/imu_errors.cc
@@ -33,7 +34,7 @@ add_library(terrlab_fuzz_scenario_sources OBJECT
 target_include_directories(terrlab_fuzz_scenario_sources PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(terrlab_fuzz_scenario_sources PRIVATE ${TERRLAB_WARNINGS})
 target_compile_definitions(terrlab_fuzz_scenario_sources PRIVATE TERRLAB_VEHICLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/vehicle_sim/vehicles")
-target_link_libraries(terrlab_fuzz_scenario_sources PRIVATE terrlab_terrain terrlab_config terrlab_core terrlab_dds Eigen3::Eigen yaml-cpp)
+target_link_libraries(terrlab_fuzz_scenario_sources PRIVATE terrlab_terrain terrlab_config terrlab_core terrlab_dds Eigen3::Eigen yaml-cpp spdlog::spdlog)
 terrlab_fuzzer(scenario_fuzzer SOURCES scenario_fuzzer.cc
   DEPS terrlab_fuzz_scenario_sources terrlab_terrain terrlab_config terrlab_core terrlab_dds yaml-cpp)
 

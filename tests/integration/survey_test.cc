@@ -24,9 +24,11 @@ bool have_medes() {
 }
 
 CommandResult run_scenario(const std::string& scenario, const fs::path& out, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {bin("terrlab"), "run", scenario, "--out", out.string(), "--set", "output.report=false"};
+  // Generous timeouts: the machine is shared (load 40 was seen while these ran).
+  std::vector<std::string> argv = {bin("terrlab"), "run", scenario, "--out", out.string(), "--set", "output.report=false",
+                                   "--set", "run.step_timeout_s=30", "--set", "run.ready_timeout_s=120"};
   argv.insert(argv.end(), extra.begin(), extra.end());
-  return run(argv, std::chrono::seconds(280));
+  return run(argv, std::chrono::seconds(290));
 }
 
 /// Beams in DTM holes over every estimator (terrain_nav's own metrics beside its config file).

@@ -111,9 +111,7 @@ int main(int argc, char** argv) {
                    params.name, vehicle::vehicle_file(config, executable_dir()).string(), config.rate_hz,
                    sim->steers_on_nav() ? "nav" : "truth", sim->path().size(), truth->source());
       // From the start to the first waypoint, then along the path.
-      std::vector<vehicle::Waypoint> planned{{sim->truth().p_N_m.x(), sim->truth().p_N_m.y()}};
-      planned.insert(planned.end(), sim->path().begin(), sim->path().end());
-      land_crossings = vehicle::find_land_crossings(planned, *truth);
+      land_crossings = vehicle::find_land_crossings(vehicle::planned_track(config, *truth), *truth);
       for (const auto& c : land_crossings) {
         spdlog::warn("{}: the planned path crosses land on the leg to waypoint {} (path point {} of {}), first at "
                      "north {:.1f} m, east {:.1f} m (terrain {:.1f} m above the datum): the hull will hit the coast",
