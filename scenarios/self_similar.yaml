@@ -1,8 +1,9 @@
-# A hard case: self-similar terrain. Parallel ridges 5 m high every 80 m, running north-south, cover the
-# whole area: a profile across them matches the DTM equally well every 80 m east, and along them it
-# carries no east information at all. An honest estimator reports the ambiguity as a large (multimodal)
-# covariance instead of picking one ridge (metrics: nees_over_999_pct, divergence_events). Same vehicle, INS, sensors and
-# estimators as the default scenario; the legs run east-west, across the ridges.
+# A hard case: self-similar terrain. Parallel ridges 5 m high every 80 m cover the whole area; with
+# azimuth_deg 0 the depth varies along north, so the crests run east-west. The legs run east-west, along
+# the crests: the beams of a ping span a few metres north, which pins north only modulo 80 m, and nothing
+# tells east. An honest estimator reports the ambiguity as a large (multimodal) covariance instead of
+# picking one ridge (metrics: nees_over_999_pct, divergence_events); the PCRB, a local bound, sees the
+# north slope but not the 80 m ambiguity. Same vehicle, INS, sensors and estimators as the default scenario.
 name: self_similar
 seed: 1
 duration_s: 600
