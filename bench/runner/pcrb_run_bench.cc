@@ -34,9 +34,15 @@ void BM_PcrbOfOneHourRun(benchmark::State& state) {
   }
   nlohmann::ordered_json estimators;
   for (auto _ : state) {
+    // What write_run_outputs does for the bound: the one walk over the recording, the truth track and
+    // the PMF's fix errors, then the bound.
+    const runner::RecordedRun run = runner::read_recorded_run(run_dir / "record.mcap");
+    const auto truth = runner::truth_series(run.truth);
+    std::map<std::string, std::vector<eval::ErrorSample>> errors;
+    errors["pmf"] = eval::errors_against_truth(truth, runner::estimate_samples(run.fixes.at("pmf")));
     estimators = nlohmann::ordered_json::object();
     estimators["pmf"] = nlohmann::ordered_json::object();
-    runner::add_pcrb(run_dir, eval::EvaluationConfig{}.burn_in_s, estimators);
+    runner::add_pcrb(run_dir, run, truth, errors, eval::EvaluationConfig{}.burn_in_s, estimators);
   }
   const auto& pmf = estimators["pmf"];
   if (pmf["pcrb_rms_m"].is_number()) state.counters["pcrb_rms_m"] = pmf["pcrb_rms_m"].get<double>();

@@ -27,40 +27,19 @@ namespace {
 
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan"); }
 
+/// The recording as the bound replays it: the navigation and the sensor models as the node reads them.
 struct Recording {
-  std::vector<eval::TruthSample> truth;
+  const std::vector<eval::TruthSample>& truth;
   std::vector<nav::Nav> nav;
-  std::vector<msg::BathyPing> pings;
+  const std::vector<msg::BathyPing>& pings;
   std::map<std::string, nav::SensorModel> sensors;
-  std::map<std::string, std::vector<eval::EstimateSample>> fixes;
 };
 
-Recording read_recording(const fs::path& record) {
-  Recording r;
-  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
-    auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
-    if (topic.name == "VehicleTruth") {
-      const auto s = std::static_pointer_cast<msg::VehicleTruth>(sample());
-      r.truth.push_back({s->header().stamp_ns(), s->lat_rad(), s->lon_rad(), s->depth_m()});
-    } else if (topic.name == "NavSolution") {
-      r.nav.push_back(nav::from_message(*std::static_pointer_cast<msg::NavSolution>(sample())));
-    } else if (topic.name == "BathyPing") {
-      r.pings.push_back(*std::static_pointer_cast<msg::BathyPing>(sample()));
-    } else if (topic.name == "SensorInfo") {
-      const auto s = std::static_pointer_cast<msg::SensorInfo>(sample());
-      r.sensors[s->sensor()] = nav::sensor_model(*s);
-    } else if (topic.name == "PositionFix") {
-      const auto f = std::static_pointer_cast<msg::PositionFix>(sample());
-      eval::EstimateSample e;
-      e.t_ns = f->header().stamp_ns();
-      e.lat_rad = f->lat_rad();
-      e.lon_rad = f->lon_rad();
-      e.depth_m = f->depth_m();
-      const auto& c = f->cov_NED_m2();
-      e.cov_NE_m2 << c[0], c[1], c[3], c[4];
-      r.fixes[f->estimator()].push_back(e);
-    }
-  });
+Recording replay_view(const RecordedRun& run, const std::vector<eval::TruthSample>& truth) {
+  Recording r{truth, {}, run.pings, {}};
+  r.nav.reserve(run.nav.size());
+  for (const auto& n : run.nav) r.nav.push_back(nav::from_message(n));
+  for (const auto& s : run.sensor_info) r.sensors[s.sensor()] = nav::sensor_model(s);
   return r;
 }
 
@@ -154,10 +133,12 @@ PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std:
   return s;
 }
 
-void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimators) {
+void add_pcrb(const fs::path& run_dir, const RecordedRun& run, const std::vector<eval::TruthSample>& truth,
+              const std::map<std::string, std::vector<eval::ErrorSample>>& errors, double burn_in_s,
+              ordered_json& estimators) {
   if (estimators.empty()) return;
   // Each estimator's configuration; estimators of one run share their terrain, so each distinct DTM is
-  // built once, on another thread while the recording is read (both are pure: the result is the same).
+  // built once, each on a thread of its own (pure: the result is the same).
   struct Job {
     std::optional<nav::NodeConfig> config;
     std::string problem;
@@ -201,7 +182,7 @@ void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimator
       job.problem = e.what();
     }
   }
-  const Recording rec = read_recording(run_dir / "record.mcap");
+  const Recording rec = replay_view(run, truth);
   for (auto& [name, entry] : estimators.items()) {
     Job& job = jobs[name];
     std::optional<std::vector<nav::PcrbEpoch>> epochs;
@@ -216,9 +197,9 @@ void add_pcrb(const fs::path& run_dir, double burn_in_s, ordered_json& estimator
     if (!job.problem.empty()) spdlog::warn("pcrb: estimator '{}': no bound: {}", name, job.problem);
     if (!epochs) continue;
     write_csv(run_dir / ("pcrb_" + name + ".csv"), *epochs);
-    const auto fixes = rec.fixes.find(name);
-    if (fixes == rec.fixes.end()) continue;
-    const PcrbSummary s = summarize_pcrb(*epochs, eval::errors_against_truth(rec.truth, fixes->second), burn_in_s);
+    const auto fix_errors = errors.find(name);
+    if (fix_errors == errors.end()) continue;
+    const PcrbSummary s = summarize_pcrb(*epochs, fix_errors->second, burn_in_s);
     if (s.fixes == 0) spdlog::warn("pcrb: estimator '{}': no fix after burn-in ({} s)", name, burn_in_s);
     entry["pcrb_rms_m"] = json_of(s.pcrb_rms_m);
     entry["efficiency"] = json_of(s.efficiency);

@@ -18,9 +18,14 @@
 #include <optional>
 #include <vector>
 
+#include <map>
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "scenarios/runner/evaluation.h"
+#include "scenarios/runner/recorded_samples.h"
 #include "terrain_nav/pcrb.h"
 
 namespace terrlab::runner {
@@ -37,9 +42,12 @@ struct PcrbSummary {
 PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std::vector<eval::ErrorSample>& errors,
                            double burn_in_s);
 
-/// Computes the bound of every estimator named in `estimators` (metrics.json's object, keyed by name) and
-/// adds pcrb_rms_m and efficiency to its entry. Throws std::runtime_error naming the file on an unreadable
-/// recording or an unwritable CSV; a missing or unusable estimator configuration gives nulls instead.
-void add_pcrb(const std::filesystem::path& run_dir, double burn_in_s, nlohmann::ordered_json& estimators);
+/// Computes the bound of every estimator named in `estimators` (metrics.json's object, keyed by name) along
+/// the recorded run `rec` (the truth as `truth`, each estimator's fix errors in `errors`, all decoded once by
+/// write_run_outputs) and adds pcrb_rms_m and efficiency to its entry. Throws std::runtime_error naming the
+/// file on an unwritable CSV; a missing or unusable estimator configuration gives nulls instead.
+void add_pcrb(const std::filesystem::path& run_dir, const RecordedRun& rec, const std::vector<eval::TruthSample>& truth,
+              const std::map<std::string, std::vector<eval::ErrorSample>>& errors, double burn_in_s,
+              nlohmann::ordered_json& estimators);
 
 }  // namespace terrlab::runner

@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "common/dds/endpoints.h"
+
 namespace terrlab::runner {
 
 void for_each_recorded_sample(const std::filesystem::path& record,
@@ -18,6 +20,50 @@ void for_each_recorded_sample(const std::filesystem::path& record,
     auto it = topic_of.find(m.channel_id);
     if (it != topic_of.end()) fn(*it->second, m);
   });
+}
+
+RecordedRun read_recorded_run(const std::filesystem::path& record) {
+  RecordedRun r;
+  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
+    ++r.messages[topic.name];
+    auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
+    if (topic.name == "VehicleTruth") {
+      r.truth.push_back(*std::static_pointer_cast<msg::VehicleTruth>(sample()));
+    } else if (topic.name == "NavSolution") {
+      r.nav.push_back(*std::static_pointer_cast<msg::NavSolution>(sample()));
+    } else if (topic.name == "PositionFix") {
+      auto f = std::static_pointer_cast<msg::PositionFix>(sample());
+      r.fixes[f->estimator()].push_back(*f);
+    } else if (topic.name == "BathyPing") {
+      r.pings.push_back(*std::static_pointer_cast<msg::BathyPing>(sample()));
+    } else if (topic.name == "SensorInfo") {
+      r.sensor_info.push_back(*std::static_pointer_cast<msg::SensorInfo>(sample()));
+    }
+  });
+  return r;
+}
+
+std::vector<eval::TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth) {
+  std::vector<eval::TruthSample> out;
+  out.reserve(truth.size());
+  for (const auto& s : truth) out.push_back({s.header().stamp_ns(), s.lat_rad(), s.lon_rad(), s.depth_m()});
+  return out;
+}
+
+std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::PositionFix>& fixes) {
+  std::vector<eval::EstimateSample> out;
+  out.reserve(fixes.size());
+  for (const auto& f : fixes) {
+    eval::EstimateSample e;
+    e.t_ns = f.header().stamp_ns();
+    e.lat_rad = f.lat_rad();
+    e.lon_rad = f.lon_rad();
+    e.depth_m = f.depth_m();
+    const auto& c = f.cov_NED_m2();
+    e.cov_NE_m2 << c[0], c[1], c[3], c[4];
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace terrlab::runner

@@ -118,29 +118,18 @@ class Csv {
 
 void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
   const fs::path record = run_dir / "record.mcap";
-  std::vector<msg::VehicleTruth> truth;
-  std::vector<msg::NavSolution> nav;
-  std::map<std::string, std::vector<msg::PositionFix>> fixes;
-  std::map<std::string, uint64_t> messages;
-  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
-    ++messages[topic.name];
-    if (topic.name == "VehicleTruth") {
-      truth.push_back(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size())));
-    } else if (topic.name == "NavSolution") {
-      nav.push_back(*std::static_pointer_cast<msg::NavSolution>(dds::deserialize(topic, m.data.data(), m.data.size())));
-    } else if (topic.name == "PositionFix") {
-      auto f = std::static_pointer_cast<msg::PositionFix>(dds::deserialize(topic, m.data.data(), m.data.size()));
-      fixes[f->estimator()].push_back(*f);
-    }
-  });
-
-  std::vector<eval::TruthSample> truth_series;
+  RecordedRun rec = read_recorded_run(record);
+  const auto& truth = rec.truth;
+  const auto& nav = rec.nav;
+  const auto& fixes = rec.fixes;
+  const auto& messages = rec.messages;
+  const std::vector<eval::TruthSample> truth_track = truth_series(truth);
+  std::map<std::string, std::vector<eval::ErrorSample>> errors_of;  // by estimator, for the PCRB
   {
     Csv csv(run_dir / "truth.csv",
             "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,v_north_mps,v_east_mps,v_down_mps,altitude_m,"
             "altitude_valid,seabed_contact");
     for (const auto& s : truth) {
-      truth_series.push_back({s.header().stamp_ns(), s.lat_rad(), s.lon_rad(), s.depth_m()});
       csv.row() << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
                 << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ','
                 << num(s.heading_rad()) << ',' << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ','
@@ -202,7 +191,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
       e.cov_NE_m2 << s.cov_NE_m2()[0], s.cov_NE_m2()[1], s.cov_NE_m2()[2], s.cov_NE_m2()[3];
       est.push_back(e);
     }
-    const auto errors = eval::errors_against_truth(truth_series, est);
+    const auto errors = eval::errors_against_truth(truth_track, est);
     Csv csv(run_dir / "nav.csv",
             "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,north_std_m,east_std_m,depth_std_m,cov_nn_m2,"
             "cov_ne_m2,cov_ee_m2,fixes_accepted,fixes_rejected,north_error_m,east_error_m,horizontal_error_m,nees");
@@ -234,17 +223,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
 
   ordered_json estimators = ordered_json::object();
   for (const auto& [name, list] : fixes) {
-    std::vector<eval::EstimateSample> est;
-    for (const auto& f : list) {
-      eval::EstimateSample e;
-      e.t_ns = f.header().stamp_ns();
-      e.lat_rad = f.lat_rad();
-      e.lon_rad = f.lon_rad();
-      e.depth_m = f.depth_m();
-      e.cov_NE_m2 << f.cov_NED_m2()[0], f.cov_NED_m2()[1], f.cov_NED_m2()[3], f.cov_NED_m2()[4];
-      est.push_back(e);
-    }
-    const auto errors = eval::errors_against_truth(truth_series, est);
+    const auto& errors = errors_of[name] = eval::errors_against_truth(truth_track, estimate_samples(list));
     Csv csv(run_dir / ("fix_" + name + ".csv"),
             "t_s,lat_deg,lon_deg,depth_m,cov_nn_m2,cov_ne_m2,cov_ee_m2,cov_dd_m2,depth_bias_m,depth_bias_std_m,status,"
             "beams_used,north_error_m,east_error_m,horizontal_error_m,nees");
@@ -270,7 +249,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     j["diverged_fixes"] = diverged;
     estimators[name] = j;
   }
-  add_pcrb(run_dir, info.evaluation.burn_in_s, estimators);
+  add_pcrb(run_dir, rec, truth_track, errors_of, info.evaluation.burn_in_s, estimators);
   metrics["estimators"] = estimators;
 
   if (!components.empty()) metrics["components"] = components;
