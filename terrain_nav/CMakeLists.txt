@@ -18,6 +18,7 @@ terrlab_library(terrlab_nav
     decimation.cc
     batch_processor.cc
     terrain_navigator.cc
+    ping_intake.cc
     pcrb.cc
   DEPS
     Eigen3::Eigen

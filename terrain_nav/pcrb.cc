@@ -93,29 +93,17 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
 
 PcrbTracker::PcrbTracker(const EstimatorConfig& config, std::shared_ptr<const terrain::Map> map,
                          std::shared_ptr<const terrain::Map> gradient_map)
-    : config_(config), map_(std::move(map)), gradient_map_(std::move(gradient_map)), batch_(config.batch_pings),
-      decimator_(config.decimation) {}
+    : config_(config), map_(std::move(map)), gradient_map_(std::move(gradient_map)), intake_(config) {}
 
-void PcrbTracker::navigation_jump(const Eigen::Vector2d& jump_NE_m) {
-  if (!initialised_ || !jump_NE_m.allFinite()) return;
-  batch_.navigation_jump(jump_NE_m.x(), jump_NE_m.y());
-  const terrain::NorthEast p = map_->frame().to_local({last_nav_.lat_rad, last_nav_.lon_rad});
-  const terrain::GeoPoint g = map_->frame().to_geodetic({p.north_m + jump_NE_m.x(), p.east_m + jump_NE_m.y()});
-  last_nav_.lat_rad = g.lat_rad;
-  last_nav_.lon_rad = g.lon_rad;
-}
+void PcrbTracker::navigation_jump(const Eigen::Vector2d& jump_NE_m) { intake_.navigation_jump(jump_NE_m); }
 
 std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, const SensorModel& sensor,
                                               const terrain::NorthEast& p_true_NE) {
-  if (!computable() || !nav.finite()) return std::nullopt;
-  // The same order checks as TerrainNavigator::process.
-  if (has_last_ping_ && (bat.stamp_ns < last_ping_ns_ || (bat.stamp_ns == last_ping_ns_ && bat.sensor == last_sensor_))) {
-    return std::nullopt;
-  }
-  has_last_ping_ = true;
-  last_ping_ns_ = bat.stamp_ns;
-  last_sensor_ = bat.sensor;
-  if (!initialised_) {
+  if (!computable()) return std::nullopt;
+  bool first = false;
+  std::optional<Meas> meas;
+  intake_.add(nav, bat, sensor, first, meas);
+  if (first) {
     Eigen::Matrix3d P0 = Eigen::Matrix3d::Zero();
     P0.topLeftCorner<2, 2>() = config_.prior_from_nav
                                    ? nav.cov_NE_m2
@@ -125,15 +113,7 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
       problem_ = "the prior covariance is not positive definite";
       return std::nullopt;
     }
-    initialised_ = true;
-    last_nav_ = nav;
   }
-  pending_Q_ += drift_covariance(config_, last_nav_, nav);
-  last_nav_ = nav;
-  if (!decimator_.accept_ping(bat.stamp_ns)) return std::nullopt;
-  const Meas ping = fuse_meas(nav, bat, sensor);
-  if (ping.beams.empty()) return std::nullopt;
-  std::optional<Meas> meas = batch_.add(ping);
   if (!meas) return std::nullopt;
   if (config_.decimation.min_spacing_m > 0) {
     // The estimator's greedy thinning (decimation.cc): footprints placed by the navigation solution, as
@@ -153,11 +133,10 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
       const double g2 = s.ddepth_dnorth[b] * s.ddepth_dnorth[b] + s.ddepth_deast[b] * s.ddepth_deast[b];
       priority[b] = std::isfinite(g2 / var) ? g2 / var : 0.0;
     }
-    decimator_.thin(*meas, map_->frame().to_local({meas->lat_rad, meas->lon_rad}), &priority);
+    intake_.decimator().thin(*meas, map_->frame().to_local({meas->lat_rad, meas->lon_rad}), &priority);
   }
   if (meas->beams.empty()) return std::nullopt;
-  recursion_.predict(pending_Q_);
-  pending_Q_.setZero();
+  recursion_.predict(intake_.take_drift());
   const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_, gradient_map_.get());
   off_map_ += info.off_map;
   if (info.no_gradient > 0) {

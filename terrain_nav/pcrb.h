@@ -31,10 +31,9 @@
 #include <Eigen/Core>
 
 #include "common/terrain/map.h"
-#include "terrain_nav/batch_processor.h"
-#include "terrain_nav/decimation.h"
 #include "terrain_nav/estimator_config.h"
 #include "terrain_nav/meas.h"
+#include "terrain_nav/ping_intake.h"
 
 namespace terrlab::nav {
 
@@ -112,14 +111,7 @@ class PcrbTracker {
   std::shared_ptr<const terrain::Map> map_;
   std::shared_ptr<const terrain::Map> gradient_map_;
   PcrbRecursion recursion_;
-  BatchProcessor batch_;
-  Decimator decimator_;
-  bool initialised_ = false;
-  std::int64_t last_ping_ns_ = 0;
-  bool has_last_ping_ = false;
-  std::string last_sensor_;
-  Nav last_nav_;
-  Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
+  PingIntake intake_;  ///< the estimator's own front end: the same pings, drift and batches
   std::string problem_;
   std::size_t updates_ = 0, off_map_ = 0;
 };

@@ -7,17 +7,6 @@
 
 namespace terrlab::nav {
 
-Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to) {
-  // Drift of the navigation error: random walk in time plus a share of the distance run, per
-  // horizontal axis; the depth bias drifts slowly.
-  const double dt = std::max(0.0, static_cast<double>(to.stamp_ns - from.stamp_ns) * 1e-9);
-  const geo::NorthEast d = geo::displacement({from.lat_rad, from.lon_rad}, {to.lat_rad, to.lon_rad});
-  const double dist = std::hypot(d.north, d.east);
-  const double q = config.drift_std_m_per_sqrt_s * config.drift_std_m_per_sqrt_s * dt +
-                   std::pow(config.drift_pct_of_distance / 100.0 * dist, 2);
-  return Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
-}
-
 std::optional<Eigen::Vector2d> navigation_jump_between(const Nav& prev, const Nav& n, const terrain::LocalFrame& frame) {
   if (n.fixes_accepted == prev.fixes_accepted) return std::nullopt;
   const double dt = static_cast<double>(n.stamp_ns - prev.stamp_ns) * 1e-9;
@@ -31,8 +20,7 @@ TerrainNavigator::TerrainNavigator(const EstimatorConfig& config, std::shared_pt
     : config_(config),
       map_(std::move(map)),
       estimator_(make_estimator(config)),
-      batch_(config.batch_pings),
-      decimator_(config.decimation) {}
+      intake_(config) {}
 
 Counters TerrainNavigator::counters() const {
   Counters c = estimator_->counters();
@@ -43,52 +31,31 @@ Counters TerrainNavigator::counters() const {
 }
 
 std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, const SensorModel& sensor) {
-  if (!nav.finite()) {
-    ++own_.skipped_bad_nav;
-    return std::nullopt;
+  bool first = false;
+  std::optional<Meas> meas;
+  switch (intake_.add(nav, bat, sensor, first, meas)) {
+    case PingIntake::Outcome::kBadNav: ++own_.skipped_bad_nav; return std::nullopt;
+    case PingIntake::Outcome::kOutOfOrder: ++own_.skipped_out_of_order; return std::nullopt;
+    case PingIntake::Outcome::kNoValidBeams: ++own_.skipped_no_valid_beams; break;
+    case PingIntake::Outcome::kDecimated:
+    case PingIntake::Outcome::kCollecting:
+    case PingIntake::Outcome::kBatch: break;
   }
-  // Older than the last ping, or the same sensor's ping again: out of order. Two sensors may ping
-  // at the same stamp.
-  if (has_last_ping_ && (bat.stamp_ns < last_ping_ns_ || (bat.stamp_ns == last_ping_ns_ && bat.sensor == last_sensor_))) {
-    ++own_.skipped_out_of_order;
-    return std::nullopt;
-  }
-  has_last_ping_ = true;
-  last_ping_ns_ = bat.stamp_ns;
-  last_sensor_ = bat.sensor;
-  if (!initialised_) {
+  if (first) {
     Prior prior;
     prior.cov_NE_m2 = config_.prior_from_nav ? nav.cov_NE_m2 : Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
     prior.depth_std_m = config_.prior_depth_std_m;
     estimator_->reset(prior);
-    initialised_ = true;
-    last_nav_ = nav;
   }
-  pending_Q_ += drift_covariance(config_, last_nav_, nav);
-  last_nav_ = nav;
-  if (!decimator_.accept_ping(bat.stamp_ns)) return std::nullopt;
-  Meas ping = fuse_meas(nav, bat, sensor);
-  if (ping.beams.empty()) {
-    ++own_.skipped_no_valid_beams;
-    return std::nullopt;
-  }
-  std::optional<Meas> meas = batch_.add(ping);
   if (!meas) return std::nullopt;
   if (config_.wild_point.enabled || config_.decimation.min_spacing_m > 0) {
     wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
-                                                    config_.decimation.min_spacing_m > 0 ? &decimator_ : nullptr);
+                                                    config_.decimation.min_spacing_m > 0 ? &intake_.decimator() : nullptr);
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
-  estimator_->predict(pending_Q_);
-  pending_Q_.setZero();
+  estimator_->predict(intake_.take_drift());
   const UpdateReport rep = estimator_->update(*meas, *map_);
   return make_fix(*meas, rep.applied);
-}
-
-void TerrainNavigator::shift_last_nav(const Eigen::Vector2d& jump) {
-  const geo::LatLon p = geo::offset({last_nav_.lat_rad, last_nav_.lon_rad}, jump.x(), jump.y(), -last_nav_.depth_m);
-  last_nav_.lat_rad = p.lat;
-  last_nav_.lon_rad = p.lon;
 }
 
 Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
@@ -110,7 +77,7 @@ Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
     f.cov_NED_m2.block<1, 2>(2, 0) = -e.cov_NE_bias.transpose();
   } else {
     f.depth_m = meas.depth_m;
-    f.cov_NED_m2(2, 2) = last_nav_.depth_std_m * last_nav_.depth_std_m;
+    f.cov_NED_m2(2, 2) = intake_.last_nav().depth_std_m * intake_.last_nav().depth_std_m;
   }
   return f;
 }

@@ -18,13 +18,9 @@
 #include "terrain_nav/decimation.h"
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/meas.h"
+#include "terrain_nav/ping_intake.h"
 
 namespace terrlab::nav {
-
-/// The estimator's drift model between two navigation solutions (estimator_config.h `drift:`): per
-/// horizontal axis a random walk in time (std_m_per_sqrt_s^2 dt) plus (pct_of_distance/100 d)^2 of the
-/// distance d run; the depth bias drifts with 1 % of that. North/east/down covariance, m^2.
-Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to);
 
 /// The jump of the navigation solution between two consecutive samples when the INS fused a fix in
 /// between (fixes_accepted changed): the position change in `frame` beyond what the mean velocity
@@ -53,10 +49,9 @@ class TerrainNavigator {
 
   /// The navigation solution jumped (e.g. the INS fused a fix): see Estimator::navigation_jump.
   void navigation_jump(const Eigen::Vector2d& jump_NE_m) {
-    if (!initialised_ || !jump_NE_m.allFinite()) return;
+    if (!intake_.started() || !jump_NE_m.allFinite()) return;
     estimator_->navigation_jump(jump_NE_m);
-    batch_.navigation_jump(jump_NE_m.x(), jump_NE_m.y());
-    shift_last_nav(jump_NE_m);
+    intake_.navigation_jump(jump_NE_m);
   }
 
   const Estimator& estimator() const { return *estimator_; }
@@ -64,24 +59,16 @@ class TerrainNavigator {
   /// The estimator's counters plus the pings this engine skipped itself.
   Counters counters() const;
   std::size_t wild_points() const { return wild_points_; }
-  const Decimator& decimator() const { return decimator_; }
-  bool initialised() const { return initialised_; }
+  const Decimator& decimator() const { return intake_.decimator(); }
+  bool initialised() const { return intake_.started(); }
 
  private:
   Fix make_fix(const Meas& meas, bool updated) const;
-  void shift_last_nav(const Eigen::Vector2d& jump_NE_m);
   EstimatorConfig config_;
   std::shared_ptr<const terrain::Map> map_;
   std::unique_ptr<Estimator> estimator_;
-  BatchProcessor batch_;
-  Decimator decimator_;
+  PingIntake intake_;
   Counters own_;
-  bool initialised_ = false;
-  std::int64_t last_ping_ns_ = 0;
-  bool has_last_ping_ = false;
-  std::string last_sensor_;
-  Nav last_nav_;
-  Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
   std::size_t wild_points_ = 0;
 };
 

@@ -1,0 +1,62 @@
+#pragma once
+/// The front of an estimator's processing (paper §II.B), shared by TerrainNavigator and the PCRB's replay
+/// of it (pcrb.h) so that both take exactly the same pings: the order check, the drift accumulated
+/// between pings (drift_covariance), time decimation, Meas fusion and batching.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "terrain_nav/batch_processor.h"
+#include "terrain_nav/decimation.h"
+#include "terrain_nav/estimator_config.h"
+#include "terrain_nav/meas.h"
+
+namespace terrlab::nav {
+
+/// The estimator's drift model between two navigation solutions (estimator_config.h `drift:`): per
+/// horizontal axis a random walk in time (std_m_per_sqrt_s^2 dt) plus (pct_of_distance/100 d)^2 of the
+/// distance d run; the depth bias drifts with 1 % of that. North/east/down covariance, m^2.
+Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to);
+
+class PingIntake {
+ public:
+  enum class Outcome {
+    kBatch,         ///< a complete batch (Meas) for the estimator
+    kCollecting,    ///< the ping went into a batch still being collected
+    kBadNav,        ///< a NaN in Nav
+    kOutOfOrder,    ///< older than the last ping, or the same sensor's ping again
+    kDecimated,     ///< dropped by time decimation
+    kNoValidBeams,  ///< the ping had no valid beam
+  };
+
+  explicit PingIntake(const EstimatorConfig& config) : config_(config), batch_(config.batch_pings), decimator_(config.decimation) {}
+
+  /// One ping with the navigation solution at its stamp. `first` is set when this is the first ping that
+  /// passed the order check (the caller starts its prior from `nav` then). A complete batch is put in
+  /// `meas` (Outcome::kBatch).
+  Outcome add(const Nav& nav, const Bat& bat, const SensorModel& sensor, bool& first, std::optional<Meas>& meas);
+  /// The drift accumulated since the last call (the estimator's prediction), reset to zero.
+  Eigen::Matrix3d take_drift();
+  /// The navigation solution jumped: the batch and the last navigation solution follow it.
+  void navigation_jump(const Eigen::Vector2d& jump_NE_m);
+
+  bool started() const { return started_; }
+  const Nav& last_nav() const { return last_nav_; }
+  Decimator& decimator() { return decimator_; }
+  const Decimator& decimator() const { return decimator_; }
+
+ private:
+  EstimatorConfig config_;
+  BatchProcessor batch_;
+  Decimator decimator_;
+  bool started_ = false;
+  std::int64_t last_ping_ns_ = 0;
+  bool has_last_ping_ = false;
+  std::string last_sensor_;
+  Nav last_nav_;
+  Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
+};
+
+}  // namespace terrlab::nav
