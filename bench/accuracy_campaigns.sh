@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's accuracy tables: every shipped scenario over SEEDS seeds (default 10) through
 # `terrlab montecarlo`, judged by the referee (ensemble NEES over the seeds, RMS after the burn-in, PCRB).
-# Opt-in (about 30-40 min on 2 cores): not part of ./terrlab test.
+# Opt-in (40-55 min on 2 cores, measured): not part of ./terrlab test.
 #   bench/accuracy_campaigns.sh [OUT_DIR] [SEEDS]
 # Prints one table row per navigator and campaign; the campaigns stay in OUT_DIR (default runs/accuracy).
 set -euo pipefail

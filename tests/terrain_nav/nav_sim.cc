@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 
+#include "common/core/random_stream.h"
 #include "common/core/rotations.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/make_map.h"
@@ -140,6 +141,16 @@ std::vector<Sample> simulate_run(const World& world, const SensorSim& sensor, co
 double nees(const Eigen::Vector2d& est, const Eigen::Matrix2d& P, const Eigen::Vector2d& truth) {
   const Eigen::Vector2d d = est - truth;
   return d.dot(P.inverse() * d);
+}
+
+RunSpec monte_carlo_run(int seed, double prior_std_m) {
+  RunSpec spec;
+  spec.pings = 60;
+  spec.speed_mps = 2.0;
+  RandomStream rng(static_cast<std::uint64_t>(seed), "test/nees/nav_error");
+  spec.nav_error_NE_m = Eigen::Vector2d(rng.normal(0, prior_std_m), rng.normal(0, prior_std_m));
+  spec.start_NE_m = Eigen::Vector2d(rng.uniform(-800, 500), rng.uniform(-800, 500));
+  return spec;
 }
 
 }  // namespace terrlab::nav::test

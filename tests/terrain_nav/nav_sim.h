@@ -49,6 +49,10 @@ struct RunSpec {
   double depth_std_m = 0.1;        ///< reported Nav depth std
 };
 
+/// One seed of the terrain-nav Monte Carlo campaigns (NEES and PCRB tests): 60 pings at 2 m/s from a
+/// start drawn in the area, with a constant navigation error drawn from the prior.
+RunSpec monte_carlo_run(int seed, double prior_std_m);
+
 struct Sample {
   Nav nav;
   Bat bat;

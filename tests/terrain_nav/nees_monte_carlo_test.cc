@@ -47,12 +47,7 @@ Result monte_carlo(const EstimatorConfig& cfg, int batch = 1) {
   for (int seed = 0; seed < kSeeds; ++seed) {
     const test::World w = test::make_world(test::Seabed::kRough, 1000 + seed);
     const test::SensorSim s = test::dvl();
-    test::RunSpec spec;
-    spec.pings = 60;
-    spec.speed_mps = 2.0;
-    RandomStream rng(seed, "test/nees/nav_error");
-    spec.nav_error_NE_m = Eigen::Vector2d(rng.normal(0, cfg.prior_std_m), rng.normal(0, cfg.prior_std_m));
-    spec.start_NE_m = Eigen::Vector2d(rng.uniform(-800, 500), rng.uniform(-800, 500));
+    const test::RunSpec spec = test::monte_carlo_run(seed, cfg.prior_std_m);
     EstimatorConfig c = cfg;
     c.seed = static_cast<std::uint64_t>(seed);
     c.batch_pings = batch;

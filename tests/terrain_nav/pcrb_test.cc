@@ -364,12 +364,7 @@ TEST(Pcrb, IsBelowThePmfsErrorOverAMonteCarlo) {
   for (int seed = 0; seed < kSeeds; ++seed) {
     const test::World w = test::make_world(test::Seabed::kRough, 1000 + seed);
     const test::SensorSim s = test::dvl();
-    test::RunSpec spec;
-    spec.pings = 60;
-    spec.speed_mps = 2.0;
-    RandomStream rng(seed, "test/nees/nav_error");
-    spec.nav_error_NE_m = Eigen::Vector2d(rng.normal(0, c.prior_std_m), rng.normal(0, c.prior_std_m));
-    spec.start_NE_m = Eigen::Vector2d(rng.uniform(-800, 500), rng.uniform(-800, 500));
+    const test::RunSpec spec = test::monte_carlo_run(seed, c.prior_std_m);
     TerrainNavigator nav(c, w.dtm_map);
     PcrbTracker pcrb(c, w.dtm_map);
     std::optional<Fix> f;
