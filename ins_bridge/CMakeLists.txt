@@ -1,5 +1,6 @@
 # ins_bridge: INS error simulation (bias model, strapdown IMU + aided ESKF), pressure to depth, and the
 # bridge from external navigation systems. Pure core terrlab_ins (Eigen, no DDS); the node in node/.
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: the fix gate's chi-square quantiles
 terrlab_library(terrlab_ins
   SOURCES
     aided_ins.cc
@@ -8,6 +9,7 @@ terrlab_library(terrlab_ins
     depth_formula.cc
     eskf.cc
     external_nav.cc
+    fix_measurement.cc
     imu_errors.cc
     imu_simulator.cc
     ins_config.cc
@@ -15,7 +17,7 @@ terrlab_library(terrlab_ins
     translation_model.cc
     so3.cc
     strapdown.cc
-  DEPS terrlab_core terrlab_config Eigen3::Eigen)
+  DEPS terrlab_core terrlab_config Eigen3::Eigen Boost::headers)
 
 # `terrlab depth ...`, wired into the terrlab command by the runner.
 terrlab_library(terrlab_depth_command

@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include "common/core/rotations.h"
+#include "ins_bridge/fix_measurement.h"
 #include "ins_bridge/so3.h"
 
 namespace terrlab::ins {
@@ -109,7 +110,9 @@ void AidedIns::add_truth(const TruthSample& truth) {
   waiting.swap(pending_);
   for (auto& f : waiting) {
     if (f.t <= truth.t) {
-      counts_.count(fuse(f), last_nis_);
+      FixMeasurement m;
+      fix_measurement(f, m);
+      counts_.count(fuse(f), last_nis_, m.dof);
     } else {
       pending_.push_back(std::move(f));
     }
@@ -126,7 +129,7 @@ void AidedIns::propagate(const Epoch& prev, Epoch& next) const {
   strapdown_step(next.x, dtheta, dv, dt);
   if (options_.filter_enabled) {
     apply_measurements(next);
-    for (const auto& f : next.fixes) apply_fix(next, f);
+    for (const auto& f : next.fixes) apply_fix(next, f, 1.0);
   }
 }
 
@@ -170,28 +173,38 @@ void AidedIns::apply_measurements(Epoch& e) const {
   }
 }
 
-void AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix) const {
+UpdateResult AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability) const {
+  FixMeasurement m;
+  if (fix_measurement(fix, m) != FixOutcome::kAccepted) return {};
   Eigen::Vector2d y;
   Eigen::Matrix<double, 2, kErrorStates> H;
-  Eigen::Matrix2d R;
-  horizontal_position_model(e.x, fix.lat_rad, fix.lon_rad, fix.cov_NED_m2.topLeftCorner<2, 2>(),
-                            to_seconds(fix.t - e.t), y, H, R);
-  eskf_update<2>(e.x, e.P, y, H, R, std::numeric_limits<double>::infinity());
+  Eigen::Matrix2d R_unused;
+  horizontal_position_model(e.x, m.lat_rad, m.lon_rad, Eigen::Matrix2d::Identity(), to_seconds(fix.t - e.t), y, H,
+                            R_unused);
+  // Only the informative directions: y_r = U y, H_r = U H, R_r = diag(variance).
+  const Eigen::Vector2d y_r = m.U_NE * y;
+  const Eigen::Matrix<double, 2, kErrorStates> H_r = m.U_NE * H;
+  const double gate = gate_probability < 1 ? chi2_quantile(m.dof, gate_probability) : std::numeric_limits<double>::infinity();
+  if (m.dof == 1) {
+    return eskf_update<1>(e.x, e.P, Eigen::Matrix<double, 1, 1>(y_r(0)), H_r.topRows<1>(),
+                          Eigen::Matrix<double, 1, 1>(m.variance_m2(0)), gate);
+  }
+  return eskf_update<2>(e.x, e.P, y_r, H_r, m.variance_m2.asDiagonal().toDenseMatrix(), gate);
 }
 
 FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
-  const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
-  const bool finite = std::isfinite(fix.lat_rad) && std::isfinite(fix.lon_rad) && R.allFinite();
-  if (!finite || R(0, 1) != R(1, 0) || Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
-    counts_.count(FixOutcome::kRejectedInvalid, 0);
-    return FixOutcome::kRejectedInvalid;
+  FixMeasurement m;
+  const FixOutcome check = fix_measurement(fix, m);
+  if (check != FixOutcome::kAccepted) {
+    counts_.count(check, 0);
+    return check;
   }
   if (!started_ || fix.t > history_.back().t) {
     pending_.push_back(fix);
     return FixOutcome::kPending;
   }
   const FixOutcome o = fuse(fix);
-  counts_.count(o, last_nis_);
+  counts_.count(o, last_nis_, m.dof);
   return o;
 }
 
@@ -202,12 +215,7 @@ FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
                              [](SimTime t, const Epoch& e) { return t < e.t; });
   const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
   Epoch& ej = history_[j];
-  Eigen::Vector2d y;
-  Eigen::Matrix<double, 2, kErrorStates> H;
-  Eigen::Matrix2d R;
-  horizontal_position_model(ej.x, fix.lat_rad, fix.lon_rad, fix.cov_NED_m2.topLeftCorner<2, 2>(),
-                            to_seconds(fix.t - ej.t), y, H, R);
-  const UpdateResult r = eskf_update<2>(ej.x, ej.P, y, H, R, chi2_2dof_quantile(options_.gate_probability));
+  const UpdateResult r = apply_fix(ej, fix, options_.gate_probability);
   last_nis_ = r.nis;
   if (!r.accepted) return FixOutcome::kRejectedGate;
   ej.fixes.push_back(fix);

@@ -83,7 +83,8 @@ class AidedIns final : public NavModel {
   };
   void propagate(const Epoch& prev, Epoch& next) const;
   void apply_measurements(Epoch& e) const;
-  void apply_fix(Epoch& e, const PositionFixSample& fix) const;
+  /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
+  UpdateResult apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability) const;
   FixOutcome fuse(const PositionFixSample& fix);
   NavOutput output(const Epoch& e) const;
 

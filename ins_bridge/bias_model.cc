@@ -6,10 +6,12 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Dense>
 
 #include "common/core/rotations.h"
 #include "common/core/wgs84.h"
 #include "ins_bridge/eskf.h"
+#include "ins_bridge/fix_measurement.h"
 
 namespace terrlab::ins {
 
@@ -86,25 +88,34 @@ void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
   const double q = options_.random_walk_m_per_sqrt_s * options_.random_walk_m_per_sqrt_s * dt;
   next.P(0, 0) += q;
   next.P(1, 1) += q;
-  for (const auto& f : next.fixes) apply_fix(next, f, std::numeric_limits<double>::infinity(), nullptr);
+  for (const auto& f : next.fixes) apply_fix(next, f, 1.0, nullptr);
 }
 
-bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate, double* nis) const {
-  const geo::NorthEast d = geo::displacement({e.lat, e.lon}, {fix.lat_rad, fix.lon_rad}, -e.truth.depth_m);
+bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis) const {
+  FixMeasurement m;
+  if (fix_measurement(fix, m) != FixOutcome::kAccepted) return false;
+  const geo::NorthEast d = geo::displacement({e.lat, e.lon}, {m.lat_rad, m.lon_rad}, -e.truth.depth_m);
   const double ahead = to_seconds(fix.t - e.t);
-  const Eigen::Vector2d y(d.north - e.v_NE.x() * ahead, d.east - e.v_NE.y() * ahead);
-  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
-  H(0, 0) = 1;
-  H(1, 1) = 1;
-  const Eigen::Matrix2d S = H * e.P * H.transpose() + fix.cov_NED_m2.topLeftCorner<2, 2>();
-  const Eigen::LDLT<Eigen::Matrix2d> ldlt(S);
-  const double r = y.dot(ldlt.solve(y));
-  if (nis) *nis = r;
-  if (!(r <= gate)) return false;
-  const Eigen::Matrix<double, 4, 2> K = ldlt.solve(H * e.P).transpose();
+  // The position innovation along the fix's informative directions (fix_measurement.h).
+  const Eigen::Vector2d y2(d.north - e.v_NE.x() * ahead, d.east - e.v_NE.y() * ahead);
+  const int r = m.dof;
+  const Eigen::VectorXd y = (m.U_NE * y2).head(r);
+  Eigen::Matrix<double, 2, 4> H2 = Eigen::Matrix<double, 2, 4>::Zero();
+  H2(0, 0) = 1;
+  H2(1, 1) = 1;
+  const Eigen::MatrixXd H = (m.U_NE * H2).topRows(r);
+  const Eigen::MatrixXd R = m.variance_m2.head(r).asDiagonal();
+  const Eigen::MatrixXd S = H * e.P * H.transpose() + R;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
+  const double q = y.dot(ldlt.solve(y));
+  if (nis) *nis = q;
+  const double gate = gate_probability < 1 ? chi2_quantile(r, gate_probability) : std::numeric_limits<double>::infinity();
+  if (!(q <= gate)) return false;
+  const Eigen::MatrixXd K = ldlt.solve(H * e.P).transpose();
   const Eigen::Vector4d dx = K * y;
   const Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity() - K * H;
-  e.P = IKH * e.P * IKH.transpose() + K * fix.cov_NED_m2.topLeftCorner<2, 2>() * K.transpose();
+  e.P = IKH * e.P * IKH.transpose() + K * R * K.transpose();
+  e.P = 0.5 * (e.P + e.P.transpose()).eval();
   const geo::LatLon p = geo::offset({e.lat, e.lon}, dx(0), dx(1), -e.truth.depth_m);
   e.lat = p.lat;
   e.lon = p.lon;
@@ -115,11 +126,11 @@ bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate, d
 }
 
 FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
-  const Eigen::Matrix2d R = fix.cov_NED_m2.topLeftCorner<2, 2>();
-  if (!std::isfinite(fix.lat_rad) || !std::isfinite(fix.lon_rad) || !R.allFinite() || R(0, 1) != R(1, 0) ||
-      Eigen::LLT<Eigen::Matrix2d>(R).info() != Eigen::Success) {
-    counts_.count(FixOutcome::kRejectedInvalid, 0);
-    return FixOutcome::kRejectedInvalid;
+  FixMeasurement m;
+  const FixOutcome check = fix_measurement(fix, m);
+  if (check != FixOutcome::kAccepted) {
+    counts_.count(check, 0);
+    return check;
   }
   if (history_.empty() || fix.t > history_.back().t) {
     pending_.push_back(fix);
@@ -132,13 +143,13 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
   auto it = std::upper_bound(history_.begin(), history_.end(), fix.t, [](SimTime t, const Epoch& e) { return t < e.t; });
   const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
   double nis = 0;
-  if (!apply_fix(history_[j], fix, chi2_2dof_quantile(options_.gate_probability), &nis)) {
+  if (!apply_fix(history_[j], fix, options_.gate_probability, &nis)) {
     counts_.count(FixOutcome::kRejectedGate, nis);
     return FixOutcome::kRejectedGate;
   }
   history_[j].fixes.push_back(fix);
   for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
-  counts_.count(FixOutcome::kAccepted, nis);
+  counts_.count(FixOutcome::kAccepted, nis, m.dof);
   return FixOutcome::kAccepted;
 }
 

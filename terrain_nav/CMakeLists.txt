@@ -1,4 +1,5 @@
 # terrain_nav: the TerrLab algorithms behind one interface (pure core, no DDS) and the node.
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: the health check's chi-square quantiles
 terrlab_library(terrlab_nav
   SOURCES
     meas.cc
@@ -19,12 +20,15 @@ terrlab_library(terrlab_nav
     batch_processor.cc
     terrain_navigator.cc
     ping_intake.cc
+    information_increment.cc
+    multimodality.cc
     pcrb.cc
   DEPS
     Eigen3::Eigen
     terrlab_core
     terrlab_config
     terrlab_terrain
+    Boost::headers
 )
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node/CMakeLists.txt)

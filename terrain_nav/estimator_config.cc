@@ -25,6 +25,7 @@ constexpr Names<DriftConvolution> kConvolutions[] = {
     {DriftConvolution::kAuto, "auto"}, {DriftConvolution::kSeparable, "separable"}, {DriftConvolution::kFft, "fft"}};
 constexpr Names<MapLookup> kLookups[] = {{MapLookup::kAuto, "auto"}, {MapLookup::kExact, "exact"}, {MapLookup::kLattice, "lattice"}};
 constexpr Names<TercomMetric> kMetrics[] = {{TercomMetric::kMad, "mad"}, {TercomMetric::kMsd, "msd"}};
+constexpr Names<AidingFix> kAidingFixes[] = {{AidingFix::kInformation, "information"}, {AidingFix::kPosterior, "posterior"}};
 constexpr Names<TercomCovariance> kTercomCovs[] = {{TercomCovariance::kPdf, "pdf"}, {TercomCovariance::kMlTheory, "ml_theory"}};
 
 template <class E, std::size_t N>
@@ -53,6 +54,7 @@ const char* name_of(E v, const Names<E> (&names)[N]) {
 
 const char* to_string(Algorithm a) { return name_of(a, kAlgorithms); }
 const char* to_string(ProfileMode m) { return name_of(m, kProfiles); }
+const char* to_string(AidingFix f) { return name_of(f, kAidingFixes); }
 
 bool EstimatorConfig::uses_sensor(std::string_view sensor) const {
   return sensors.empty() || std::find(sensors.begin(), sensors.end(), sensor) != sensors.end();
@@ -126,7 +128,15 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   st.get("converged_std_m", c.converged_std_m, config::Check::positive());
   st.get("diverged_chi2", c.diverged_chi2, config::Check::positive());
   entry.get("snapshot_interval_s", c.snapshot_interval_s, config::Check::positive());
-  for (auto* s : {&prior, &grid, &meas, &drift, &dec, &wp, &ad, &pf, &tc, &st}) s->finish();
+  config::Section aid = entry.section("aiding");
+  get_enum(aid, "fix", c.aiding_fix, kAidingFixes);
+  aid.get("min_gain", c.aiding_min_gain, config::Check::non_negative());
+  aid.get("max_mass_outside_mode", c.max_mass_outside_mode, config::Check::range(0, 1));
+  config::Section health = entry.section("health");
+  health.get("reinitialise", c.health_reinitialise);
+  health.get("window_updates", c.health_window_updates, config::Check::range(1, 100000));
+  health.get("probability", c.health_probability, config::Check::range(0.5, 0.999999999));
+  for (auto* s : {&prior, &grid, &meas, &drift, &dec, &wp, &ad, &pf, &tc, &st, &aid, &health}) s->finish();
   entry.finish();
   const bool windowed = c.algorithm != Algorithm::kPf2d && c.algorithm != Algorithm::kPf3d;
   if (windowed && !c.prior_from_nav && c.half_width_m < 3.0 * c.prior_std_m) {

@@ -21,6 +21,8 @@
 ///       particles: {count: 10000, resample_ess: 0.5, noise_floor_m: 0.3, roughening_k: 0.2}
 ///       tercom: {metric: mad, covariance: pdf}   # mad | msd ; pdf | ml_theory
 ///       status: {converged_std_m: 15, diverged_chi2: 9}
+///       aiding: {fix: information, min_gain: 0.01, max_mass_outside_mode: 0.05}  # information | posterior
+///       health: {reinitialise: true, window_updates: 20, probability: 0.999}
 ///       snapshot_interval_s: 10
 #include <cstdint>
 #include <string>
@@ -42,9 +44,14 @@ enum class DriftConvolution { kAuto, kSeparable, kFft };
 enum class MapLookup { kAuto, kExact, kLattice };
 enum class TercomMetric { kMad, kMsd };
 enum class TercomCovariance { kPdf, kMlTheory };
+/// What a recursive estimator offers an aided INS (issue 14): the information new since its last fix
+/// (information_increment.h), or its posterior as if it were independent (double counts; kept to
+/// measure that). Batch estimators (TERCOM) are independent either way.
+enum class AidingFix { kInformation, kPosterior };
 
 const char* to_string(Algorithm a);
 const char* to_string(ProfileMode m);
+const char* to_string(AidingFix f);
 
 struct DecimationConfig {
   double min_interval_s = 0.0;  ///< time: a ping closer than this to the last used one is dropped
@@ -104,6 +111,17 @@ struct EstimatorConfig {
   double converged_std_m = 15.0;  ///< CONVERGED when the largest 1-sigma is below this
   double diverged_chi2 = 9.0;     ///< DIVERGED when the mean chi2 per beam stays above this
   double snapshot_interval_s = 10.0;
+
+  AidingFix aiding_fix = AidingFix::kInformation;
+  double aiding_min_gain = 0.01;          ///< publish a direction once it gained this share of the posterior information
+  double max_mass_outside_mode = 0.05;    ///< above: the fix is flagged multimodal (multimodality.h)
+
+  /// Filter health (onboard TRN practice): when the fit of the last `health_window_updates` updates at
+  /// the best hypothesis (sum of their beams' chi2) exceeds its chi-square quantile `health_probability`,
+  /// the filter is lost and restarts from a prior as wide as the navigation's covariance.
+  bool health_reinitialise = true;
+  int health_window_updates = 20;
+  double health_probability = 0.999;
 
   /// Whether pings of `sensor` are used (`sensors:` lists it, or is empty).
   bool uses_sensor(std::string_view sensor) const;

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include "common/core/wgs84.h"
+#include "terrain_nav/multimodality.h"
 
 namespace terrlab::nav {
 
@@ -54,8 +59,75 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
   estimator_->predict(intake_.take_drift());
+  const Estimate pred = estimator_->estimate();
   const UpdateReport rep = estimator_->update(*meas, *map_);
-  return make_fix(*meas, rep.applied);
+  const bool reinitialised = rep.applied && check_health(rep);
+  if (rep.applied && !reinitialised) {
+    const Estimate post = estimator_->estimate();
+    information_.add(pred.delta_NE_m, pred.cov_NE_m2, post.delta_NE_m, post.cov_NE_m2);
+  }
+  Fix fix = make_fix(*meas, rep.applied);
+  if (rep.applied) {
+    fix.mass_outside_main_mode = mass_outside_main_mode(estimator_->snapshot());
+    fix.multimodal = fix.mass_outside_main_mode > config_.max_mass_outside_mode;
+    if (fix.multimodal) ++multimodal_fixes_;
+  }
+  if (config_.algorithm == Algorithm::kTercom) {
+    fix.kind = FixKind::kIndependent;  // a flat prior over its window each batch
+  } else if (config_.aiding_fix == AidingFix::kPosterior) {
+    fix.kind = FixKind::kPosterior;
+  } else if (rep.applied && !fix.multimodal) {
+    // While multimodal the information stays in the accumulator: the increments telescope, and the
+    // whole gain is handed over once the belief is one blob again.
+    fix.increment = information_.take(fix.estimate.cov_NE_m2, config_.aiding_min_gain);
+    if (fix.increment) {
+      const terrain::NorthEast p = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
+      const terrain::GeoPoint g =
+          map_->frame().to_geodetic({p.north_m + fix.increment->delta_NE_m.x(), p.east_m + fix.increment->delta_NE_m.y()});
+      fix.inc_lat_rad = g.lat_rad;
+      fix.inc_lon_rad = g.lon_rad;
+    }
+  }
+  return fix;
+}
+
+bool TerrainNavigator::check_health(const UpdateReport& rep) {
+  // TERCOM is memoryless: a poor fit is one bad batch, nothing to restart.
+  if (!config_.health_reinitialise || config_.algorithm == Algorithm::kTercom || rep.beams_used == 0) return false;
+  fit_window_.emplace_back(rep.chi2_per_beam * static_cast<double>(rep.beams_used), rep.beams_used);
+  if (static_cast<int>(fit_window_.size()) > config_.health_window_updates) fit_window_.pop_front();
+  if (static_cast<int>(fit_window_.size()) < config_.health_window_updates) return false;
+  double chi2 = 0;
+  std::size_t beams = 0;
+  for (const auto& [c, n] : fit_window_) {
+    chi2 += c;
+    beams += n;
+  }
+  const double limit = boost::math::quantile(boost::math::chi_squared(static_cast<double>(beams)), config_.health_probability);
+  if (!(chi2 > limit)) return false;
+  reinitialise();
+  return true;
+}
+
+void TerrainNavigator::reinitialise() {
+  // Lost: restart about the navigation with a prior as wide as its own covariance (what the INS claims
+  // to know), narrowed to fit the window when the navigation claims more than it can hold.
+  Prior prior;
+  prior.cov_NE_m2 = symmetric(intake_.last_nav().cov_NE_m2);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(prior.cov_NE_m2);
+  if (!prior.cov_NE_m2.allFinite() || !(es.eigenvalues().minCoeff() > 0)) {
+    prior.cov_NE_m2 = Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
+  }
+  const bool windowed = config_.algorithm != Algorithm::kPf2d && config_.algorithm != Algorithm::kPf3d;
+  const double three_sigma = 3.0 * std::sqrt(prior.cov_NE_m2.eigenvalues().real().maxCoeff());
+  if (windowed && three_sigma > config_.half_width_m) {
+    prior.cov_NE_m2 *= std::pow(config_.half_width_m / three_sigma, 2) * (1 - 1e-9);
+  }
+  prior.depth_std_m = config_.prior_depth_std_m;
+  estimator_->reset(prior);
+  information_.clear();
+  fit_window_.clear();
+  ++reinitialisations_;
 }
 
 Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
@@ -68,7 +140,7 @@ Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
   const terrain::GeoPoint g = map_->frame().to_geodetic({p.north_m + e.delta_NE_m.x(), p.east_m + e.delta_NE_m.y()});
   f.lat_rad = g.lat_rad;
   f.lon_rad = g.lon_rad;
-  f.cov_NED_m2.topLeftCorner<2, 2>() = e.cov_NE_m2;
+  f.cov_NED_m2.topLeftCorner<2, 2>() = symmetric(e.cov_NE_m2);
   if (e.depth_is_state) {
     // The depth bias is the vehicle depth error: true depth = navigated depth - bias.
     f.depth_m = meas.depth_m - e.depth_bias_m;
@@ -79,6 +151,7 @@ Fix TerrainNavigator::make_fix(const Meas& meas, bool updated) const {
     f.depth_m = meas.depth_m;
     f.cov_NED_m2(2, 2) = intake_.last_nav().depth_std_m * intake_.last_nav().depth_std_m;
   }
+  f.reinitialisations = reinitialisations_;
   return f;
 }
 

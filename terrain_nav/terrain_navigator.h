@@ -7,6 +7,7 @@
 /// previous one (or equal to it from the same sensor), a ping without a valid beam, or beams all off the map are skipped and counted
 /// (counters()); processing continues with the next ping.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "terrain_nav/batch_processor.h"
 #include "terrain_nav/decimation.h"
 #include "terrain_nav/estimator.h"
+#include "terrain_nav/information_increment.h"
 #include "terrain_nav/meas.h"
 #include "terrain_nav/ping_intake.h"
 
@@ -27,13 +29,23 @@ namespace terrlab::nav {
 /// explains. nullopt when no fix was fused.
 std::optional<Eigen::Vector2d> navigation_jump_between(const Nav& prev, const Nav& next, const terrain::LocalFrame& frame);
 
-/// TerrLab's Pos: the corrected position with covariance (N, E, D).
+/// What of a fix an aided INS may fuse (PositionFix.kind).
+enum class FixKind { kRecursive, kIndependent, kPosterior };
+
+/// TerrLab's Pos: the corrected position with covariance (N, E, D), and what an aided INS may fuse of it.
 struct Fix {
   std::int64_t stamp_ns = 0;
   double lat_rad = 0, lon_rad = 0, depth_m = 0;
-  Eigen::Matrix3d cov_NED_m2 = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d cov_NED_m2 = Eigen::Matrix3d::Zero();  ///< symmetric by construction
   Estimate estimate;       ///< the estimator's navigation-error estimate
   bool updated = false;    ///< false: the ping was skipped (estimate unchanged, status may say why)
+  FixKind kind = FixKind::kRecursive;
+  /// kRecursive: the information new since the last increment, at inc_lat/lon (none: nothing new).
+  std::optional<InformationIncrement> increment;
+  double inc_lat_rad = 0, inc_lon_rad = 0;
+  double mass_outside_main_mode = 0;  ///< multimodality.h
+  bool multimodal = false;            ///< above config.max_mass_outside_mode: nothing may be fused
+  std::size_t reinitialisations = 0;
 };
 
 class TerrainNavigator {
@@ -52,9 +64,14 @@ class TerrainNavigator {
     if (!intake_.started() || !jump_NE_m.allFinite()) return;
     estimator_->navigation_jump(jump_NE_m);
     intake_.navigation_jump(jump_NE_m);
+    information_.navigation_jump(jump_NE_m);
   }
 
   const Estimator& estimator() const { return *estimator_; }
+  /// Times the filter found itself lost (health check, estimator_config.h) and restarted.
+  std::size_t reinitialisations() const { return reinitialisations_; }
+  /// Fixes flagged multimodal.
+  std::size_t multimodal_fixes() const { return multimodal_fixes_; }
   Estimator& estimator() { return *estimator_; }
   /// The estimator's counters plus the pings this engine skipped itself.
   Counters counters() const;
@@ -64,12 +81,19 @@ class TerrainNavigator {
 
  private:
   Fix make_fix(const Meas& meas, bool updated) const;
+  /// Health after an applied update: true when the filter was re-initialised.
+  bool check_health(const UpdateReport& rep);
+  void reinitialise();
   EstimatorConfig config_;
   std::shared_ptr<const terrain::Map> map_;
   std::unique_ptr<Estimator> estimator_;
   PingIntake intake_;
   Counters own_;
   std::size_t wild_points_ = 0;
+  InformationAccumulator information_;
+  std::deque<std::pair<double, std::size_t>> fit_window_;  ///< per applied update: chi2 sum, beams
+  std::size_t reinitialisations_ = 0;
+  std::size_t multimodal_fixes_ = 0;
 };
 
 }  // namespace terrlab::nav

@@ -35,6 +35,15 @@ PositionFixSample to_fix_sample(const msg::PositionFix& s) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) f.cov_NED_m2(r, c) = s.cov_NED_m2()[static_cast<std::size_t>(3 * r + c)];
   }
+  switch (s.kind()) {
+    case msg::FixKind::RECURSIVE: f.kind = FixKind::kRecursive; break;
+    case msg::FixKind::INDEPENDENT: f.kind = FixKind::kIndependent; break;
+    case msg::FixKind::POSTERIOR: f.kind = FixKind::kPosterior; break;
+  }
+  f.inc_lat_rad = s.inc_lat_rad();
+  f.inc_lon_rad = s.inc_lon_rad();
+  for (int i = 0; i < 4; ++i) f.inc_info_NE_per_m2(i / 2, i % 2) = s.inc_info_NE_per_m2()[static_cast<std::size_t>(i)];
+  f.multimodal = s.multimodal();
   return f;
 }
 
@@ -110,7 +119,10 @@ std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_stat
   j["fixes_rejected_late"] = counts.rejected_late;
   j["fixes_rejected_no_filter"] = counts.rejected_no_filter;
   j["fixes_ignored_status"] = ignored_status;
+  j["fixes_skipped_multimodal"] = counts.skipped_multimodal;
+  j["fixes_no_information"] = counts.no_information;
   j["nis_sum_accepted"] = counts.nis_sum_accepted;
+  j["nis_dof_sum_accepted"] = counts.nis_dof_sum_accepted;
   nlohmann::ordered_json out;
   out["ins_bridge"] = j;
   return out.dump(2) + "\n";

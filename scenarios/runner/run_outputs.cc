@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include <boost/math/distributions/chi_squared.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -64,19 +65,23 @@ ordered_json to_json(const eval::EvaluationConfig& c) {
 }
 
 /// The INS's fix bookkeeping (ins_bridge's own metrics file) in the `ins` object: fixes by outcome and
-/// the mean NIS of the accepted ones against the two-sided 95 % band of chi-square(2N)/N.
+/// the mean NIS of the accepted ones against the two-sided 95 % band of chi-square(D)/N, D the sum of their
+/// degrees of freedom (an information increment along the slope alone has one).
 void add_fix_bookkeeping(const ordered_json& components, ordered_json& ins) {
   for (const auto& [name, c] : components.items()) {
     if (!c.contains("ins_bridge")) continue;
     const auto& b = c["ins_bridge"];
     for (const char* key : {"fixes_accepted", "fixes_rejected_gate", "fixes_rejected_invalid", "fixes_rejected_late",
-                            "fixes_rejected_no_filter", "fixes_ignored_status"}) {
+                            "fixes_rejected_no_filter", "fixes_ignored_status", "fixes_skipped_multimodal",
+                            "fixes_no_information"}) {
       ins[key] = b.value(key, uint64_t{0});
     }
     const auto n = b.value("fixes_accepted", uint64_t{0});
     if (n > 0) {
-      double low = 0, high = 0;
-      eval::ensemble_band(n, low, high);
+      const auto dof = b.value("nis_dof_sum_accepted", 2 * n);
+      const boost::math::chi_squared chi2(static_cast<double>(dof));
+      const double low = boost::math::quantile(chi2, 0.025) / static_cast<double>(n);
+      const double high = boost::math::quantile(chi2, 0.975) / static_cast<double>(n);
       ins["nis_mean_accepted"] = b.value("nis_sum_accepted", 0.0) / static_cast<double>(n);
       ins["nis_band_95"] = {low, high};
     } else {
@@ -247,6 +252,20 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     uint64_t diverged = 0;
     for (const auto& f : list) diverged += f.status() == msg::FixStatus::DIVERGED ? 1 : 0;
     j["diverged_fixes"] = diverged;
+    // What an aided INS could take of this estimator (issue 14): fixes flagged multimodal, fixes carrying
+    // new information (recursive estimators), and the filter's restarts after losing track.
+    uint64_t multimodal = 0, with_information = 0;
+    for (const auto& f : list) {
+      multimodal += f.multimodal() ? 1 : 0;
+      const auto& Y = f.inc_info_NE_per_m2();
+      with_information += (Y[0] != 0 || Y[3] != 0) ? 1 : 0;
+    }
+    j["kind"] = list.empty() ? "none"
+                : list.back().kind() == msg::FixKind::RECURSIVE ? "recursive"
+                : list.back().kind() == msg::FixKind::INDEPENDENT ? "independent" : "posterior";
+    j["multimodal_fixes"] = multimodal;
+    j["fixes_with_information"] = with_information;
+    j["reinitialisations"] = list.empty() ? 0u : list.back().reinitialisations();
     estimators[name] = j;
   }
   add_pcrb(run_dir, rec, truth_track, errors_of, info.evaluation.burn_in_s, estimators);

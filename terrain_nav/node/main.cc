@@ -36,7 +36,8 @@ struct NodeCounters {
 };
 
 void write_metrics(const fs::path& file, const std::string& name, const nav::Counters& c, const NodeCounters& n,
-                   std::size_t wild, std::size_t dec_pings, std::size_t dec_beams) {
+                   std::size_t wild, std::size_t dec_pings, std::size_t dec_beams, std::size_t reinits,
+                   std::size_t multimodal) {
   std::ofstream out(file);
   out << "{\n  \"terrain_nav\": {\n    \"estimator\": \"" << name << "\",\n    \"pings\": " << n.pings
       << ",\n    \"fixes\": " << n.fixes << ",\n    \"snapshots\": " << n.snapshots << ",\n    \"updates\": " << c.updates
@@ -47,6 +48,7 @@ void write_metrics(const fs::path& file, const std::string& name, const nav::Cou
       << ",\n    \"wild_points\": " << wild
       << ",\n    \"decimated_pings\": " << dec_pings << ",\n    \"decimated_beams\": " << dec_beams
       << ",\n    \"resamples\": " << c.resamples << ",\n    \"beams_in_dtm_holes\": " << c.beams_in_dtm_holes
+      << ",\n    \"reinitialisations\": " << reinits << ",\n    \"multimodal_fixes\": " << multimodal
       << "\n  }\n}\n";
 }
 
@@ -162,7 +164,7 @@ int main(int argc, char** argv) {
     fs::path metrics = node.config_file;
     metrics.replace_extension(".metrics.json");
     write_metrics(metrics, config.name, c, counters, navigator.wild_points(), navigator.decimator().dropped_pings(),
-                  navigator.decimator().dropped_beams());
+                  navigator.decimator().dropped_beams(), navigator.reinitialisations(), navigator.multimodal_fixes());
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", node.participant.name, e.what());

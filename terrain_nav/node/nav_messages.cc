@@ -92,6 +92,20 @@ msg::PositionFix to_message(const Fix& fix, const std::string& estimator, const 
     case FixStatus::kNoCoverage: m.status(msg::FixStatus::NO_COVERAGE); break;
   }
   m.beams_used(static_cast<uint32_t>(fix.estimate.beams_used));
+  switch (fix.kind) {
+    case FixKind::kRecursive: m.kind(msg::FixKind::RECURSIVE); break;
+    case FixKind::kIndependent: m.kind(msg::FixKind::INDEPENDENT); break;
+    case FixKind::kPosterior: m.kind(msg::FixKind::POSTERIOR); break;
+  }
+  if (fix.increment) {
+    m.inc_lat_rad(fix.inc_lat_rad);
+    m.inc_lon_rad(fix.inc_lon_rad);
+    const Eigen::Matrix2d& Y = fix.increment->info_NE_per_m2;
+    m.inc_info_NE_per_m2({Y(0, 0), Y(0, 1), Y(1, 0), Y(1, 1)});
+  }
+  m.mass_outside_main_mode(fix.mass_outside_main_mode);
+  m.multimodal(fix.multimodal);
+  m.reinitialisations(static_cast<uint32_t>(fix.reinitialisations));
   return m;
 }
 
