@@ -38,5 +38,5 @@ sensors:
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
-     decimation: {min_interval_s: 2, min_spacing_m: 20}}
+     decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
 output: {report: false}

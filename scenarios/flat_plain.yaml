@@ -41,7 +41,7 @@ sensors:
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
-     decimation: {min_interval_s: 2, min_spacing_m: 20}}
+     decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
   - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},

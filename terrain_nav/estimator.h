@@ -107,6 +107,9 @@ class Estimator {
     if (jump_NE_m.allFinite()) do_shift(-jump_NE_m);
   }
   const Counters& counters() const { return counters_; }
+  /// Process noise the filter adds inside its update rather than in predict() (the particle filters'
+  /// noise floor): part of its prediction, so the belief before an update is estimate() widened by it.
+  virtual Eigen::Matrix2d update_process_noise_NE_m2() const { return Eigen::Matrix2d::Zero(); }
 
  protected:
   virtual void do_reset(const Prior& prior) = 0;

@@ -101,6 +101,7 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   config::Section drift = entry.section("drift");
   drift.get("std_m_per_sqrt_s", c.drift_std_m_per_sqrt_s, config::Check::non_negative());
   drift.get("pct_of_distance", c.drift_pct_of_distance, config::Check::non_negative());
+  drift.get("from_nav", c.drift_from_nav);
   get_enum(drift, "convolution", c.convolution, kConvolutions);
   get_enum(entry, "map_lookup", c.map_lookup, kLookups);
   entry.get("lattice_max_spacing_m", c.lattice_max_spacing_m, config::Check::positive());

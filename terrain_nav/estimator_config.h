@@ -11,7 +11,7 @@
 ///       profile: absolute              # absolute | relative_mean | relative_median (paper §V.D)
 ///       measurement: {pdf: gaussian, student_nu: 4, extra_std_m: 0}   # gaussian | student_t
 ///       estimate: mmse                 # mmse | ml
-///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, convolution: auto}  # auto|separable|fft
+///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, from_nav: false, convolution: auto}  # auto|separable|fft
 ///       map_lookup: auto               # auto | exact | lattice
 ///       lattice_max_spacing_m: 5
 ///       batch_pings: 1                 # 1 = recursive; n: a batch of n pings (paper §III.D)
@@ -88,6 +88,10 @@ struct EstimatorConfig {
 
   double drift_std_m_per_sqrt_s = 0.05;  ///< navigation error random walk, per axis
   double drift_pct_of_distance = 0.0;    ///< plus this percent of the distance run, per axis
+  /// The drift from the navigation's own covariance growth between its samples (NavSolution cov_NE)
+  /// instead of std_m_per_sqrt_s: the estimator then predicts the error the way the INS does, which the
+  /// information increments handed back to it assume (information_increment.h).
+  bool drift_from_nav = false;
   DriftConvolution convolution = DriftConvolution::kAuto;
   MapLookup map_lookup = MapLookup::kAuto;
   double lattice_max_spacing_m = 5.0;

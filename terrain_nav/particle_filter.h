@@ -29,6 +29,9 @@ class ParticleFilter final : public Estimator {
   std::size_t size() const { return w_.size(); }
   const std::vector<double>& weights() const { return w_; }
   double effective_sample_size() const;
+  Eigen::Matrix2d update_process_noise_NE_m2() const override {
+    return Eigen::Matrix2d::Identity() * config_.noise_floor_m * config_.noise_floor_m;
+  }
 
  protected:
   void do_reset(const Prior& prior) override;

@@ -98,6 +98,8 @@ class PcrbTracker {
   /// The navigation solution jumped (TerrainNavigator::navigation_jump): the batch and the drift's
   /// distance follow it; the bound itself is unchanged (a known shift carries no information).
   void navigation_jump(const Eigen::Vector2d& jump_NE_m);
+  /// Two consecutive navigation samples (PingIntake::navigation_sample: drift.from_nav).
+  void navigation_sample(const Nav& prev, const Nav& next) { intake_.navigation_sample(prev, next); }
 
   /// False once the bound cannot be computed: a footprint on the DTM without a finite gradient, or a
   /// prior covariance that is not positive definite. problem() says which.

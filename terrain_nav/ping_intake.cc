@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "common/core/wgs84.h"
 
 namespace terrlab::nav {
@@ -35,8 +37,18 @@ PingIntake::Outcome PingIntake::add(const Nav& nav, const Bat& bat, const Sensor
     first = true;
     started_ = true;
     last_nav_ = nav;
+    nav_growth_m2_.setZero();  // the prior is the navigation's covariance now
   }
-  pending_Q_ += drift_covariance(config_, last_nav_, nav);
+  if (config_.drift_from_nav) {
+    EstimatorConfig distance_only = config_;
+    distance_only.drift_std_m_per_sqrt_s = 0;
+    pending_Q_ += drift_covariance(distance_only, last_nav_, nav);
+    pending_Q_.topLeftCorner<2, 2>() += nav_growth_m2_;
+    pending_Q_(2, 2) += 0.01 * nav_growth_m2_.trace() / 2;
+    nav_growth_m2_.setZero();
+  } else {
+    pending_Q_ += drift_covariance(config_, last_nav_, nav);
+  }
   last_nav_ = nav;
   if (!decimator_.accept_ping(bat.stamp_ns)) return Outcome::kDecimated;
   const Meas ping = fuse_meas(nav, bat, sensor);
@@ -49,6 +61,23 @@ Eigen::Matrix3d PingIntake::take_drift() {
   const Eigen::Matrix3d Q = pending_Q_;
   pending_Q_.setZero();
   return Q;
+}
+
+void PingIntake::navigation_sample(const Nav& prev, const Nav& next) {
+  if (!config_.drift_from_nav) return;
+  const double dt = static_cast<double>(next.stamp_ns - prev.stamp_ns) * 1e-9;
+  if (!(dt > 0) || !prev.cov_NE_m2.allFinite() || !next.cov_NE_m2.allFinite()) return;
+  if (next.fixes_accepted == prev.fixes_accepted) {
+    const Eigen::Matrix2d dP = 0.5 * (next.cov_NE_m2 - prev.cov_NE_m2 + (next.cov_NE_m2 - prev.cov_NE_m2).transpose());
+    // Only growth is drift (a GNSS or depth-driven decrease is information the estimator does not get).
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(dP);
+    const Eigen::Vector2d l = es.eigenvalues().cwiseMax(0.0);
+    const Eigen::Matrix2d growth = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+    nav_growth_m2_ += growth;
+    nav_growth_rate_m2_s_ = growth / dt;
+  } else {
+    nav_growth_m2_ += nav_growth_rate_m2_s_ * dt;
+  }
 }
 
 void PingIntake::navigation_jump(const Eigen::Vector2d& jump_NE_m) {

@@ -41,6 +41,10 @@ class PingIntake {
   Eigen::Matrix3d take_drift();
   /// The navigation solution jumped: the batch and the last navigation solution follow it.
   void navigation_jump(const Eigen::Vector2d& jump_NE_m);
+  /// Two consecutive navigation samples (every one the INS publishes): with drift.from_nav, their
+  /// covariance growth is the drift; across a fix (fixes_accepted changed, the covariance fell) the
+  /// growth rate of the last interval without one stands in.
+  void navigation_sample(const Nav& prev, const Nav& next);
 
   bool started() const { return started_; }
   const Nav& last_nav() const { return last_nav_; }
@@ -57,6 +61,8 @@ class PingIntake {
   std::string last_sensor_;
   Nav last_nav_;
   Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix2d nav_growth_m2_ = Eigen::Matrix2d::Zero();       ///< drift.from_nav since the last ping
+  Eigen::Matrix2d nav_growth_rate_m2_s_ = Eigen::Matrix2d::Zero();
 };
 
 }  // namespace terrlab::nav

@@ -59,7 +59,8 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
   estimator_->predict(intake_.take_drift());
-  const Estimate pred = estimator_->estimate();
+  Estimate pred = estimator_->estimate();
+  pred.cov_NE_m2 += estimator_->update_process_noise_NE_m2();
   const UpdateReport rep = estimator_->update(*meas, *map_);
   const bool reinitialised = rep.applied && check_health(rep);
   if (rep.applied && !reinitialised) {

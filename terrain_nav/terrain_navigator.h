@@ -67,6 +67,9 @@ class TerrainNavigator {
     information_.navigation_jump(jump_NE_m);
   }
 
+  /// Two consecutive navigation samples (PingIntake::navigation_sample: drift.from_nav).
+  void navigation_sample(const Nav& prev, const Nav& next) { intake_.navigation_sample(prev, next); }
+
   const Estimator& estimator() const { return *estimator_; }
   /// Times the filter found itself lost (health check, estimator_config.h) and restarted.
   std::size_t reinitialisations() const { return reinitialisations_; }

@@ -70,6 +70,7 @@ std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& na
     const std::int64_t t = p.header().stamp_ns();
     // The node takes a ping once it holds the navigation after it, so every jump up to that sample is in.
     while (next_nav < rec.nav.size() && rec.nav[next_nav - 1].stamp_ns < t) {
+      tracker.navigation_sample(rec.nav[next_nav - 1], rec.nav[next_nav]);
       if (const auto jump = nav::navigation_jump_between(rec.nav[next_nav - 1], rec.nav[next_nav], map->frame())) {
         tracker.navigation_jump(*jump);
       }

@@ -92,6 +92,25 @@ void add_fix_bookkeeping(const ordered_json& components, ordered_json& ins) {
   }
 }
 
+/// RMS of the navigation's heading error from `burn_in_s` on, degrees (the truth at each navigation stamp,
+/// or the last truth sample before it): a fix must not rotate the INS (issue 14). NaN without samples.
+double heading_rms_deg(const std::vector<msg::NavSolution>& nav, const std::vector<msg::VehicleTruth>& truth,
+                       double burn_in_s) {
+  double sum = 0;
+  std::size_t n = 0;
+  auto it = truth.begin();
+  for (const auto& s : nav) {
+    const int64_t t = s.header().stamp_ns();
+    if (static_cast<double>(t) * 1e-9 < burn_in_s) continue;
+    while (it + 1 != truth.end() && (it + 1)->header().stamp_ns() <= t) ++it;
+    if (it == truth.end() || it->header().stamp_ns() > t) continue;
+    const double e = std::remainder(s.heading_rad() - it->heading_rad(), 2.0 * M_PI);
+    sum += e * e;
+    ++n;
+  }
+  return n ? std::sqrt(sum / static_cast<double>(n)) * 180.0 / M_PI : std::nan("");
+}
+
 const char* status_name(msg::FixStatus s) {
   switch (s) {
     case msg::FixStatus::INITIALISING: return "initialising";
@@ -219,6 +238,8 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     csv.check();
     if (!nav.empty()) {
       auto j = to_json(eval::summarize(errors, info.evaluation));
+      const double heading = heading_rms_deg(nav, truth, info.evaluation.burn_in_s);
+      j["heading_rms_after_burn_in_deg"] = std::isfinite(heading) ? ordered_json(heading) : ordered_json(nullptr);
       j["final_fixes_accepted"] = nav.back().fixes_accepted();
       j["final_fixes_rejected"] = nav.back().fixes_rejected();
       add_fix_bookkeeping(components, j);
@@ -231,7 +252,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     const auto& errors = errors_of[name] = eval::errors_against_truth(truth_track, estimate_samples(list));
     Csv csv(run_dir / ("fix_" + name + ".csv"),
             "t_s,lat_deg,lon_deg,depth_m,cov_nn_m2,cov_ne_m2,cov_ee_m2,cov_dd_m2,depth_bias_m,depth_bias_std_m,status,"
-            "beams_used,north_error_m,east_error_m,horizontal_error_m,nees");
+            "beams_used,north_error_m,east_error_m,horizontal_error_m,nees,mass_outside_main_mode,multimodal");
     std::size_t k = 0;
     for (const auto& f : list) {
       auto& r = csv.row();
@@ -241,11 +262,12 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
         << num(f.depth_bias_std_m()) << ',' << status_name(f.status()) << ',' << f.beams_used();
       if (k < errors.size() && errors[k].t_ns == f.header().stamp_ns()) {
         r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
-          << num(errors[k].nees) << '\n';
+          << num(errors[k].nees);
         ++k;
       } else {
-        r << ",,,,\n";
+        r << ",,,,";
       }
+      r << ',' << num(f.mass_outside_main_mode()) << ',' << (f.multimodal() ? 1 : 0) << '\n';
     }
     csv.check();
     auto j = to_json(eval::summarize(errors, info.evaluation));

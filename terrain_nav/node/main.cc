@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
         // An aided INS that fused a fix moves its solution: the jump is the position change beyond
         // what the velocity explains, and the estimators' navigation errors move by minus that.
         if (!navs.empty()) {
+          navigator.navigation_sample(navs.back(), n);
           if (const auto jump = nav::navigation_jump_between(navs.back(), n, map->frame())) {
             navigator.navigation_jump(*jump);
             ++counters.navigation_jumps;

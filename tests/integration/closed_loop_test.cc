@@ -133,9 +133,14 @@ TEST(ClosedLoop, TrnAidingBeatsOpenLoopFiveTimesAndKeepsTheTrackOnTheLines) {
   std::cout << "INS NEES over 13.8 after the burn-in: " << ma["ins"]["nees_over_999_pct"] << " % (from nav.csv "
             << ins.over_999_pct << " %)\n";
   EXPECT_NEAR(ma["ins"]["nees_over_999_pct"].get<double>(), ins.over_999_pct, 1.0);
-  // Today's aided INS double-counts the recursive PMF's fixes (issue 14): the referee must say so. When
-  // issue 14 makes the loop consistent this check turns into the opposite one.
-  EXPECT_GT(ma["ins"]["nees_over_999_pct"].get<double>(), 50.0);
+  // The INS fuses each piece of terrain information once (issue 14; before, double counting the recursive
+  // PMF's posteriors put 80 % of its epochs over 13.8): no epoch over 13.8, no fix refused as invalid, and
+  // its RMS after the burn-in close to the PMF's.
+  EXPECT_LE(ma["ins"]["nees_over_999_pct"].get<double>(), 1.0);
+  EXPECT_EQ(ma["ins"]["fixes_rejected_invalid"].get<int>(), 0);
+  EXPECT_LE(ma["ins"]["rms_after_burn_in_m"].get<double>(), 1.2 * ma["estimators"]["pmf"]["rms_after_burn_in_m"].get<double>());
+  EXPECT_EQ(ma["estimators"]["pmf"]["kind"], "recursive");
+  EXPECT_GT(ma["estimators"]["pmf"]["fixes_with_information"].get<int>(), 20);
   // TERCOM's RMS after the burn-in is its real RMS after 300 s, large errors included.
   const auto tercom = after_burn_in(aided / "fix_tercom.csv");
   std::cout << "TERCOM RMS after the burn-in: " << ma["estimators"]["tercom"]["rms_after_burn_in_m"] << " m\n";

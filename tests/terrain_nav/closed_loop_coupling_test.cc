@@ -48,6 +48,7 @@ struct LoopResult {
   Eigen::Matrix2d P_ins = Eigen::Matrix2d::Zero();  ///< the INS's horizontal covariance at the end
   Eigen::Matrix2d P_ref = Eigen::Matrix2d::Zero();  ///< the exact Kalman filter's
   std::uint32_t accepted = 0;
+  double nis_per_dof = 0;  ///< mean NIS of the fused increments per degree of freedom
 };
 
 LoopResult closed_loop(nav::AidingFix coupling, int pings) {
@@ -144,6 +145,7 @@ LoopResult closed_loop(nav::AidingFix coupling, int pings) {
   out.P_ins = ins.latest().cov_NE_m2;
   out.P_ref = P_ref;
   out.accepted = ins.fix_counts().accepted;
+  out.nis_per_dof = ins.fix_counts().nis_sum_accepted / std::max(1u, ins.fix_counts().nis_dof_sum_accepted);
   return out;
 }
 
@@ -158,7 +160,7 @@ TEST(ClosedLoopCoupling, InformationIncrementsGiveTheExactKalmanFilter) {
   const Eigen::Vector2d ins = along_across(r.P_ins), ref = along_across(r.P_ref);
   std::cout << "information increments: INS sigma along/across the slope " << std::sqrt(ins.x()) << " / "
             << std::sqrt(ins.y()) << " m, exact " << std::sqrt(ref.x()) << " / " << std::sqrt(ref.y()) << " m, "
-            << r.accepted << " increments fused\n";
+            << r.accepted << " increments fused, mean NIS per degree of freedom " << r.nis_per_dof << "\n";
   EXPECT_GT(r.accepted, 10u);
   EXPECT_NEAR(ins.x() / ref.x(), 1.0, 0.10) << "along the slope";
   EXPECT_NEAR(ins.y() / ref.y(), 1.0, 0.10) << "across the slope (no terrain information)";

@@ -317,6 +317,48 @@ TEST_P(EstimatorContract, FollowsANavigationJump) {
   EXPECT_EQ(last->estimate.status, FixStatus::kConverged);
 }
 
+TEST_P(EstimatorContract, LostFilterReinitialisesFromTheNavigation) {
+  if (GetParam().config.algorithm == Algorithm::kTercom) GTEST_SKIP() << "TERCOM is memoryless: nothing to restart";
+  // A prior 3 m wide about the wrong place (the truth is 92 m off) while the navigation honestly claims
+  // 100 m: the fit stays poor until the health check restarts the filter from the navigation's covariance.
+  test::RunSpec spec;
+  spec.pings = 150;
+  EstimatorConfig cfg = dvl_config();
+  cfg.prior_std_m = 3.0;
+  const RunResult lost_for_good = [&] {
+    EstimatorConfig off = cfg;
+    off.health_reinitialise = false;
+    return run(GetParam(), rough(), test::dvl(), spec, off);
+  }();
+  const RunResult r = run(GetParam(), rough(), test::dvl(), spec, cfg);
+  std::cout << GetParam().label << ": without the health check " << lost_for_good.error_m << " m off; with it "
+            << r.error_m << " m after " << r.last.reinitialisations << " restart(s)\n";
+  // The full-window PMFs also recover alone (every cell's mass underflows, Bayes restarts from a uniform
+  // window); the adaptive PMF and the particle filters stay lost (40-80 m) without the restart.
+  if (GetParam().config.algorithm == Algorithm::kPmf2dAdaptive || !GetParam().grid()) {
+    EXPECT_GT(lost_for_good.error_m, 30.0) << "precondition: the filter is lost";
+  }
+  EXPECT_GE(r.last.reinitialisations, 1u);
+  EXPECT_LT(r.error_m, 15.0);
+  EXPECT_EQ(lost_for_good.last.reinitialisations, 0u);
+}
+
+TEST_P(EstimatorContract, SaysWhatAnAidedInsMayFuse) {
+  test::RunSpec spec;
+  const RunResult r = run(GetParam(), rough(), test::dvl(), spec, dvl_config());
+  ASSERT_TRUE(r.any_fix);
+  if (GetParam().config.algorithm == Algorithm::kTercom) {
+    EXPECT_EQ(r.last.kind, FixKind::kIndependent);
+    EXPECT_FALSE(r.last.increment.has_value());
+  } else {
+    EXPECT_EQ(r.last.kind, FixKind::kRecursive);
+  }
+  const Eigen::Matrix2d P = r.last.cov_NED_m2.topLeftCorner<2, 2>();
+  EXPECT_EQ(P(0, 1), P(1, 0)) << "symmetric by construction";
+  EXPECT_LT(r.last.mass_outside_main_mode, 0.05) << "converged on rough relief: one mode";
+  EXPECT_FALSE(r.last.multimodal);
+}
+
 TEST_P(EstimatorContract, PriorWiderThanTheWindowIsAConfigurationError) {
   if (!GetParam().grid()) GTEST_SKIP() << "particle filters have no window";
   EstimatorConfig cfg = GetParam().config;
