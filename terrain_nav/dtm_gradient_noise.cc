@@ -1,10 +1,12 @@
 #include "terrain_nav/dtm_gradient_noise.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/terrain/bicubic_map.h"
 #include "common/terrain/bilinear_map.h"
+#include "common/terrain/native_grid.h"
 
 namespace terrlab::nav {
 
@@ -38,11 +40,30 @@ std::optional<Eigen::Matrix2d> bilinear_form(const M& m, const terrain::NorthEas
   return Eigen::Matrix2d(A * C * A.transpose());
 }
 
+/// A native grid (native_grid.h): the form on the file's lattice at the position's CRS x/y, then
+/// into local north/east through the transform's Jacobian (g_NE = M g_yx).
+template <class K>
+std::optional<Eigen::Matrix2d> native_form(const terrain::NativeGridMap<K>& m, const terrain::NorthEast& p) {
+  if (!m.transform().inside(p)) return std::nullopt;
+  double x = 0.0, y = 0.0;
+  std::array<double, 4> j{};
+  m.transform().to_xy(p, x, y);
+  m.transform().jacobian(p, j);
+  const std::optional<Eigen::Matrix2d> c = bilinear_form(m.kernel(), terrain::NorthEast{y, x});
+  if (!c) return std::nullopt;
+  Eigen::Matrix2d M;
+  M << j[2], j[0],  //
+      j[3], j[1];
+  return Eigen::Matrix2d(M * *c * M.transpose());
+}
+
 }  // namespace
 
 std::optional<Eigen::Matrix2d> dtm_gradient_noise_cov(const terrain::Map& map, const terrain::NorthEast& p_ne) {
   if (const auto* m = dynamic_cast<const terrain::BilinearMap*>(&map)) return bilinear_form(*m, p_ne);
   if (const auto* m = dynamic_cast<const terrain::BicubicMap*>(&map)) return bilinear_form(*m, p_ne);
+  if (const auto* m = dynamic_cast<const terrain::NativeGridMap<terrain::BilinearMap>*>(&map)) return native_form(*m, p_ne);
+  if (const auto* m = dynamic_cast<const terrain::NativeGridMap<terrain::BicubicMap>*>(&map)) return native_form(*m, p_ne);
   return std::nullopt;
 }
 

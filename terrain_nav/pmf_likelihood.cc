@@ -163,8 +163,9 @@ void GridLikelihood::build_lattice(const terrain::Map& map, const terrain::North
   const std::size_t n = lattice.size();
   lat_depth_.resize(n);
   lat_var_.resize(n);
-  lattice_has_holes_ = std::find(samples_.status.begin(), samples_.status.end(), terrain::MapStatus::kNoData) !=
-                       samples_.status.end();
+  // Holes (kNoData) and points off the map's outer edge (kOutside) carry the same invalid marker.
+  lattice_has_gaps_ = std::any_of(samples_.status.begin(), samples_.status.end(),
+                                  [](terrain::MapStatus st) { return st != terrain::MapStatus::kOk; });
   for (std::size_t i = 0; i < n; ++i) {
     if (samples_.status[i] == terrain::MapStatus::kOk) {
       lat_depth_[i] = static_cast<float>(samples_.depth_m[i]);
@@ -207,10 +208,10 @@ void GridLikelihood::stats(const terrain::Map& map, const terrain::NorthEast& ce
       base_r[b] = static_cast<int>(std::floor(u));
       base_c[b] = static_cast<int>(std::floor(v));
       double fn = u - base_r[b], fe = v - base_c[b];
-      if (lattice_has_holes_) {
-        // A hole corner must never leak into a valid-looking variance through a weight of 1e-15
-        // (1e20 x 1e-15 < kValidVarMax, and the second-order log below then explodes): snap
-        // weights under 1e-6 of a lattice cell (micrometres) to a corner.
+      if (lattice_has_gaps_) {
+        // A hole or off-map corner must never leak into a valid-looking variance through a weight
+        // of 1e-15 (1e20 x 1e-15 < kValidVarMax, and the second-order log below then explodes):
+        // snap weights under 1e-6 of a lattice cell (micrometres) to a corner.
         snap_to_corner(fn, base_r[b]);
         snap_to_corner(fe, base_c[b]);
       }
@@ -299,8 +300,13 @@ void GridLikelihood::residuals(const terrain::Map& map, const terrain::NorthEast
     for (std::size_t b = 0; b < nb; ++b) {
       // max(0, .): (a + b) - a may round below b for the beam that set the lattice origin.
       const double u = std::max(0.0, (beams.north_m[b] - n_lo) / lat_dn_), v = std::max(0.0, (beams.east_m[b] - e_lo) / lat_de_);
-      const int br = static_cast<int>(std::floor(u)), bc = static_cast<int>(std::floor(v));
-      const float fn = static_cast<float>(u - br), fe = static_cast<float>(v - bc);
+      int br = static_cast<int>(std::floor(u)), bc = static_cast<int>(std::floor(v));
+      double dn = u - br, de = v - bc;
+      if (lattice_has_gaps_) {  // as in stats(): no leak through a hair of weight
+        snap_to_corner(dn, br);
+        snap_to_corner(de, bc);
+      }
+      const float fn = static_cast<float>(dn), fe = static_cast<float>(de);
       const float a0 = (1 - fn) * (1 - fe), a1 = (1 - fn) * fe, b0 = fn * (1 - fe), b1 = fn * fe;
       for (int i = 0; i < cells.n_north; ++i) {
         for (int j = 0; j < cells.n_east; ++j) {

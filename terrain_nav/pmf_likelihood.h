@@ -86,7 +86,7 @@ class GridLikelihood {
 
   terrain::MapSamples samples_;
   std::vector<float> lat_depth_, lat_var_;
-  bool lattice_has_holes_ = false;  ///< some lattice point is in a hole of the DTM
+  bool lattice_has_gaps_ = false;  ///< some lattice point is in a hole of the DTM or off its edge
   int lat_rows_ = 0, lat_cols_ = 0, m_north_ = 1, m_east_ = 1;
   double lat_north0_ = 0, lat_east0_ = 0, lat_dn_ = 1, lat_de_ = 1;
 };

@@ -7,6 +7,8 @@ terrlab_library(terrlab_terrain
     gdal_raster.cc
     raster_georef.cc
     raster_to_grid.cc
+    raster_layers.cc
+    native_grid.cc
     raster_info.cc
     map.cc
     nearest_map.cc

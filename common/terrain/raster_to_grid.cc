@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include "common/terrain/raster_georef.h"
 #include "common/terrain/terrain_error.h"
@@ -122,6 +123,20 @@ std::vector<CellCoord> node_cells(const Grid& grid, const RasterGeoref& georef) 
 
 }  // namespace
 
+std::pair<double, double> native_ground_spacing(const Raster& raster, const LocalFrame& frame) {
+  const RasterGeoref georef(raster);
+  const CellCoord mid{0.5 * (raster.width - 1), 0.5 * (raster.height - 1)};
+  const NorthEast p0 = frame.to_local(georef.cell_to_geodetic(mid));
+  const NorthEast pc = frame.to_local(georef.cell_to_geodetic({mid.col + 1.0, mid.row}));
+  const NorthEast pr = frame.to_local(georef.cell_to_geodetic({mid.col, mid.row + 1.0}));
+  const double col_n = std::abs(pc.north_m - p0.north_m);
+  const double col_e = std::abs(pc.east_m - p0.east_m);
+  const double row_n = std::abs(pr.north_m - p0.north_m);
+  const double row_e = std::abs(pr.east_m - p0.east_m);
+  return {round_to_mm(col_n > row_n ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e)),
+          round_to_mm(col_e >= row_e ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e))};
+}
+
 GeoPoint raster_centre(const Raster& raster) {
   const RasterGeoref georef(raster);
   return georef.cell_to_geodetic({0.5 * (raster.width - 1), 0.5 * (raster.height - 1)});
@@ -173,30 +188,29 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
       throw TerrainError("grid spacing must be positive, got " + std::to_string(*options.spacing_m) + " m");
     }
     dnorth_m = deast_m = *options.spacing_m;
+  } else if (options.spacing_ne_m) {
+    std::tie(dnorth_m, deast_m) = *options.spacing_ne_m;
   } else {
-    // Native cell size on the ground, split into its north and east parts.
-    const CellCoord mid{0.5 * (raster.width - 1), 0.5 * (raster.height - 1)};
-    const NorthEast p0 = frame.to_local(georef.cell_to_geodetic(mid));
-    const NorthEast pc = frame.to_local(georef.cell_to_geodetic({mid.col + 1.0, mid.row}));
-    const NorthEast pr = frame.to_local(georef.cell_to_geodetic({mid.col, mid.row + 1.0}));
-    const double col_n = std::abs(pc.north_m - p0.north_m);
-    const double col_e = std::abs(pc.east_m - p0.east_m);
-    const double row_n = std::abs(pr.north_m - p0.north_m);
-    const double row_e = std::abs(pr.east_m - p0.east_m);
-    dnorth_m = round_to_mm(col_n > row_n ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e));
-    deast_m = round_to_mm(col_e >= row_e ? std::hypot(col_n, col_e) : std::hypot(row_n, row_e));
+    std::tie(dnorth_m, deast_m) = native_ground_spacing(raster, frame);
   }
 
   const NorthEastBounds b = raster_footprint(raster, frame);
   // The node lattice is anchored at the footprint, so a window selects nodes of the full grid. Shrink by a hair so the outermost nodes
   // stay inside the footprint after round-off.
   const double shrink_m = 1e-6;
-  const double north0_m = b.north_min_m + shrink_m;
-  const double east0_m = b.east_min_m + shrink_m;
+  double north0_m = b.north_min_m + shrink_m;
+  double east0_m = b.east_min_m + shrink_m;
+  if (options.lattice_anchor && dnorth_m > 0.0 && deast_m > 0.0) {
+    // The first anchor-lattice node inside the footprint; the spans below then count from it.
+    north0_m = options.lattice_anchor->north_m + std::ceil((north0_m - options.lattice_anchor->north_m) / dnorth_m) * dnorth_m;
+    east0_m = options.lattice_anchor->east_m + std::ceil((east0_m - options.lattice_anchor->east_m) / deast_m) * deast_m;
+  }
   // A geotransform that is finite but maps off the ellipsoid (or a zero cell size) gives a NaN or infinite
   // footprint; converting that to a node count was undefined behaviour (found by tests/fuzz/dtm_fuzzer).
-  const double rows_span = std::floor((b.north_max_m - b.north_min_m - 2 * shrink_m) / dnorth_m);
-  const double cols_span = std::floor((b.east_max_m - b.east_min_m - 2 * shrink_m) / deast_m);
+  const double rows_span = options.lattice_anchor ? std::floor((b.north_max_m - shrink_m - north0_m) / dnorth_m)
+                                                  : std::floor((b.north_max_m - b.north_min_m - 2 * shrink_m) / dnorth_m);
+  const double cols_span = options.lattice_anchor ? std::floor((b.east_max_m - shrink_m - east0_m) / deast_m)
+                                                  : std::floor((b.east_max_m - b.east_min_m - 2 * shrink_m) / deast_m);
   if (!std::isfinite(rows_span) || !std::isfinite(cols_span) || !(dnorth_m > 0.0) || !(deast_m > 0.0) ||
       std::abs(rows_span) > kMaxGridSideNodes || std::abs(cols_span) > kMaxGridSideNodes) {
     std::ostringstream msg;

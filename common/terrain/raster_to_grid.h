@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/terrain/grid.h"
@@ -24,6 +25,11 @@ struct GridFromRasterOptions {
   /// Node spacing, same north and east; default: the raster's ground cell size at its centre,
   /// separately along north and east (rounded to the millimetre).
   std::optional<double> spacing_m;
+  /// Node spacing along north and east, when spacing_m is not given (default: native, see above).
+  std::optional<std::pair<double, double>> spacing_ne_m;
+  /// Put the nodes at lattice_anchor + (i * dnorth, j * deast) for integers i, j instead of starting
+  /// at the footprint's south-west corner, so grids of several rasters share one lattice.
+  std::optional<NorthEast> lattice_anchor;
   /// Keep only the nodes of the full grid inside this rectangle (same node positions, and values
   /// equal to within the 1e-4-cell transform approximation; far less work for a local query).
   std::optional<NorthEastBounds> window;
@@ -45,6 +51,10 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options =
 
 /// The largest N/E-aligned rectangle inside the raster's cell-centre footprint, in `frame`.
 NorthEastBounds raster_footprint(const Raster& raster, const LocalFrame& frame);
+
+/// The raster's native cell size on the ground at its centre, split into its north and east parts
+/// (rounded to the millimetre): raster_to_grid's default spacing (dnorth_m, deast_m).
+std::pair<double, double> native_ground_spacing(const Raster& raster, const LocalFrame& frame);
 
 /// The geodetic position of the raster's centre (the middle of its cell-centre extent).
 GeoPoint raster_centre(const Raster& raster);

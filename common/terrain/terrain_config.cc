@@ -11,6 +11,8 @@
 #include "common/core/random_stream.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/gdal_raster.h"
+#include "common/terrain/native_grid.h"
+#include "common/terrain/raster_layers.h"
 #include "common/terrain/nodata_fill.h"
 #include "common/terrain/raster_to_grid.h"
 #include "common/terrain/terrain_error.h"
@@ -260,6 +262,17 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
     std::string interpolation = "bilinear";
     d.get("interpolation", interpolation, Check::choices({"nearest", "bilinear", "bicubic"}));
     c.dtm.interpolation = parse_interpolation(interpolation);
+    if (d.has("grid")) {
+      if (c.dtm.from != DtmSource::kFile) d.fail("grid", "only with from: file");
+      std::string grid = "native";
+      d.get("grid", grid, Check::choices({"native", "resampled"}));
+      if (grid == "native" && d.has("spacing_m")) {
+        d.fail("grid", "native uses the file's own cells; remove spacing_m, or set grid: resampled");
+      }
+      c.dtm.native_grid = grid == "native";
+    }
+    if (c.dtm.from == DtmSource::kFile && d.has("spacing_m")) c.dtm.native_grid = false;
+    if (c.dtm.from != DtmSource::kFile) c.dtm.native_grid = false;
     if (d.has("background")) {
       c.dtm.background_where = d.where("background");
       Section b = d.section("background");
@@ -330,8 +343,8 @@ std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config,
     }
   }
   try {
-    const Raster raster = read_rasters(as_strings(t.paths));
-    return std::make_shared<const Grid>(raster_to_grid(raster, raster_options(t.spacing_m, origin)));
+    const std::vector<Raster> layers = read_raster_layers(as_strings(t.paths));
+    return std::make_shared<const Grid>(layers_to_grid(layers, raster_options(t.spacing_m, origin)));
   } catch (const TerrainError& e) {
     rethrow_as_config(t.where, "terrain.truth.path", e);
   } catch (const std::invalid_argument& e) {
@@ -416,10 +429,10 @@ std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& t
     }
   } else {
     try {
-      const Raster raster = read_rasters(as_strings(d.paths));
+      const std::vector<Raster> layers = read_raster_layers(as_strings(d.paths));
       GridFromRasterOptions o = raster_options(d.spacing_m, truth.frame().origin());
       o.node_std_m = d.node_std_m;
-      dtm = raster_to_grid(raster, o);
+      dtm = layers_to_grid(layers, o);
     } catch (const TerrainError& e) {
       rethrow_as_config(d.where, "terrain.dtm.path", e);
     } catch (const std::invalid_argument& e) {
@@ -440,9 +453,44 @@ std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& t
   return std::make_shared<const Grid>(std::move(dtm));
 }
 
-std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm) {
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm, std::string* how) {
   MapErrorModel model;
   model.node_correlation = config.dtm.node_correlation;
+  const DtmConfig& d = config.dtm;
+  if (how != nullptr) how->clear();
+  if (d.from == DtmSource::kFile && d.native_grid) {
+    std::vector<Raster> layers;
+    try {
+      layers = read_raster_layers(as_strings(d.paths));
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.where, "terrain.dtm.path", e);
+    }
+    if (layers.size() == 1 && native_grid_refusal(layers.front()).empty()) {
+      Raster& raster = layers.front();
+      if (!d.background_paths.empty() && raster.nodata_count() > 0) {
+        try {
+          fill_raster_from_background(raster, read_rasters(as_strings(d.background_paths)),
+                                      static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
+        } catch (const TerrainError& e) {
+          rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
+        }
+      }
+      try {
+        NativeMapReport report;
+        auto map = make_native_map(raster, dtm->frame(), d.interpolation, model, d.node_std_m, &report);
+        if (how != nullptr) {
+          std::ostringstream o;
+          o << "native grid of " << raster.source << " (" << raster.width << " x " << raster.height << " cells, "
+            << report.crs_name << "; local N/E to the CRS by a degree-" << report.transform_degree
+            << " polynomial, " << report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
+          *how = o.str();
+        }
+        return map;
+      } catch (const TerrainError& e) {
+        rethrow_as_config(d.where, "terrain.dtm.path", e);
+      }
+    }
+  }
   return make_map(std::move(dtm), config.dtm.interpolation, model);
 }
 

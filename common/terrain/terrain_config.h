@@ -6,7 +6,9 @@
 ///   terrain:
 ///     truth:
 ///       source: synthetic            # synthetic | file
-///       path: [tiles/*.tif]          # file: one path or a list; '*' and '?' allowed in the file name
+///       path: [tiles/*.tif]          # file: one path or a list; '*' and '?' allowed in the file name;
+///                                    # tiles in other CRSs or resolutions are layers, finer data wins
+///                                    # (raster_layers.h)
 ///       spacing_m: 5                 # file: grid spacing (default: the raster's native ground spacing)
 ///       origin: {lat_deg: 36.8, lon_deg: -121.82}   # frame origin (file: default the raster centre)
 ///       nodata: error                # file: what the truth's nodes without data are (land, survey gaps):
@@ -31,6 +33,10 @@
 ///       node_std_m: 0.5              # truth: noise std added and stored; file: stored accuracy only
 ///       node_correlation: 0.0        # [0, 1): correlation of neighbouring node errors (both uses)
 ///       interpolation: bilinear      # nearest | bilinear | bicubic (the Map plug-in)
+///       grid: native                 # file: native (default) | resampled. native: a survey in a
+///                                    # projected CRS (UTM, polar stereographic, ...; not Web
+///                                    # Mercator) of one layer is used in its own cell lattice
+///                                    # (native_grid.h); others are resampled onto the local grid
 ///       background: {path: regional.tif, node_std_m: 2}   # fills the DTM's holes (inside its
 ///                                    # footprint) from a coarser DTM with its larger node std
 ///
@@ -94,6 +100,8 @@ struct DtmConfig {
   std::vector<std::filesystem::path> background_paths;  ///< optional coarser DTM for the holes
   double background_node_std_m = kDefaultBackgroundNodeStdM;
   std::string background_where;
+  /// file: use a projected survey in its own grid (grid: native, the default, and no spacing_m).
+  bool native_grid = true;
 
   /// DTM spacing used with from: truth.
   static constexpr double kDefaultSpacingM = 10.0;
@@ -141,6 +149,11 @@ std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config);
 std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed);
 
 /// The Map plug-in of dtm.interpolation over the DTM, with dtm.node_correlation as its error model.
-std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm);
+/// A DTM from a file in a projected CRS (one layer, dtm.grid native, no spacing_m) is used in its own
+/// grid instead (native_grid.h; the files are read again, dtm.background fills its holes in the
+/// file's cells), in `dtm`'s frame; `how` (if given) then says so, with the transform's error.
+/// Throws config::Error like build_dtm.
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm,
+                                   std::string* how = nullptr);
 
 }  // namespace terrlab::terrain

@@ -1,5 +1,6 @@
 #include "scenarios/runner/map_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +11,8 @@
 
 #include "common/terrain/gdal_raster.h"
 #include "common/terrain/make_map.h"
+#include "common/terrain/native_grid.h"
+#include "common/terrain/raster_layers.h"
 #include "common/terrain/raster_georef.h"
 #include "common/terrain/raster_info.h"
 #include "common/terrain/raster_to_grid.h"
@@ -72,10 +75,56 @@ void check_files_exist(const std::vector<std::string>& files) {
   }
 }
 
+/// The "grid" object of `map info`: how a scenario would use the raster (native or resampled) and the
+/// representation error of the resampled local grid at the file's nodes.
+std::string grid_json(const terrain::Raster& raster) {
+  std::ostringstream o;
+  const std::string why = terrain::native_grid_refusal(raster);
+  o << "{\"native\": " << (why.empty() ? "true" : "false");
+  if (why.empty()) {
+    const terrain::LocalFrame frame(terrain::raster_centre(raster));
+    terrain::NativeMapReport native;
+    (void)terrain::make_native_map(raster, frame, terrain::Interpolation::kBilinear, {}, 0.0, &native);
+    o << ", \"transform_degree\": " << native.transform_degree
+      << ", \"transform_max_error_m\": " << json_number(native.transform_max_error_m, 3);
+  } else {
+    o << ", \"resampled_because\": " << json_string(why);
+  }
+  const terrain::ResamplingError e = terrain::resampling_error(raster);
+  o << ", \"resampling_error_m\": {\"max\": " << json_number(e.max_abs_m, 4) << ", \"rms\": " << json_number(e.rms_m, 4)
+    << ", \"nodes_checked\": " << e.points << "}}";
+  return o.str();
+}
+
 void run_info(const MapArgs& args) {
   check_files_exist(args.files);
-  terrain::MosaicReport report;
-  const terrain::Raster raster = terrain::read_rasters(args.files, {}, {}, &report);
+  terrain::LayerReport layers_report;
+  const std::vector<terrain::Raster> layers = terrain::read_raster_layers(args.files, {}, {}, &layers_report);
+  if (layers.size() > 1) {
+    // Tiles in several CRSs or resolutions: one entry a layer, finest first, and their overlap.
+    (void)terrain::layers_to_grid(layers, {}, {}, &layers_report);
+    std::ostringstream o;
+    o << "{\n  \"files\": [";
+    for (std::size_t i = 0; i < args.files.size(); ++i) o << (i == 0 ? "" : ", ") << json_string(args.files[i]);
+    o << "],\n  \"layers\": [\n";
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+      const auto& l = layers_report.layers[k];
+      const terrain::RasterInfo info = terrain::describe_raster(layers[k]);
+      o << "    {\"source\": " << json_string(l.source) << ", \"crs\": " << json_string(l.crs_name)
+        << ", \"tiles\": " << l.tiles << ", \"cell_m\": " << json_number(l.cell_m, 6) << ", \"size\": {\"cols\": "
+        << info.width << ", \"rows\": " << info.height << "}, \"nodata_count\": " << info.nodata_count
+        << ", \"grid_nodes_used\": " << l.nodes_used << ", \"mosaic_overlap_cells\": " << l.mosaic.overlap_cells
+        << "}" << (k + 1 < layers.size() ? "," : "") << "\n";
+    }
+    o << "  ],\n  \"layer_overlap\": {\"nodes\": " << layers_report.overlap_nodes
+      << ", \"max_abs_difference_m\": " << json_number(layers_report.max_abs_difference_m, 6)
+      << ", \"mean_difference_m\": " << json_number(layers_report.mean_difference_m, 6) << "},\n"
+      << "  \"grid\": {\"native\": false, \"resampled_because\": \"several layers\"}\n}\n";
+    std::cout << o.str();
+    return;
+  }
+  const terrain::Raster& raster = layers.front();
+  const terrain::MosaicReport& report = layers_report.layers.front().mosaic;
   const terrain::RasterInfo info = terrain::describe_raster(raster);
   std::ostringstream o;
   o << "{\n  \"files\": [";
@@ -102,7 +151,8 @@ void run_info(const MapArgs& args) {
   o << "  \"has_uncertainty\": " << (raster.std_m.empty() ? "false" : "true") << ",\n";
   o << "  \"mosaic\": {\"tiles\": " << args.files.size() << ", \"overlap_cells\": " << report.overlap_cells
     << ", \"compared_cells\": " << report.compared_cells
-    << ", \"max_abs_difference_m\": " << json_number(report.max_abs_difference_m, 6) << "}\n";
+    << ", \"max_abs_difference_m\": " << json_number(report.max_abs_difference_m, 6) << "},\n";
+  o << "  \"grid\": " << grid_json(raster) << "\n";
   o << "}\n";
   std::cout << o.str();
 }
@@ -116,33 +166,52 @@ void run_query(const MapArgs& args) {
   }
   const terrain::Interpolation interpolation = terrain::parse_interpolation(args.interp);
   check_files_exist(args.files);
-  const terrain::Raster raster = terrain::read_rasters(args.files);
+  const std::vector<terrain::Raster> layers = terrain::read_raster_layers(args.files);
+  const terrain::Raster& raster = layers.front();
   const terrain::GeoPoint p{terrain::deg_to_rad(args.lat_deg), terrain::deg_to_rad(args.lon_deg)};
   std::ostringstream where;
   where.precision(10);
   where << "(lat " << args.lat_deg << ", lon " << args.lon_deg << ")";
+  terrain::MapErrorModel model;
+  model.node_correlation = args.node_correlation;
 
-  // Build the grid the simulator would build from these files (local N/E at the native ground
-  // spacing, origin at the raster centre), but only its nodes near the query point.
+  // The map a scenario would build from these files: a projected survey in its own grid; otherwise
+  // the local N/E grid at the native ground spacing, origin at the raster centre, but only its nodes
+  // near the query point.
   const terrain::GeoPoint origin = terrain::raster_centre(raster);
   const terrain::LocalFrame frame(origin);
   const terrain::NorthEast p_ne = frame.to_local(p);
-  const terrain::NorthEastBounds footprint = terrain::raster_footprint(raster, frame);
-  if (!(p_ne.north_m >= footprint.north_min_m && p_ne.north_m <= footprint.north_max_m &&
-        p_ne.east_m >= footprint.east_min_m && p_ne.east_m <= footprint.east_max_m)) {
-    throw terrain::TerrainError(where.str() + " is outside the DTM coverage of " + raster.source);
+  std::unique_ptr<terrain::Map> map;
+  bool native = false;
+  if (layers.size() == 1 && terrain::native_grid_refusal(raster).empty()) {
+    map = terrain::make_native_map(raster, frame, interpolation, model, args.node_std_m);
+    native = true;
+  } else {
+    const terrain::RasterInfo info = terrain::describe_raster(raster);
+    const double reach_m = 4.0 * std::max(info.spacing_x_m, info.spacing_y_m);
+    terrain::GridFromRasterOptions grid_options;
+    grid_options.origin = origin;
+    grid_options.node_std_m = args.node_std_m;
+    grid_options.window = terrain::NorthEastBounds{p_ne.north_m - reach_m, p_ne.north_m + reach_m,
+                                                   p_ne.east_m - reach_m, p_ne.east_m + reach_m};
+    if (layers.size() == 1) {
+      const terrain::NorthEastBounds footprint = terrain::raster_footprint(raster, frame);
+      if (!(p_ne.north_m >= footprint.north_min_m && p_ne.north_m <= footprint.north_max_m &&
+            p_ne.east_m >= footprint.east_min_m && p_ne.east_m <= footprint.east_max_m)) {
+        throw terrain::TerrainError(where.str() + " is outside the DTM coverage of " + raster.source);
+      }
+      map = terrain::make_map(std::make_shared<const terrain::Grid>(terrain::raster_to_grid(raster, grid_options)),
+                              interpolation, model);
+    } else {
+      try {
+        map = terrain::make_map(
+            std::make_shared<const terrain::Grid>(terrain::layers_to_grid(layers, grid_options)), interpolation, model);
+      } catch (const terrain::TerrainError& e) {
+        if (std::string(e.what()).find("grid nodes") == std::string::npos) throw;
+        throw terrain::TerrainError(where.str() + " is outside the DTM coverage of the layers");
+      }
+    }
   }
-  const terrain::RasterInfo info = terrain::describe_raster(raster);
-  const double reach_m = 4.0 * std::max(info.spacing_x_m, info.spacing_y_m);
-  terrain::GridFromRasterOptions grid_options;
-  grid_options.origin = origin;
-  grid_options.node_std_m = args.node_std_m;
-  grid_options.window = terrain::NorthEastBounds{p_ne.north_m - reach_m, p_ne.north_m + reach_m,
-                                                 p_ne.east_m - reach_m, p_ne.east_m + reach_m};
-  auto grid = std::make_shared<const terrain::Grid>(terrain::raster_to_grid(raster, grid_options));
-  terrain::MapErrorModel model;
-  model.node_correlation = args.node_correlation;
-  const auto map = terrain::make_map(grid, interpolation, model);
   const terrain::MapSample s = map->query(p_ne);
   if (s.status == terrain::MapStatus::kOutside) {
     throw terrain::TerrainError(where.str() + " is outside the DTM coverage of " + raster.source);
@@ -154,7 +223,8 @@ void run_query(const MapArgs& args) {
   o << "{\"lat_deg\": " << json_number(args.lat_deg, 12) << ", \"lon_deg\": " << json_number(args.lon_deg, 12)
     << ", \"interp\": " << json_string(terrain::to_string(interpolation)) << ", \"depth_m\": " << json_number(s.depth_m)
     << ", \"std_m\": " << json_number(s.std_m) << ", \"ddepth_dnorth\": " << json_number(s.ddepth_dnorth)
-    << ", \"ddepth_deast\": " << json_number(s.ddepth_deast) << "}\n";
+    << ", \"ddepth_deast\": " << json_number(s.ddepth_deast) << ", \"grid\": " << json_string(native ? "native" : "resampled")
+    << "}\n";
   std::cout << o.str();
 }
 

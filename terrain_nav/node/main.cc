@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     spdlog::info("{}: estimator '{}' ({}), profile {}, batch {} pings, DTM {} ({} x {} nodes, {} m)", node.participant.name,
                  config.name, nav::to_string(config.algorithm), nav::to_string(config.profile), config.batch_pings,
                  dtm->source(), dtm->rows(), dtm->cols(), dtm->geometry().dnorth_m);
+    if (!dtm_of_node.map_how.empty()) spdlog::info("{}: the filters' map is the {}", node.participant.name, dtm_of_node.map_how);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 2;

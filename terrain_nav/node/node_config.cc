@@ -27,7 +27,7 @@ NodeDtm build_node_dtm(const NodeConfig& config) {
   const auto truth = terrain::build_truth(config.terrain, config.seed);
   NodeDtm d;
   d.grid = terrain::build_dtm(config.terrain, *truth, config.seed);
-  d.map = terrain::build_dtm_map(config.terrain, d.grid);
+  d.map = terrain::build_dtm_map(config.terrain, d.grid, &d.map_how);
   return d;
 }
 

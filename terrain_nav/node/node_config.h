@@ -32,6 +32,7 @@ NodeConfig read_node_config(const std::filesystem::path& file);
 struct NodeDtm {
   std::shared_ptr<const terrain::Grid> grid;
   std::shared_ptr<const terrain::Map> map;
+  std::string map_how;  ///< "native grid of ..." when the map runs on a survey's own lattice, else ""
 };
 NodeDtm build_node_dtm(const NodeConfig& config);
 
