@@ -107,43 +107,47 @@ TEST_F(Likelihood, LatticeAgreesWithExactLookupsOverDtmHoles) {
 }
 
 TEST_F(Likelihood, LatticeAgreesWithExactLookupsAtTheDtmEdge) {
-  // The same leak as over holes, at the DTM's outer edge: lattice points outside the map carry the
-  // same invalid marker, and beams a hair off the lattice lines put a ~1e-10 weight on them.
+  // The hole bug at the DTM's outer edge: lattice points off the map carry the same invalid marker,
+  // and beams a hair off the lattice lines put a tiny weight on them: a weight of ~1e-10 made a beam
+  // the exact Map answers missing (3 beams of 16 in 177 cells), one under 1e-14 leaked the marker
+  // into a valid-looking variance.
   const terrain::NorthEast centre{1470.0, 1460.0};  // the map ends at 1500 m north and east
-  BeamSoA beams = some_beams(16, 1);
-  for (std::size_t b = 0; b < beams.size(); ++b) {
-    beams.north_m[b] = -40.0 + 2.5 * static_cast<double>(b) + 1e-10 * static_cast<double>(b);
-    beams.east_m[b] = 30.0 - 5.0 * static_cast<double>(b % 5) - 1e-11 * static_cast<double>(b);
+  for (const double hair : {1e-10, 2e-14}) {
+    BeamSoA beams = some_beams(16, 1);
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      beams.north_m[b] = -40.0 + 2.5 * static_cast<double>(b) + hair * static_cast<double>(b + 1);
+      beams.east_m[b] = 30.0 - 5.0 * static_cast<double>(b % 5) - 0.1 * hair * static_cast<double>(b + 1);
+    }
+    const terrain::OffsetGrid cells{-60, -60, 2.5, 2.5, 49, 49};
+    GridLikelihood lik;
+    CellStats exact, lattice;
+    lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2.5, exact);
+    lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kLattice, 2.5, lattice);
+    std::vector<double> le, ll;
+    gaussian_loglik(exact, ProfileMode::kRelativeMean, 0.0, le);
+    gaussian_loglik(lattice, ProfileMode::kRelativeMean, 0.0, ll);
+    ASSERT_LT(*std::min_element(lattice.n.begin(), lattice.n.end()), 16.0F) << "the edge must be met";
+    const double max_exact = *std::max_element(le.begin(), le.end());
+    const double max_lattice = *std::max_element(ll.begin(), ll.end());
+    EXPECT_LT(std::abs(max_lattice - max_exact), 5.0) << max_lattice << " vs " << max_exact << ", hair " << hair;
+    double worst_var = 0.0;
+    for (std::size_t k = 0; k < ll.size(); ++k) {
+      ASSERT_TRUE(std::isfinite(ll[k])) << k;
+      EXPECT_NEAR(lattice.n[k], exact.n[k], 2.0F) << k << ", hair " << hair;
+      if (lattice.s0[k] > 0) worst_var = std::max(worst_var, static_cast<double>(lattice.n[k] / lattice.s0[k]));
+    }
+    EXPECT_LT(worst_var, 10.0) << "hair " << hair;  // mean beam variance, never a leaked marker
+    // The per-beam residual path (median profile, Student-t) reads the same lattice: the same decisions.
+    CellResiduals re, rl;
+    lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2.5, re);
+    lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kLattice, 2.5, rl);
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < rl.var.size(); ++k) {
+      ASSERT_TRUE(std::isnan(rl.var[k]) || rl.var[k] < 10.0F) << k << ": " << rl.var[k] << ", hair " << hair;
+      differ += std::isnan(rl.var[k]) != std::isnan(re.var[k]) ? 1 : 0;
+    }
+    EXPECT_LT(differ, rl.var.size() / 100) << "hair " << hair;
   }
-  const terrain::OffsetGrid cells{-60, -60, 2.5, 2.5, 49, 49};
-  GridLikelihood lik;
-  CellStats exact, lattice;
-  lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2.5, exact);
-  lik.stats(*world().dtm_map, centre, cells, beams, MapLookup::kLattice, 2.5, lattice);
-  std::vector<double> le, ll;
-  gaussian_loglik(exact, ProfileMode::kRelativeMean, 0.0, le);
-  gaussian_loglik(lattice, ProfileMode::kRelativeMean, 0.0, ll);
-  ASSERT_LT(*std::min_element(lattice.n.begin(), lattice.n.end()), 16.0F) << "the edge must be met";
-  const double max_exact = *std::max_element(le.begin(), le.end());
-  const double max_lattice = *std::max_element(ll.begin(), ll.end());
-  EXPECT_LT(std::abs(max_lattice - max_exact), 5.0) << max_lattice << " vs " << max_exact;
-  double worst_var = 0.0;
-  for (std::size_t k = 0; k < ll.size(); ++k) {
-    ASSERT_TRUE(std::isfinite(ll[k])) << k;
-    EXPECT_NEAR(lattice.n[k], exact.n[k], 2.0F) << k;
-    if (lattice.s0[k] > 0) worst_var = std::max(worst_var, static_cast<double>(lattice.n[k] / lattice.s0[k]));
-  }
-  EXPECT_LT(worst_var, 10.0);  // mean beam variance: beam var <= 0.5 + DTM var, never a leaked marker
-  // The per-beam residual path (median profile, Student-t) reads the same lattice: the same decisions.
-  CellResiduals re, rl;
-  lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kExact, 2.5, re);
-  lik.residuals(*world().dtm_map, centre, cells, beams, MapLookup::kLattice, 2.5, rl);
-  std::size_t differ = 0;
-  for (std::size_t k = 0; k < rl.var.size(); ++k) {
-    ASSERT_TRUE(std::isnan(rl.var[k]) || rl.var[k] < 10.0F) << k << ": " << rl.var[k];
-    differ += std::isnan(rl.var[k]) != std::isnan(re.var[k]) ? 1 : 0;
-  }
-  EXPECT_LT(differ, rl.var.size() / 100);
 }
 
 TEST_F(Likelihood, StatsAndResidualPathsAgreeForEveryGaussianForm) {
