@@ -76,7 +76,9 @@ UpdateReport Estimator::update(const Meas& meas, const terrain::Map& map) {
     std::erase_if(clean.beams, [](const MeasBeam& b) { return !b.d_N_m.allFinite() || !std::isfinite(b.var_depth_m2); });
     use = &clean;
   }
-  // Holes of the DTM (land, survey gaps) at the current estimate: counted, skipped by every filter.
+  // Holes of the DTM (land, survey gaps) and its outer edge at the current estimate: counted; every
+  // filter skips such a beam for each hypothesis where the Map has no answer (a per-hypothesis count
+  // would scale with the lattice, not with the data lost: the estimate's is the one to report).
   const Eigen::Vector2d delta = do_estimate().delta_NE_m;
   const terrain::NorthEast p_nav = map.frame().to_local(terrain::GeoPoint{use->lat_rad, use->lon_rad});
   hole_points_.resize(use->beams.size());
@@ -86,9 +88,13 @@ UpdateReport Estimator::update(const Meas& meas, const terrain::Map& map) {
   map.query_batch(hole_points_, terrain::MapFields::kDepth, hole_samples_);
   const auto in_holes = static_cast<std::size_t>(std::count(hole_samples_.status.begin(), hole_samples_.status.end(),
                                                             terrain::MapStatus::kNoData));
+  const auto off_dtm = static_cast<std::size_t>(std::count(hole_samples_.status.begin(), hole_samples_.status.end(),
+                                                            terrain::MapStatus::kOutside));
   counters_.beams_in_dtm_holes += in_holes;
+  counters_.beams_off_dtm += off_dtm;
   rep = do_update(*use, map);
   rep.beams_in_dtm_holes = in_holes;
+  rep.beams_off_dtm = off_dtm;
   if (!rep.applied) {
     ++counters_.skipped_off_map;
     last_off_map_ = true;

@@ -58,6 +58,8 @@ struct Counters {
   /// Beams whose footprint (placed at the estimate before the update) fell in a hole of the DTM:
   /// every filter skips a beam for each hypothesis where the Map answers no data, never reads it.
   std::size_t beams_in_dtm_holes = 0;
+  /// Beams whose footprint (at the same estimate) fell off the DTM's outer edge: skipped the same way.
+  std::size_t beams_off_dtm = 0;
   std::size_t skipped() const {
     return skipped_no_valid_beams + skipped_off_map + skipped_bad_nav + skipped_out_of_order;
   }
@@ -69,6 +71,7 @@ struct UpdateReport {
   std::size_t beams_used = 0;
   double chi2_per_beam = 0.0; ///< fit at the estimate (status logic)
   std::size_t beams_in_dtm_holes = 0;  ///< at the estimate before the update (Counters)
+  std::size_t beams_off_dtm = 0;       ///< the same, off the DTM's edge
 };
 
 /// A picture of the belief (FilterSnapshot): a density grid or a particle cloud, in delta space.

@@ -47,7 +47,7 @@ void write_metrics(const fs::path& file, const std::string& name, const nav::Cou
       << ",\n    \"wild_points\": " << wild
       << ",\n    \"decimated_pings\": " << dec_pings << ",\n    \"decimated_beams\": " << dec_beams
       << ",\n    \"resamples\": " << c.resamples << ",\n    \"beams_in_dtm_holes\": " << c.beams_in_dtm_holes
-      << "\n  }\n}\n";
+      << ",\n    \"beams_off_dtm\": " << c.beams_off_dtm << "\n  }\n}\n";
 }
 
 }  // namespace
@@ -155,11 +155,11 @@ int main(int argc, char** argv) {
     const nav::Counters c = navigator.counters();
     spdlog::info("{}: finished: {} pings, {} fixes ({} updates), skipped: {} no valid beam, {} off map, {} bad nav, "
                  "{} out of order, {} without nav, {} unknown sensor; {} wild points, {} pings and {} beams decimated; "
-                 "{} beams in DTM holes",
+                 "{} beams in DTM holes, {} off its edge",
                  node.participant.name, counters.pings, counters.fixes, c.updates, c.skipped_no_valid_beams,
                  c.skipped_off_map, c.skipped_bad_nav, c.skipped_out_of_order, counters.pings_without_nav,
                  counters.pings_unknown_sensor, navigator.wild_points(), navigator.decimator().dropped_pings(),
-                 navigator.decimator().dropped_beams(), c.beams_in_dtm_holes);
+                 navigator.decimator().dropped_beams(), c.beams_in_dtm_holes, c.beams_off_dtm);
     fs::path metrics = node.config_file;
     metrics.replace_extension(".metrics.json");
     write_metrics(metrics, config.name, c, counters, navigator.wild_points(), navigator.decimator().dropped_pings(),

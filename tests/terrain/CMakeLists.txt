@@ -17,3 +17,4 @@ terrlab_test(terrain_sounding_grid_test SOURCES sounding_grid_test.cc DEPS terrl
 terrlab_test(terrain_config_test SOURCES terrain_config_test.cc DEPS terrlab_terrain LABELS terrain)
 terrlab_test(terrain_nodata_test SOURCES nodata_test.cc DEPS terrlab_terrain GDAL::GDAL LABELS terrain)
 terrlab_test(terrain_native_grid_test SOURCES native_grid_test.cc DEPS terrlab_terrain GDAL::GDAL LABELS terrain)
+terrlab_test(terrain_raster_layers_test SOURCES raster_layers_test.cc DEPS terrlab_terrain GDAL::GDAL LABELS terrain)

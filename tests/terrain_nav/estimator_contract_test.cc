@@ -289,6 +289,26 @@ TEST_P(EstimatorContract, BeamsOverDtmHolesAreSkippedCountedAndNeverFused) {
   EXPECT_EQ(run(GetParam(), w, test::dvl(), spec, dvl_config()).counters.beams_in_dtm_holes, 0U);
 }
 
+TEST_P(EstimatorContract, BeamsOffTheDtmEdgeAreSkippedAndCounted) {
+  // The track runs off the DTM's north-east corner (the map ends at 1500 m): beams off the edge are
+  // skipped like beams in holes and counted apart; nothing is read there.
+  test::RunSpec spec;
+  spec.start_NE_m = {1400.0, 1400.0};  // 141 m north and east in 100 pings: the last ~30 off the map
+  spec.nav_error_NE_m = {20.0, 20.0};
+  spec.pings = 100;
+  const RunResult r = run(GetParam(), rough(), test::dvl(), spec, dvl_config());
+  ASSERT_TRUE(r.any_fix);
+  std::printf("[edge] %-22s %zu beams off the DTM, %zu in holes, %zu updates, %zu skipped off map\n",
+              GetParam().label.c_str(), r.counters.beams_off_dtm, r.counters.beams_in_dtm_holes, r.counters.updates,
+              r.counters.skipped_off_map);
+  EXPECT_GT(r.counters.beams_off_dtm, 0U);
+  EXPECT_EQ(r.counters.beams_in_dtm_holes, 0U);
+  EXPECT_TRUE(r.last.estimate.delta_NE_m.allFinite());
+  EXPECT_TRUE(r.last.estimate.cov_NE_m2.allFinite());
+  // Inside the map nothing is counted.
+  EXPECT_EQ(run(GetParam(), rough(), test::dvl(), test::RunSpec{}, dvl_config()).counters.beams_off_dtm, 0U);
+}
+
 TEST_P(EstimatorContract, FollowsANavigationJump) {
   // Midway the INS takes a fix and its solution jumps by J: later Nav is p_nav + J, so the true
   // error becomes delta - J; the engine is told and the belief must follow.
