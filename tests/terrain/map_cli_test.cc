@@ -135,6 +135,61 @@ TEST(MapCli, QueryInAHoleIsAnErrorNamingTheReason) {
   EXPECT_NE(q.err.find("nodata hole"), std::string::npos) << q.err;
 }
 
+TEST(MapCli, QueryOnAProjectedSurveyAnswersTheFilesValueAtItsNodes) {
+  // Acceptance of issue 16 part 3 through the command itself: the Medes survey (UTM 31N) at nodes
+  // spread over it (the library test checks every node), to the file's value within 1 mm; between
+  // four nodes, their bilinear.
+  const std::string medes = testing::shared_data("medes/medes_bathy_10m_utm31n.asc");
+  if (medes.empty()) GTEST_SKIP() << "medes/ not found under " TERRLAB_SHARED_DATA_DIR;
+  const Raster r = read_raster(medes);
+  const RasterGeoref georef(r);
+  int checked = 0;
+  for (int row = 0; row < r.height && checked < 12; row += 37) {
+    for (int col = 5; col + 1 < r.width && checked < 12; col += 41) {
+      const float v00 = r.depth_at(col, row), v10 = r.depth_at(col + 1, row);
+      const int row1 = row + 1 < r.height ? row + 1 : row - 1;
+      const float v01 = r.depth_at(col, row1), v11 = r.depth_at(col + 1, row1);
+      if (std::isnan(v00) || std::isnan(v10) || std::isnan(v01) || std::isnan(v11)) continue;
+      const GeoPoint p = georef.cell_to_geodetic({static_cast<double>(col), static_cast<double>(row)});
+      char args[256];
+      std::snprintf(args, sizeof args, " --lat %.12f --lon %.12f", rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad));
+      const CliResult q = run_cli("map query " + medes + args);
+      ASSERT_EQ(q.exit_code, 0) << q.err;
+      EXPECT_NE(q.out.find("\"grid\": \"native\""), std::string::npos) << q.out;
+      EXPECT_NEAR(json_number(q.out, "depth_m"), v00, 1e-3) << "col " << col << ", row " << row << ": " << q.out;
+      // The middle of the cell: the mean of its four nodes.
+      const GeoPoint m = georef.cell_to_geodetic({col + 0.5, 0.5 * (row + row1)});
+      std::snprintf(args, sizeof args, " --lat %.12f --lon %.12f", rad_to_deg(m.lat_rad), rad_to_deg(m.lon_rad));
+      const CliResult c = run_cli("map query " + medes + args);
+      ASSERT_EQ(c.exit_code, 0) << c.err;
+      EXPECT_NEAR(json_number(c.out, "depth_m"), 0.25 * (v00 + v10 + v01 + v11), 1e-3) << c.out;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(MapCli, InfoSaysNativeOrResampledWithTheErrors) {
+  const std::string medes = testing::shared_data("medes/medes_bathy_10m_utm31n.asc");
+  const std::string files = monterey_args();
+  if (medes.empty() || files.empty()) GTEST_SKIP() << "data not found under " TERRLAB_SHARED_DATA_DIR;
+  const CliResult n = run_cli("map info " + medes);
+  ASSERT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_NE(n.out.find("\"native\": true"), std::string::npos) << n.out;
+  EXPECT_LT(json_number(n.out, "transform_max_error_m"), 5e-5) << n.out;
+  EXPECT_GT(json_number(n.out, "max"), 0.0) << n.out;  // depth range, then the resampling error ...
+  const CliResult m = run_cli("map info " + files);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.out.find("\"native\": false, \"resampled_because\": \"Web Mercator"), std::string::npos) << m.out;
+  const std::regex re("\"resampling_error_m\": \\{\"max\": ([0-9.eE+-]+), \"rms\": ([0-9.eE+-]+)");
+  std::smatch sm;
+  ASSERT_TRUE(std::regex_search(m.out, sm, re)) << m.out;
+  EXPECT_GT(std::stod(sm[1]), 0.0);
+  EXPECT_LT(std::stod(sm[2]), 1.0);
+  ASSERT_TRUE(std::regex_search(n.out, sm, re)) << n.out;
+  EXPECT_GT(std::stod(sm[1]), 0.01);  // Medes resampled: centimetres off at nodes (why native)
+}
+
 TEST(MapCli, UsageErrorsAreNonZero) {
   EXPECT_NE(run_cli("map query --lat 1").exit_code, 0);
   EXPECT_NE(run_cli("map").exit_code, 0);
