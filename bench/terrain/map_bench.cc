@@ -7,9 +7,13 @@
 #include <random>
 #include <vector>
 
+#include <ogr_spatialref.h>
+
 #include "common/terrain/bicubic_map.h"
 #include "common/terrain/bilinear_map.h"
+#include "common/terrain/native_grid.h"
 #include "common/terrain/nearest_map.h"
+#include "common/terrain/raster_to_grid.h"
 #include "common/terrain/synthetic_seabed.h"
 
 namespace terrlab::terrain {
@@ -102,6 +106,96 @@ void BM_BilinearSingle(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 BENCHMARK(BM_BilinearSingle);
+
+/// The same relief as a native UTM 31N survey (2000 x 2000 cells at 2 m), in a local frame at its
+/// centre: queries go through the local-to-UTM polynomial and the Jacobian.
+const Map& native_bench_map() {
+  static std::unique_ptr<Map> map;
+  if (!map) {
+    const std::shared_ptr<Grid> g = bench_grid(false);
+    Raster r;
+    r.source = "bench";
+    r.width = g->cols();
+    r.height = g->rows();
+    r.geotransform = {517000.0 - 2000.0, 2.0, 0.0, 4657000.0 + 2000.0, 0.0, -2.0};
+    OGRSpatialReference srs;
+    srs.importFromEPSG(32631);
+    char* wkt = nullptr;
+    const char* options[] = {"FORMAT=WKT2_2018", nullptr};
+    srs.exportToWkt(&wkt, options);
+    r.crs_wkt = wkt;
+    CPLFree(wkt);
+    r.crs_name = "WGS 84 / UTM zone 31N";
+    r.crs_authority = "EPSG:32631";
+    r.depth_m = g->depth_data();
+    map = make_native_map(r, LocalFrame(raster_centre(r)), Interpolation::kBilinear, MapErrorModel{0.3, 0.0}, 0.5);
+  }
+  return *map;
+}
+
+void BM_NativeBilinearOffsets(benchmark::State& state) {
+  const Map& map = native_bench_map();
+  const int side = static_cast<int>(state.range(0));
+  const OffsetGrid og{-1.25 * side, -1.25 * side, 2.5, 2.5, side, side};
+  const std::vector<NorthEast> cs = centres(256);
+  MapSamples out;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kAll, out);
+    benchmark::DoNotOptimize(out.depth_m.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+}
+BENCHMARK(BM_NativeBilinearOffsets)->Arg(128);
+
+void BM_NativeBilinearOffsetsDepthStd(benchmark::State& state) {
+  // What the PMF's lattice lookup asks (depth and std, no gradient).
+  const Map& map = native_bench_map();
+  const OffsetGrid og{-160.0, -160.0, 2.5, 2.5, 128, 128};
+  const std::vector<NorthEast> cs = centres(256);
+  MapSamples out;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kDepth | MapFields::kStd, out);
+    benchmark::DoNotOptimize(out.depth_m.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+}
+BENCHMARK(BM_NativeBilinearOffsetsDepthStd);
+
+void BM_BilinearOffsetsDepthStd(benchmark::State& state) {
+  const BilinearMap map(bench_grid(false), MapErrorModel{0.3, 0.0});
+  const OffsetGrid og{-160.0, -160.0, 2.5, 2.5, 128, 128};
+  const std::vector<NorthEast> cs = centres(256);
+  MapSamples out;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kDepth | MapFields::kStd, out);
+    benchmark::DoNotOptimize(out.depth_m.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+}
+BENCHMARK(BM_BilinearOffsetsDepthStd);
+
+void BM_NativeBilinearScatteredBatch(benchmark::State& state) {
+  const Map& map = native_bench_map();
+  std::mt19937_64 rng(10);
+  std::vector<NorthEast> points(16384);
+  for (auto& p : points) {
+    p = {-1900.0 + 3800.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53,
+         -1900.0 + 3800.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53};
+  }
+  MapSamples out;
+  for (auto _ : state) {
+    map.query_batch(points, MapFields::kAll, out);
+    benchmark::DoNotOptimize(out.depth_m.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(points.size()));
+}
+BENCHMARK(BM_NativeBilinearScatteredBatch);
 
 }  // namespace
 }  // namespace terrlab::terrain

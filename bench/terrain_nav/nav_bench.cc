@@ -3,6 +3,12 @@
 /// with 10,000 particles and 4 beams (target < 1 ms), the TERCOM correlation surface.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include <ogr_spatialref.h>
+
+#include "common/terrain/native_grid.h"
+#include "common/terrain/raster_to_grid.h"
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/batch_processor.h"
 #include "tests/terrain_nav/nav_sim.h"
@@ -25,13 +31,49 @@ Meas make_meas(int beams, int pings) {
   return *m;
 }
 
-void run_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, double cells) {
+/// The world's DTM values laid on a native UTM lattice (same spacing) centred at the world's origin:
+/// the PMF then asks a NativeGridMap (local N/E to UTM by polynomial, gradients by its Jacobian).
+const terrain::Map& native_dtm_map() {
+  static std::unique_ptr<terrain::Map> map;
+  if (!map) {
+    const terrain::Grid& g = *world().dtm;
+    const terrain::GeoPoint o = g.frame().origin();
+    const double lon_deg = terrain::rad_to_deg(o.lon_rad), lat_deg = terrain::rad_to_deg(o.lat_rad);
+    const int zone = static_cast<int>(std::floor((lon_deg + 180.0) / 6.0)) + 1;
+    OGRSpatialReference utm, geo;
+    utm.importFromEPSG((lat_deg >= 0 ? 32600 : 32700) + zone);
+    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    geo.SetWellKnownGeogCS("WGS84");
+    geo.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&geo, &utm));
+    double x = lon_deg, y = lat_deg;
+    ct->Transform(1, &x, &y);
+    terrain::Raster r;
+    r.source = "bench";
+    r.width = g.cols();
+    r.height = g.rows();
+    const double d = g.geometry().dnorth_m;
+    r.geotransform = {x - 0.5 * r.width * d, d, 0.0, y - 0.5 * r.height * d, 0.0, d};  // south-up, as the grid
+    char* wkt = nullptr;
+    const char* options[] = {"FORMAT=WKT2_2018", nullptr};
+    utm.exportToWkt(&wkt, options);
+    r.crs_wkt = wkt;
+    CPLFree(wkt);
+    r.depth_m = g.depth_data();
+    map = terrain::make_native_map(r, g.frame(), terrain::Interpolation::kBilinear, {}, g.uniform_node_std_m());
+  }
+  return *map;
+}
+
+void run_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, double cells,
+                 const terrain::Map* map = nullptr) {
   std::unique_ptr<Estimator> e = make_estimator(c);
   e->reset(Prior{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 1e4, 1.0});
   Meas meas = meas0;
+  const terrain::Map& m = map != nullptr ? *map : *world().dtm_map;
   for (auto _ : state) {
     meas.stamp_ns += 1;
-    benchmark::DoNotOptimize(e->update(meas, *world().dtm_map));
+    benchmark::DoNotOptimize(e->update(meas, m));
   }
   state.counters["beams"] = static_cast<double>(meas.beams.size());
   state.counters["ns_per_cell_beam"] = benchmark::Counter(
@@ -55,6 +97,13 @@ void BM_Pmf2dUpdate(benchmark::State& state) {
   state.SetLabel(lookup == MapLookup::kAuto ? "auto (lattice)" : "exact");
 }
 BENCHMARK(BM_Pmf2dUpdate)->Args({4, 0})->Args({128, 0})->Args({4, 1})->Args({128, 1})->Unit(benchmark::kMillisecond);
+
+void BM_Pmf2dUpdateNativeMap(benchmark::State& state) {
+  const int beams = static_cast<int>(state.range(0));
+  run_updates(state, pmf(MapLookup::kAuto), make_meas(beams, 1), 201.0 * 201.0, &native_dtm_map());
+  state.SetLabel("auto (lattice), native UTM grid");
+}
+BENCHMARK(BM_Pmf2dUpdateNativeMap)->Arg(4)->Arg(128)->Unit(benchmark::kMillisecond);
 
 void BM_Pf2dUpdate(benchmark::State& state) {
   EstimatorConfig c;

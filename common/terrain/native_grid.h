@@ -59,7 +59,7 @@ class LocalToProjected {
   /// A lattice row at fixed north: the polynomial collapsed to one variable (east), so each point of
   /// the row costs a Horner evaluation of degree d per output.
   struct Row {
-    std::array<double, 11> x{}, y{}, dx_dn{}, dy_dn{};  ///< coefficients of v^k, k = 0..degree
+    std::array<double, 11> x, y, dx_dn, dy_dn;  ///< coefficients of v^k, k = 0..degree (set by row())
     int degree = 0;
     double e_centre = 0.0, inv_half = 1.0;
   };
