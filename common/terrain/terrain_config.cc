@@ -394,6 +394,10 @@ std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64
   return std::make_shared<const Grid>(std::move(grid));
 }
 
+namespace {
+std::unique_ptr<Map> native_dtm_map(const TerrainConfig& config, const LocalFrame& frame, std::string* how);
+}  // namespace
+
 std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config) {
   // A file truth does not depend on the seed.
   std::shared_ptr<const Grid> truth;
@@ -404,6 +408,15 @@ std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config) {
     } catch (const TerrainError& e) {
       rethrow_as_config(config.dtm.background_where, "terrain.dtm.background.path", e);
     }
+  }
+  // A native DTM's transform is fitted and checked against PROJ now, not when terrain_nav starts.
+  if (config.dtm.from == DtmSource::kFile && config.dtm.native_grid) {
+    const TruthConfig& t = config.truth;
+    const LocalFrame frame =
+        truth ? truth->frame()
+              : LocalFrame(GeoPoint{deg_to_rad(t.origin_lat_deg.value_or(TerrainConfig::kDefaultOriginLatDeg)),
+                                    deg_to_rad(t.origin_lon_deg.value_or(TerrainConfig::kDefaultOriginLonDeg))});
+    (void)native_dtm_map(config, frame, nullptr);
   }
   return truth;
 }
@@ -453,44 +466,53 @@ std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& t
   return std::make_shared<const Grid>(std::move(dtm));
 }
 
-std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm, std::string* how) {
-  MapErrorModel model;
-  model.node_correlation = config.dtm.node_correlation;
+namespace {
+
+/// The native map of a file DTM (see build_dtm_map), or null when the DTM is not used natively.
+std::unique_ptr<Map> native_dtm_map(const TerrainConfig& config, const LocalFrame& frame, std::string* how) {
   const DtmConfig& d = config.dtm;
-  if (how != nullptr) how->clear();
-  if (d.from == DtmSource::kFile && d.native_grid) {
-    std::vector<Raster> layers;
+  if (d.from != DtmSource::kFile || !d.native_grid) return nullptr;
+  MapErrorModel model;
+  model.node_correlation = d.node_correlation;
+  std::vector<Raster> layers;
+  try {
+    layers = read_raster_layers(as_strings(d.paths));
+  } catch (const TerrainError& e) {
+    rethrow_as_config(d.where, "terrain.dtm.path", e);
+  }
+  if (layers.size() != 1 || !native_grid_refusal(layers.front()).empty()) return nullptr;
+  Raster& raster = layers.front();
+  if (!d.background_paths.empty() && raster.nodata_count() > 0) {
     try {
-      layers = read_raster_layers(as_strings(d.paths));
+      fill_raster_from_background(raster, read_rasters(as_strings(d.background_paths)),
+                                  static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
     } catch (const TerrainError& e) {
-      rethrow_as_config(d.where, "terrain.dtm.path", e);
-    }
-    if (layers.size() == 1 && native_grid_refusal(layers.front()).empty()) {
-      Raster& raster = layers.front();
-      if (!d.background_paths.empty() && raster.nodata_count() > 0) {
-        try {
-          fill_raster_from_background(raster, read_rasters(as_strings(d.background_paths)),
-                                      static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
-        } catch (const TerrainError& e) {
-          rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
-        }
-      }
-      try {
-        NativeMapReport report;
-        auto map = make_native_map(raster, dtm->frame(), d.interpolation, model, d.node_std_m, &report);
-        if (how != nullptr) {
-          std::ostringstream o;
-          o << "native grid of " << raster.source << " (" << raster.width << " x " << raster.height << " cells, "
-            << report.crs_name << "; local N/E to the CRS by a degree-" << report.transform_degree
-            << " polynomial, " << report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
-          *how = o.str();
-        }
-        return map;
-      } catch (const TerrainError& e) {
-        rethrow_as_config(d.where, "terrain.dtm.path", e);
-      }
+      rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
     }
   }
+  try {
+    NativeMapReport report;
+    auto map = make_native_map(raster, frame, d.interpolation, model, d.node_std_m, &report);
+    if (how != nullptr) {
+      std::ostringstream o;
+      o << "native grid of " << raster.source << " (" << raster.width << " x " << raster.height << " cells, "
+        << report.crs_name << "; local N/E to the CRS by a degree-" << report.transform_degree << " polynomial, "
+        << report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
+      *how = o.str();
+    }
+    return map;
+  } catch (const TerrainError& e) {
+    rethrow_as_config(d.where, "terrain.dtm.path", e);
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm, std::string* how) {
+  if (how != nullptr) how->clear();
+  if (auto native = native_dtm_map(config, dtm->frame(), how)) return native;
+  MapErrorModel model;
+  model.node_correlation = config.dtm.node_correlation;
   return make_map(std::move(dtm), config.dtm.interpolation, model);
 }
 

@@ -137,7 +137,8 @@ std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config,
 
 /// What the scenario loader checks before any process starts: builds the truth of a file source
 /// (so holes with nodata: error, unreadable background files and unfillable holes are exit-2
-/// errors naming the key) and reads the DTM's background files. Synthetic truths are not built.
+/// errors naming the key) and reads the DTM's background files; a native DTM (dtm.grid) is built, so
+/// a transform that does not fit is an error before any process starts. Synthetic truths are not built.
 /// Returns the truth it built (file sources), null otherwise.
 std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config);
 

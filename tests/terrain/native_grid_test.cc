@@ -395,6 +395,28 @@ TEST(NativeGrid, BackgroundFillsTheRasterHolesWithItsStd) {
   EXPECT_FLOAT_EQ(g.node_std_m(0, 0), 0.5F);   // west: surveyed
 }
 
+TEST(NativeGrid, ARegionTooLargeForOnePolynomialIsAnErrorSayingSo) {
+  OGRSpatialReference utm;
+  utm.importFromEPSG(32631);
+  char* wkt = nullptr;
+  const char* options[] = {"FORMAT=WKT2_2018", nullptr};
+  utm.exportToWkt(&wkt, options);
+  const std::string crs = wkt;
+  CPLFree(wkt);
+  const LocalFrame frame(GeoPoint{deg_to_rad(42.0), deg_to_rad(3.0)});
+  // 4 km: fits (degree 2 or 3); 3000 km: no degree up to 10 reaches 0.05 mm.
+  const LocalToProjected small(frame, crs, {-2000.0, 2000.0, -2000.0, 2000.0}, "small");
+  EXPECT_LE(small.degree(), 3);
+  EXPECT_LE(small.max_error_m(), LocalToProjected::kDefaultToleranceM);
+  try {
+    const LocalToProjected huge(frame, crs, {-1.5e6, 1.5e6, -1.5e6, 1.5e6}, "huge.tif");
+    ADD_FAILURE() << "expected a TerrainError, got degree " << huge.degree() << ", " << huge.max_error_m() << " m";
+  } catch (const TerrainError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.tif: no polynomial up to degree 10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too large for one native grid"), std::string::npos) << e.what();
+  }
+}
+
 TEST(NativeGridRealData, MedesUtm31nEveryNode) {
   const std::string path = testing::shared_data("medes/medes_bathy_10m_utm31n.asc");
   if (path.empty()) GTEST_SKIP() << "medes survey not found under " TERRLAB_SHARED_DATA_DIR;

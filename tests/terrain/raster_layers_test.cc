@@ -201,6 +201,7 @@ TEST_F(Layers, ScenarioTruthAndDtmFromLayers) {
 TEST_F(Layers, ScenarioDtmOfAProjectedSurveyIsNative) {
   const std::string head = "terrain:\n  truth: {source: file, path: " + fine_ + "}\n";
   const TerrainConfig c = parse(head + "  dtm: {from: file, path: " + fine_ + ", node_std_m: 0.3}\n");
+  EXPECT_NE(validate_terrain(c), nullptr);  // the loader builds the native map's transform too
   const auto truth = build_truth(c, 1);
   const auto dtm = build_dtm(c, *truth, 1);
   std::string how;
