@@ -473,6 +473,108 @@ FileMap make_file_map(const Raster& raster, const LocalFrame& frame, Interpolati
   return f;
 }
 
+LayeredMap::LayeredMap(std::vector<std::unique_ptr<Map>> layers) : layers_(std::move(layers)) {
+  if (layers_.empty()) throw std::invalid_argument("LayeredMap: no layers");
+  const GeoPoint o = layers_.front()->frame().origin();
+  coverage_ = layers_.front()->coverage();
+  for (const auto& l : layers_) {
+    if (l == nullptr) throw std::invalid_argument("LayeredMap: null layer");
+    if (l->frame().origin().lat_rad != o.lat_rad || l->frame().origin().lon_rad != o.lon_rad) {
+      throw std::invalid_argument("LayeredMap: layers in different local frames");
+    }
+    const NorthEastBounds c = l->coverage();
+    coverage_.north_min_m = std::min(coverage_.north_min_m, c.north_min_m);
+    coverage_.north_max_m = std::max(coverage_.north_max_m, c.north_max_m);
+    coverage_.east_min_m = std::min(coverage_.east_min_m, c.east_min_m);
+    coverage_.east_max_m = std::max(coverage_.east_max_m, c.east_max_m);
+  }
+}
+
+MapSample LayeredMap::query(const NorthEast& p_ne, MapFields fields) const {
+  MapSample best;
+  best.status = MapStatus::kOutside;
+  for (const auto& l : layers_) {
+    const MapSample s = l->query(p_ne, fields);
+    if (s.ok()) return s;
+    if (s.status == MapStatus::kNoData) best.status = MapStatus::kNoData;
+  }
+  return best;
+}
+
+void LayeredMap::fill_from_coarser(std::span<const NorthEast> points, MapFields fields, MapSamples& out) const {
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out.status[i] != MapStatus::kOk) open.push_back(i);
+  }
+  std::vector<NorthEast> pts;
+  MapSamples s;
+  for (std::size_t k = 1; k < layers_.size() && !open.empty(); ++k) {
+    pts.resize(open.size());
+    for (std::size_t j = 0; j < open.size(); ++j) pts[j] = points[open[j]];
+    layers_[k]->query_batch(pts, fields, s);
+    std::vector<std::size_t> still;
+    for (std::size_t j = 0; j < open.size(); ++j) {
+      const std::size_t i = open[j];
+      if (s.status[j] == MapStatus::kOk) {
+        out.status[i] = MapStatus::kOk;
+        if (!out.depth_m.empty()) out.depth_m[i] = s.depth_m[j];
+        if (!out.std_m.empty()) out.std_m[i] = s.std_m[j];
+        if (!out.ddepth_dnorth.empty()) {
+          out.ddepth_dnorth[i] = s.ddepth_dnorth[j];
+          out.ddepth_deast[i] = s.ddepth_deast[j];
+        }
+        continue;
+      }
+      if (s.status[j] == MapStatus::kNoData) out.status[i] = MapStatus::kNoData;
+      still.push_back(i);
+    }
+    open.swap(still);
+  }
+}
+
+void LayeredMap::query_batch(std::span<const NorthEast> points, MapFields fields, MapSamples& out) const {
+  layers_.front()->query_batch(points, fields, out);
+  fill_from_coarser(points, fields, out);
+}
+
+void LayeredMap::query_offsets(const NorthEast& centre, const OffsetGrid& offsets, MapFields fields,
+                               MapSamples& out) const {
+  layers_.front()->query_offsets(centre, offsets, fields, out);
+  if (layers_.size() == 1 ||
+      std::all_of(out.status.begin(), out.status.end(), [](MapStatus s) { return s == MapStatus::kOk; })) {
+    return;
+  }
+  std::vector<NorthEast> points(offsets.size());
+  std::size_t i = 0;
+  for (int a = 0; a < offsets.n_north; ++a) {
+    for (int b = 0; b < offsets.n_east; ++b, ++i) {
+      points[i] = {centre.north_m + offsets.north0_m + a * offsets.dnorth_m,
+                   centre.east_m + offsets.east0_m + b * offsets.deast_m};
+    }
+  }
+  fill_from_coarser(points, fields, out);
+}
+
+std::unique_ptr<Map> make_layered_map(const std::vector<Raster>& layers, const LocalFrame& frame,
+                                      Interpolation interpolation, const MapErrorModel& model, double node_std_m,
+                                      std::string* how) {
+  if (layers.empty()) throw TerrainError("mosaic: no layers given");
+  std::vector<std::unique_ptr<Map>> maps;
+  std::ostringstream o;
+  for (const Raster& r : layers) {
+    FileMap f = make_file_map(r, frame, interpolation, model, node_std_m);
+    o << (maps.empty() ? "" : ", over ") << (f.native ? "the native grid of " : "the resampled grid of ") << r.source;
+    if (f.native) {
+      o << " (" << r.crs_name << ", degree-" << f.native_report.transform_degree << " polynomial, "
+        << f.native_report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
+    }
+    maps.push_back(std::move(f.map));
+  }
+  if (how != nullptr) *how = o.str();
+  if (maps.size() == 1) return std::move(maps.front());
+  return std::make_unique<LayeredMap>(std::move(maps));
+}
+
 std::size_t fill_raster_from_background(Raster& raster, const Raster& background, std::optional<float> std_m,
                                         float node_std_m) {
   const RasterGeoref own(raster);

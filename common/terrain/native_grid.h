@@ -145,6 +145,39 @@ FileMap make_file_map(const Raster& raster, const LocalFrame& frame, Interpolati
                       const MapErrorModel& model, double node_std_m, bool allow_native = true,
                       const std::optional<NorthEastBounds>& window = std::nullopt);
 
+/// Layers of a mosaic (raster_layers.h), finest first, as one Map: a query takes the first layer
+/// that answers (finer data wins); kNoData if some layer covers the point but none has data there,
+/// else kOutside. Each layer is its own Map (native for a projected layer), all in one frame.
+class LayeredMap final : public Map {
+ public:
+  /// Throws std::invalid_argument on no layers or layers in different frames (origins).
+  explicit LayeredMap(std::vector<std::unique_ptr<Map>> layers);
+
+  std::string_view name() const override { return layers_.front()->name(); }
+  const LocalFrame& frame() const override { return layers_.front()->frame(); }
+  NorthEastBounds coverage() const override { return coverage_; }
+  using Map::query;
+  MapSample query(const NorthEast& p_ne, MapFields fields = MapFields::kAll) const override;
+  void query_batch(std::span<const NorthEast> points, MapFields fields, MapSamples& out) const override;
+  void query_offsets(const NorthEast& centre, const OffsetGrid& offsets, MapFields fields,
+                     MapSamples& out) const override;
+  const std::vector<std::unique_ptr<Map>>& layers() const { return layers_; }
+
+ private:
+  /// Fills the entries of `out` that are not kOk from the layers after the first.
+  void fill_from_coarser(std::span<const NorthEast> points, MapFields fields, MapSamples& out) const;
+
+  std::vector<std::unique_ptr<Map>> layers_;
+  NorthEastBounds coverage_;
+};
+
+/// The Map of layers (finest first) in `frame`: each projected layer native (make_native_map),
+/// others resampled (raster_to_grid at their native spacing); one layer: that layer's map.
+/// `how` (if given) lists what each layer became.
+std::unique_ptr<Map> make_layered_map(const std::vector<Raster>& layers, const LocalFrame& frame,
+                                      Interpolation interpolation, const MapErrorModel& model, double node_std_m,
+                                      std::string* how = nullptr);
+
 /// Fills the raster's nodata cells from a background raster (any CRS, bilinear where it has data),
 /// setting their std to std_m when given (creating the std band, node_std_m elsewhere). Returns
 /// how many cells were filled.

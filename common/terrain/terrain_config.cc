@@ -480,7 +480,30 @@ std::unique_ptr<Map> native_dtm_map(const TerrainConfig& config, const LocalFram
   } catch (const TerrainError& e) {
     rethrow_as_config(d.where, "terrain.dtm.path", e);
   }
-  if (layers.size() != 1 || !native_grid_refusal(layers.front()).empty()) return nullptr;
+  if (layers.size() > 1) {
+    // A mosaic of layers: each projected layer in its own grid, finest first (LayeredMap); the
+    // background fills the coarsest layer's holes.
+    if (std::none_of(layers.begin(), layers.end(), [](const Raster& r) { return native_grid_refusal(r).empty(); })) {
+      return nullptr;
+    }
+    try {
+      if (!d.background_paths.empty() && layers.back().nodata_count() > 0) {
+        fill_raster_from_background(layers.back(), read_rasters(as_strings(d.background_paths)),
+                                    static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
+      }
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
+    }
+    try {
+      std::string layered;
+      auto map = make_layered_map(layers, frame, d.interpolation, model, d.node_std_m, &layered);
+      if (how != nullptr) *how = "layered map: " + layered;
+      return map;
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.where, "terrain.dtm.path", e);
+    }
+  }
+  if (!native_grid_refusal(layers.front()).empty()) return nullptr;
   Raster& raster = layers.front();
   if (!d.background_paths.empty() && raster.nodata_count() > 0) {
     try {

@@ -150,9 +150,11 @@ std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config);
 std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& truth, std::uint64_t scenario_seed);
 
 /// The Map plug-in of dtm.interpolation over the DTM, with dtm.node_correlation as its error model.
-/// A DTM from a file in a projected CRS (one layer, dtm.grid native, no spacing_m) is used in its own
-/// grid instead (native_grid.h; the files are read again, dtm.background fills its holes in the
-/// file's cells), in `dtm`'s frame; `how` (if given) then says so, with the transform's error.
+/// A DTM from a file in a projected CRS (dtm.grid native, no spacing_m) is used in its own grid
+/// instead (native_grid.h; the files are read again, dtm.background fills its holes in the file's
+/// cells), in `dtm`'s frame; a mosaic of layers with a projected one becomes a LayeredMap (each
+/// projected layer native, finest first; the background fills the coarsest layer's holes). `how`
+/// (if given) then says so, with the transform's error.
 /// Throws config::Error like build_dtm.
 std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm,
                                    std::string* how = nullptr);

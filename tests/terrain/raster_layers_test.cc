@@ -194,8 +194,48 @@ TEST_F(Layers, ScenarioTruthAndDtmFromLayers) {
   const auto dtm = build_dtm(c, *truth, 1);
   std::string how;
   const auto map = build_dtm_map(c, dtm, &how);
-  EXPECT_TRUE(how.empty()) << how;  // two layers: the resampled local grid
-  EXPECT_NE(dynamic_cast<const BilinearMap*>(map.get()), nullptr);
+  // Two layers: the UTM survey in its own grid over the resampled regional grid.
+  EXPECT_NE(how.find("layered map: the native grid of " + fine_), std::string::npos) << how;
+  EXPECT_NE(how.find("over the native grid of " + coarse_), std::string::npos) << how;  // LAEA is projected too
+  const auto* layered = dynamic_cast<const LayeredMap*>(map.get());
+  ASSERT_NE(layered, nullptr);
+  ASSERT_EQ(layered->layers().size(), 2U);
+  // Finer data wins: inside the survey the answer is the survey's native map's, outside the regional one's.
+  const Raster fine = read_raster(fine_);
+  const FileMap fine_alone = make_file_map(fine, dtm->frame(), Interpolation::kBilinear, {}, 0.3);
+  const FileMap coarse_alone = make_file_map(read_raster(coarse_), dtm->frame(), Interpolation::kBilinear, {}, 0.3);
+  int inside = 0, outside = 0;
+  for (double n = -1000.0; n <= 1000.0; n += 37.0) {
+    for (double e = -1000.0; e <= 1000.0; e += 41.0) {
+      const MapSample s = map->query(NorthEast{n, e});
+      const MapSample f = fine_alone.map->query(NorthEast{n, e});
+      const MapSample g = coarse_alone.map->query(NorthEast{n, e});
+      ASSERT_EQ(s.ok(), f.ok() || g.ok());
+      if (f.ok()) {
+        EXPECT_DOUBLE_EQ(s.depth_m, f.depth_m);
+        ++inside;
+      } else if (g.ok()) {
+        EXPECT_DOUBLE_EQ(s.depth_m, g.depth_m);
+        ++outside;
+      }
+    }
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(outside, 1000);
+  // The lattice query agrees with point queries across the seam.
+  const OffsetGrid og{-400.0, -400.0, 5.0, 5.0, 161, 161};
+  MapSamples lat;
+  map->query_offsets(NorthEast{0.0, 0.0}, og, MapFields::kAll, lat);
+  for (int a = 0; a < og.n_north; a += 7) {
+    for (int b = 0; b < og.n_east; b += 7) {
+      const std::size_t i = static_cast<std::size_t>(a) * static_cast<std::size_t>(og.n_east) + static_cast<std::size_t>(b);
+      const MapSample q = map->query(NorthEast{og.north0_m + a * og.dnorth_m, og.east0_m + b * og.deast_m});
+      ASSERT_EQ(lat.status[i], q.status);
+      if (q.ok()) {
+        EXPECT_DOUBLE_EQ(lat.depth_m[i], q.depth_m);
+      }
+    }
+  }
 }
 
 TEST_F(Layers, ScenarioDtmOfAProjectedSurveyIsNative) {
