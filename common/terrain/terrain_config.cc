@@ -11,6 +11,8 @@
 #include "common/core/random_stream.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/gdal_raster.h"
+#include "common/terrain/native_grid.h"
+#include "common/terrain/raster_layers.h"
 #include "common/terrain/nodata_fill.h"
 #include "common/terrain/raster_to_grid.h"
 #include "common/terrain/terrain_error.h"
@@ -260,6 +262,17 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
     std::string interpolation = "bilinear";
     d.get("interpolation", interpolation, Check::choices({"nearest", "bilinear", "bicubic"}));
     c.dtm.interpolation = parse_interpolation(interpolation);
+    if (d.has("grid")) {
+      if (c.dtm.from != DtmSource::kFile) d.fail("grid", "only with from: file");
+      std::string grid = "native";
+      d.get("grid", grid, Check::choices({"native", "resampled"}));
+      if (grid == "native" && d.has("spacing_m")) {
+        d.fail("grid", "native uses the file's own cells; remove spacing_m, or set grid: resampled");
+      }
+      c.dtm.native_grid = grid == "native";
+    }
+    if (c.dtm.from == DtmSource::kFile && d.has("spacing_m")) c.dtm.native_grid = false;
+    if (c.dtm.from != DtmSource::kFile) c.dtm.native_grid = false;
     if (d.has("background")) {
       c.dtm.background_where = d.where("background");
       Section b = d.section("background");
@@ -330,8 +343,8 @@ std::shared_ptr<const Grid> build_truth_as_surveyed(const TerrainConfig& config,
     }
   }
   try {
-    const Raster raster = read_rasters(as_strings(t.paths));
-    return std::make_shared<const Grid>(raster_to_grid(raster, raster_options(t.spacing_m, origin)));
+    const std::vector<Raster> layers = read_raster_layers(as_strings(t.paths));
+    return std::make_shared<const Grid>(layers_to_grid(layers, raster_options(t.spacing_m, origin)));
   } catch (const TerrainError& e) {
     rethrow_as_config(t.where, "terrain.truth.path", e);
   } catch (const std::invalid_argument& e) {
@@ -381,6 +394,10 @@ std::shared_ptr<const Grid> build_truth(const TerrainConfig& config, std::uint64
   return std::make_shared<const Grid>(std::move(grid));
 }
 
+namespace {
+std::unique_ptr<Map> native_dtm_map(const TerrainConfig& config, const LocalFrame& frame, std::string* how);
+}  // namespace
+
 std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config) {
   // A file truth does not depend on the seed.
   std::shared_ptr<const Grid> truth;
@@ -391,6 +408,15 @@ std::shared_ptr<const Grid> validate_terrain(const TerrainConfig& config) {
     } catch (const TerrainError& e) {
       rethrow_as_config(config.dtm.background_where, "terrain.dtm.background.path", e);
     }
+  }
+  // A native DTM's transform is fitted and checked against PROJ now, not when terrain_nav starts.
+  if (config.dtm.from == DtmSource::kFile && config.dtm.native_grid) {
+    const TruthConfig& t = config.truth;
+    const LocalFrame frame =
+        truth ? truth->frame()
+              : LocalFrame(GeoPoint{deg_to_rad(t.origin_lat_deg.value_or(TerrainConfig::kDefaultOriginLatDeg)),
+                                    deg_to_rad(t.origin_lon_deg.value_or(TerrainConfig::kDefaultOriginLonDeg))});
+    (void)native_dtm_map(config, frame, nullptr);
   }
   return truth;
 }
@@ -416,10 +442,10 @@ std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& t
     }
   } else {
     try {
-      const Raster raster = read_rasters(as_strings(d.paths));
+      const std::vector<Raster> layers = read_raster_layers(as_strings(d.paths));
       GridFromRasterOptions o = raster_options(d.spacing_m, truth.frame().origin());
       o.node_std_m = d.node_std_m;
-      dtm = raster_to_grid(raster, o);
+      dtm = layers_to_grid(layers, o);
     } catch (const TerrainError& e) {
       rethrow_as_config(d.where, "terrain.dtm.path", e);
     } catch (const std::invalid_argument& e) {
@@ -440,7 +466,74 @@ std::shared_ptr<const Grid> build_dtm(const TerrainConfig& config, const Grid& t
   return std::make_shared<const Grid>(std::move(dtm));
 }
 
-std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm) {
+namespace {
+
+/// The native map of a file DTM (see build_dtm_map), or null when the DTM is not used natively.
+std::unique_ptr<Map> native_dtm_map(const TerrainConfig& config, const LocalFrame& frame, std::string* how) {
+  const DtmConfig& d = config.dtm;
+  if (d.from != DtmSource::kFile || !d.native_grid) return nullptr;
+  MapErrorModel model;
+  model.node_correlation = d.node_correlation;
+  std::vector<Raster> layers;
+  try {
+    layers = read_raster_layers(as_strings(d.paths));
+  } catch (const TerrainError& e) {
+    rethrow_as_config(d.where, "terrain.dtm.path", e);
+  }
+  if (layers.size() > 1) {
+    // A mosaic of layers: each projected layer in its own grid, finest first (LayeredMap); the
+    // background fills the coarsest layer's holes.
+    if (std::none_of(layers.begin(), layers.end(), [](const Raster& r) { return native_grid_refusal(r).empty(); })) {
+      return nullptr;
+    }
+    try {
+      if (!d.background_paths.empty() && layers.back().nodata_count() > 0) {
+        fill_raster_from_background(layers.back(), read_rasters(as_strings(d.background_paths)),
+                                    static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
+      }
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
+    }
+    try {
+      std::string layered;
+      auto map = make_layered_map(layers, frame, d.interpolation, model, d.node_std_m, &layered);
+      if (how != nullptr) *how = "layered map: " + layered;
+      return map;
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.where, "terrain.dtm.path", e);
+    }
+  }
+  if (!native_grid_refusal(layers.front()).empty()) return nullptr;
+  Raster& raster = layers.front();
+  if (!d.background_paths.empty() && raster.nodata_count() > 0) {
+    try {
+      fill_raster_from_background(raster, read_rasters(as_strings(d.background_paths)),
+                                  static_cast<float>(d.background_node_std_m), static_cast<float>(d.node_std_m));
+    } catch (const TerrainError& e) {
+      rethrow_as_config(d.background_where, "terrain.dtm.background.path", e);
+    }
+  }
+  try {
+    NativeMapReport report;
+    auto map = make_native_map(raster, frame, d.interpolation, model, d.node_std_m, &report);
+    if (how != nullptr) {
+      std::ostringstream o;
+      o << "native grid of " << raster.source << " (" << raster.width << " x " << raster.height << " cells, "
+        << report.crs_name << "; local N/E to the CRS by a degree-" << report.transform_degree << " polynomial, "
+        << report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
+      *how = o.str();
+    }
+    return map;
+  } catch (const TerrainError& e) {
+    rethrow_as_config(d.where, "terrain.dtm.path", e);
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Map> build_dtm_map(const TerrainConfig& config, std::shared_ptr<const Grid> dtm, std::string* how) {
+  if (how != nullptr) how->clear();
+  if (auto native = native_dtm_map(config, dtm->frame(), how)) return native;
   MapErrorModel model;
   model.node_correlation = config.dtm.node_correlation;
   return make_map(std::move(dtm), config.dtm.interpolation, model);
