@@ -39,7 +39,9 @@ sensors:
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
   # Decimation and 1 m of extra measurement noise (DTM interpolation, unmodelled correlation) keep the PMF
-  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom).
+  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom). The aiding PMF hands the
+  # INS the information its pings add (not its posterior) and predicts with the INS's own covariance growth
+  # (drift.from_nav): docs/CLOSED_LOOP.md.
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
