@@ -37,15 +37,17 @@ PingIntake::Outcome PingIntake::add(const Nav& nav, const Bat& bat, const Sensor
     first = true;
     started_ = true;
     last_nav_ = nav;
-    nav_growth_m2_.setZero();  // the prior is the navigation's covariance now
+    drift_from_ns_ = nav.stamp_ns;  // the prior is the navigation's covariance now
   }
   if (config_.drift_from_nav) {
     EstimatorConfig distance_only = config_;
     distance_only.drift_std_m_per_sqrt_s = 0;
     pending_Q_ += drift_covariance(distance_only, last_nav_, nav);
-    pending_Q_.topLeftCorner<2, 2>() += nav_growth_m2_;
-    pending_Q_(2, 2) += 0.01 * nav_growth_m2_.trace() / 2;
-    nav_growth_m2_.setZero();
+    const Eigen::Matrix2d growth = growth_at(nav.stamp_ns) - growth_at(drift_from_ns_);
+    pending_Q_.topLeftCorner<2, 2>() += growth;
+    pending_Q_(2, 2) += 0.01 * growth.trace() / 2;
+    drift_from_ns_ = nav.stamp_ns;
+    while (growth_m2_.size() > 2 && growth_m2_[1].first <= drift_from_ns_) growth_m2_.pop_front();
   } else {
     pending_Q_ += drift_covariance(config_, last_nav_, nav);
   }
@@ -63,21 +65,39 @@ Eigen::Matrix3d PingIntake::take_drift() {
   return Q;
 }
 
+Eigen::Matrix2d PingIntake::growth_at(std::int64_t t) const {
+  if (growth_m2_.empty()) return Eigen::Matrix2d::Zero();
+  if (t <= growth_m2_.front().first) return growth_m2_.front().second;
+  if (t >= growth_m2_.back().first) {
+    return growth_m2_.back().second + nav_growth_rate_m2_s_ * (static_cast<double>(t - growth_m2_.back().first) * 1e-9);
+  }
+  auto it = std::lower_bound(growth_m2_.begin(), growth_m2_.end(), t,
+                             [](const std::pair<std::int64_t, Eigen::Matrix2d>& p, std::int64_t s) { return p.first < s; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  const double f = static_cast<double>(t - a.first) / static_cast<double>(b.first - a.first);
+  return a.second + f * (b.second - a.second);
+}
+
 void PingIntake::navigation_sample(const Nav& prev, const Nav& next) {
   if (!config_.drift_from_nav) return;
   const double dt = static_cast<double>(next.stamp_ns - prev.stamp_ns) * 1e-9;
   if (!(dt > 0) || !prev.cov_NE_m2.allFinite() || !next.cov_NE_m2.allFinite()) return;
+  if (growth_m2_.empty()) growth_m2_.emplace_back(prev.stamp_ns, Eigen::Matrix2d::Zero());
+  if (next.stamp_ns <= growth_m2_.back().first) return;  // seen already
+  Eigen::Matrix2d grown = Eigen::Matrix2d::Zero();
   if (next.fixes_accepted == prev.fixes_accepted) {
     const Eigen::Matrix2d dP = 0.5 * (next.cov_NE_m2 - prev.cov_NE_m2 + (next.cov_NE_m2 - prev.cov_NE_m2).transpose());
     // Only growth is drift (a GNSS or depth-driven decrease is information the estimator does not get).
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(dP);
     const Eigen::Vector2d l = es.eigenvalues().cwiseMax(0.0);
     const Eigen::Matrix2d growth = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
-    nav_growth_m2_ += growth;
+    grown = growth;
     nav_growth_rate_m2_s_ = growth / dt;
   } else {
-    nav_growth_m2_ += nav_growth_rate_m2_s_ * dt;
+    grown = nav_growth_rate_m2_s_ * dt;
   }
+  growth_m2_.emplace_back(next.stamp_ns, growth_m2_.back().second + grown);
 }
 
 void PingIntake::navigation_jump(const Eigen::Vector2d& jump_NE_m) {

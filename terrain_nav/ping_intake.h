@@ -3,6 +3,8 @@
 /// of it (pcrb.h) so that both take exactly the same pings: the order check, the drift accumulated
 /// between pings (drift_covariance), time decimation, Meas fusion and batching.
 #include <cstdint>
+#include <deque>
+#include <utility>
 #include <optional>
 #include <string>
 
@@ -61,8 +63,12 @@ class PingIntake {
   std::string last_sensor_;
   Nav last_nav_;
   Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
-  Eigen::Matrix2d nav_growth_m2_ = Eigen::Matrix2d::Zero();       ///< drift.from_nav since the last ping
+  /// drift.from_nav: the navigation's cumulative covariance growth at its sample stamps, so the drift
+  /// between two pings is the growth between their stamps whenever the samples arrive (live or replayed).
+  std::deque<std::pair<std::int64_t, Eigen::Matrix2d>> growth_m2_;
   Eigen::Matrix2d nav_growth_rate_m2_s_ = Eigen::Matrix2d::Zero();
+  std::int64_t drift_from_ns_ = 0;
+  Eigen::Matrix2d growth_at(std::int64_t t_ns) const;
 };
 
 }  // namespace terrlab::nav
