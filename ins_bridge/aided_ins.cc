@@ -110,9 +110,7 @@ void AidedIns::add_truth(const TruthSample& truth) {
   waiting.swap(pending_);
   for (auto& f : waiting) {
     if (f.t <= truth.t) {
-      FixMeasurement m;
-      fix_measurement(f, m);
-      counts_.count(fuse(f), last_nis_, m.dof);
+      fuse(f);
     } else {
       pending_.push_back(std::move(f));
     }
@@ -173,9 +171,10 @@ void AidedIns::apply_measurements(Epoch& e) const {
   }
 }
 
-UpdateResult AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability) const {
+UpdateResult AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, int* dof) const {
   FixMeasurement m;
   if (fix_measurement(fix, m) != FixOutcome::kAccepted) return {};
+  if (dof) *dof = m.dof;
   Eigen::Vector2d y;
   Eigen::Matrix<double, 2, kErrorStates> H;
   Eigen::Matrix2d R_unused;
@@ -203,24 +202,29 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
     pending_.push_back(fix);
     return FixOutcome::kPending;
   }
-  const FixOutcome o = fuse(fix);
-  counts_.count(o, last_nis_, m.dof);
-  return o;
+  return fuse(fix);
 }
 
 FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
-  if (fix.t < history_.front().t) return FixOutcome::kRejectedTooOld;
-  // The epoch t_j <= t_f < t_{j+1}.
-  auto it = std::upper_bound(history_.begin(), history_.end(), fix.t,
-                             [](SimTime t, const Epoch& e) { return t < e.t; });
-  const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
-  Epoch& ej = history_[j];
-  const UpdateResult r = apply_fix(ej, fix, options_.gate_probability);
-  last_nis_ = r.nis;
-  if (!r.accepted) return FixOutcome::kRejectedGate;
-  ej.fixes.push_back(fix);
-  for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
-  return FixOutcome::kAccepted;
+  FixOutcome o = FixOutcome::kRejectedTooOld;
+  int dof = 0;
+  if (fix.t >= history_.front().t) {
+    // The epoch t_j <= t_f < t_{j+1}.
+    auto it = std::upper_bound(history_.begin(), history_.end(), fix.t,
+                               [](SimTime t, const Epoch& e) { return t < e.t; });
+    const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
+    Epoch& ej = history_[j];
+    const UpdateResult r = apply_fix(ej, fix, options_.gate_probability, &dof);
+    last_nis_ = r.nis;
+    o = FixOutcome::kRejectedGate;
+    if (r.accepted) {
+      ej.fixes.push_back(fix);
+      for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
+      o = FixOutcome::kAccepted;
+    }
+  }
+  counts_.count(o, last_nis_, dof);
+  return o;
 }
 
 bool AidedIns::is_epoch(SimTime t) const {

@@ -84,7 +84,9 @@ class AidedIns final : public NavModel {
   void propagate(const Epoch& prev, Epoch& next) const;
   void apply_measurements(Epoch& e) const;
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
-  UpdateResult apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability) const;
+  /// `dof`: set to the measurement's degrees of freedom.
+  UpdateResult apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, int* dof = nullptr) const;
+  /// Fuses a checked fix at its epoch and counts the outcome.
   FixOutcome fuse(const PositionFixSample& fix);
   NavOutput output(const Epoch& e) const;
 

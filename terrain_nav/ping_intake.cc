@@ -6,18 +6,26 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/core/wgs84.h"
+#include "terrain_nav/information_increment.h"
 
 namespace terrlab::nav {
 
-Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to) {
-  // Drift of the navigation error: random walk in time plus a share of the distance run, per
-  // horizontal axis; the depth bias drifts slowly.
+namespace {
+
+/// Random walk in time (std_m_per_sqrt_s^2 dt) plus a share of the distance run, per horizontal axis; the
+/// depth bias drifts with 1 % of that.
+Eigen::Matrix3d walk_and_distance_drift(double std_m_per_sqrt_s, double pct_of_distance, const Nav& from, const Nav& to) {
   const double dt = std::max(0.0, static_cast<double>(to.stamp_ns - from.stamp_ns) * 1e-9);
   const geo::NorthEast d = geo::displacement({from.lat_rad, from.lon_rad}, {to.lat_rad, to.lon_rad});
   const double dist = std::hypot(d.north, d.east);
-  const double q = config.drift_std_m_per_sqrt_s * config.drift_std_m_per_sqrt_s * dt +
-                   std::pow(config.drift_pct_of_distance / 100.0 * dist, 2);
+  const double q = std_m_per_sqrt_s * std_m_per_sqrt_s * dt + std::pow(pct_of_distance / 100.0 * dist, 2);
   return Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
+}
+
+}  // namespace
+
+Eigen::Matrix3d drift_covariance(const EstimatorConfig& config, const Nav& from, const Nav& to) {
+  return walk_and_distance_drift(config.drift_std_m_per_sqrt_s, config.drift_pct_of_distance, from, to);
 }
 
 PingIntake::Outcome PingIntake::add(const Nav& nav, const Bat& bat, const SensorModel& sensor, bool& first,
@@ -40,9 +48,7 @@ PingIntake::Outcome PingIntake::add(const Nav& nav, const Bat& bat, const Sensor
     drift_from_ns_ = nav.stamp_ns;  // the prior is the navigation's covariance now
   }
   if (config_.drift_from_nav) {
-    EstimatorConfig distance_only = config_;
-    distance_only.drift_std_m_per_sqrt_s = 0;
-    pending_Q_ += drift_covariance(distance_only, last_nav_, nav);
+    pending_Q_ += walk_and_distance_drift(0.0, config_.drift_pct_of_distance, last_nav_, nav);
     const Eigen::Matrix2d growth = growth_at(nav.stamp_ns) - growth_at(drift_from_ns_);
     pending_Q_.topLeftCorner<2, 2>() += growth;
     pending_Q_(2, 2) += 0.01 * growth.trace() / 2;
@@ -87,7 +93,7 @@ void PingIntake::navigation_sample(const Nav& prev, const Nav& next) {
   if (next.stamp_ns <= growth_m2_.back().first) return;  // seen already
   Eigen::Matrix2d grown = Eigen::Matrix2d::Zero();
   if (next.fixes_accepted == prev.fixes_accepted) {
-    const Eigen::Matrix2d dP = 0.5 * (next.cov_NE_m2 - prev.cov_NE_m2 + (next.cov_NE_m2 - prev.cov_NE_m2).transpose());
+    const Eigen::Matrix2d dP = symmetric(next.cov_NE_m2 - prev.cov_NE_m2);
     // Only growth is drift (a GNSS or depth-driven decrease is information the estimator does not get).
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(dP);
     const Eigen::Vector2d l = es.eigenvalues().cwiseMax(0.0);

@@ -32,6 +32,17 @@ struct GridView {
 /// Common part of the grid-based Map plug-ins: owns (shares) the grid, validates the error model,
 /// and runs the batched loops over the Derived kernel
 /// `MapSample Derived::sample(double fi, double fj, MapFields) const` (fi, fj: fractional row/col).
+/// Sample i of a batch answer, in the fields `out` holds (an empty field vector was not asked for).
+inline void store_sample(MapSamples& out, std::size_t i, const MapSample& s) {
+  out.status[i] = s.status;
+  if (!out.depth_m.empty()) out.depth_m[i] = s.depth_m;
+  if (!out.std_m.empty()) out.std_m[i] = s.std_m;
+  if (!out.ddepth_dnorth.empty()) {
+    out.ddepth_dnorth[i] = s.ddepth_dnorth;
+    out.ddepth_deast[i] = s.ddepth_deast;
+  }
+}
+
 template <class Derived>
 class GridMapBase : public Map {
  public:
@@ -104,15 +115,7 @@ class GridMapBase : public Map {
 
   const GridView& view() const { return view_; }
 
-  static void store(MapSamples& out, std::size_t i, const MapSample& s) {
-    out.status[i] = s.status;
-    if (!out.depth_m.empty()) out.depth_m[i] = s.depth_m;
-    if (!out.std_m.empty()) out.std_m[i] = s.std_m;
-    if (!out.ddepth_dnorth.empty()) {
-      out.ddepth_dnorth[i] = s.ddepth_dnorth;
-      out.ddepth_deast[i] = s.ddepth_deast;
-    }
-  }
+  static void store(MapSamples& out, std::size_t i, const MapSample& s) { store_sample(out, i, s); }
 
   static MapSample make(MapStatus status) {
     MapSample s;

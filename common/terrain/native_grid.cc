@@ -362,22 +362,11 @@ MapSample NativeGridMap<Kernel>::query(const NorthEast& p_ne, MapFields fields) 
   return at(x, y, grad ? &j : nullptr, fields);
 }
 
-namespace {
-void store(MapSamples& out, std::size_t i, const MapSample& s) {
-  out.status[i] = s.status;
-  if (!out.depth_m.empty()) out.depth_m[i] = s.depth_m;
-  if (!out.std_m.empty()) out.std_m[i] = s.std_m;
-  if (!out.ddepth_dnorth.empty()) {
-    out.ddepth_dnorth[i] = s.ddepth_dnorth;
-    out.ddepth_deast[i] = s.ddepth_deast;
-  }
-}
-}  // namespace
 
 template <class Kernel>
 void NativeGridMap<Kernel>::query_batch(std::span<const NorthEast> points, MapFields fields, MapSamples& out) const {
   out.resize(points.size(), fields);
-  for (std::size_t i = 0; i < points.size(); ++i) store(out, i, query(points[i], fields));
+  for (std::size_t i = 0; i < points.size(); ++i) store_sample(out, i, query(points[i], fields));
 }
 
 template <class Kernel>
@@ -398,12 +387,12 @@ void NativeGridMap<Kernel>::query_offsets(const NorthEast& centre, const OffsetG
     for (int b = 0; b < offsets.n_east; ++b, ++i) {
       const double e = centre.east_m + offsets.east0_m + b * offsets.deast_m;
       if (!row_in || !(e >= reg.east_min_m && e <= reg.east_max_m)) {
-        store(out, i, outside);
+        store_sample(out, i, outside);
         continue;
       }
       double x = 0.0, y = 0.0;
       LocalToProjected::eval_row(r, e, x, y, grad ? &j : nullptr);
-      store(out, i, at(x, y, grad ? &j : nullptr, fields));
+      store_sample(out, i, at(x, y, grad ? &j : nullptr, fields));
     }
   }
 }

@@ -140,13 +140,7 @@ Grid layers_to_grid(const std::vector<Raster>& layers, const GridFromRasterOptio
   int row_first = 0, col_first = 0;
   int row_last = static_cast<int>(std::floor((u.north_max_m - u.north_min_m - 2 * shrink_m) / dnorth_m));
   int col_last = static_cast<int>(std::floor((u.east_max_m - u.east_min_m - 2 * shrink_m) / deast_m));
-  if (options.window) {
-    const NorthEastBounds& w = *options.window;
-    row_first = std::max(row_first, static_cast<int>(std::ceil((w.north_min_m - north0_m) / dnorth_m)));
-    col_first = std::max(col_first, static_cast<int>(std::ceil((w.east_min_m - east0_m) / deast_m)));
-    row_last = std::min(row_last, static_cast<int>(std::floor((w.north_max_m - north0_m) / dnorth_m)));
-    col_last = std::min(col_last, static_cast<int>(std::floor((w.east_max_m - east0_m) / deast_m)));
-  }
+  clip_to_window(options.window, north0_m, east0_m, dnorth_m, deast_m, row_first, col_first, row_last, col_last);
   GridGeometry geometry;
   geometry.north0_m = north0_m + row_first * dnorth_m;
   geometry.east0_m = east0_m + col_first * deast_m;

@@ -175,6 +175,16 @@ NorthEastBounds raster_footprint(const Raster& raster, const LocalFrame& frame) 
   return b;
 }
 
+void clip_to_window(const std::optional<NorthEastBounds>& window, double north0_m, double east0_m, double dnorth_m,
+                    double deast_m, int& row_first, int& col_first, int& row_last, int& col_last) {
+  if (!window) return;
+  const NorthEastBounds& w = *window;
+  row_first = std::max(row_first, static_cast<int>(std::ceil((w.north_min_m - north0_m) / dnorth_m)));
+  col_first = std::max(col_first, static_cast<int>(std::ceil((w.east_min_m - east0_m) / deast_m)));
+  row_last = std::min(row_last, static_cast<int>(std::floor((w.north_max_m - north0_m) / dnorth_m)));
+  col_last = std::min(col_last, static_cast<int>(std::floor((w.east_max_m - east0_m) / deast_m)));
+}
+
 Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) {
   const RasterGeoref georef(raster);
   const GeoPoint origin = options.origin.value_or(
@@ -223,13 +233,7 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
   int col_first = 0;
   int row_last = static_cast<int>(rows_span);
   int col_last = static_cast<int>(cols_span);
-  if (options.window) {
-    const NorthEastBounds& w = *options.window;
-    row_first = std::max(row_first, static_cast<int>(std::ceil((w.north_min_m - north0_m) / dnorth_m)));
-    col_first = std::max(col_first, static_cast<int>(std::ceil((w.east_min_m - east0_m) / deast_m)));
-    row_last = std::min(row_last, static_cast<int>(std::floor((w.north_max_m - north0_m) / dnorth_m)));
-    col_last = std::min(col_last, static_cast<int>(std::floor((w.east_max_m - east0_m) / deast_m)));
-  }
+  clip_to_window(options.window, north0_m, east0_m, dnorth_m, deast_m, row_first, col_first, row_last, col_last);
   const int rows = row_last - row_first + 1;
   const int cols = col_last - col_first + 1;
   if (!(b.north_max_m > b.north_min_m) || !(b.east_max_m > b.east_min_m) || rows < 2 || cols < 2) {

@@ -49,6 +49,11 @@ struct GridFromRasterOptions {
 /// window) if no node has data; a window wholly in a hole gives an all-nodata grid.
 Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options = {});
 
+/// Narrows the node index range [row_first, row_last] x [col_first, col_last] of a lattice (first node at
+/// north0/east0, spacing dnorth/deast) to the nodes inside `window`; unchanged without one.
+void clip_to_window(const std::optional<NorthEastBounds>& window, double north0_m, double east0_m, double dnorth_m,
+                    double deast_m, int& row_first, int& col_first, int& row_last, int& col_last);
+
 /// The largest N/E-aligned rectangle inside the raster's cell-centre footprint, in `frame`.
 NorthEastBounds raster_footprint(const Raster& raster, const LocalFrame& frame);
 
