@@ -4,7 +4,6 @@ terrlab_library(terrlab_sensor
   SOURCES
     sensor_config.cc
     beam_pattern.cc
-    beam_cone.cc
     terrain_tracer.cc
     sound_velocity_profile.cc
     error_model.cc

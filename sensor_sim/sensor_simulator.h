@@ -10,7 +10,7 @@
 
 #include "common/core/random_stream.h"
 #include "common/core/sim_time.h"
-#include "sensor_sim/beam_cone.h"
+#include "common/core/beam_cone.h"
 #include "sensor_sim/beam_pattern.h"
 #include "sensor_sim/error_model.h"
 #include "sensor_sim/sensor_config.h"

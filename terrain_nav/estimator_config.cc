@@ -19,6 +19,7 @@ constexpr Names<Algorithm> kAlgorithms[] = {{Algorithm::kPmf2d, "pmf2d"}, {Algor
 constexpr Names<ProfileMode> kProfiles[] = {{ProfileMode::kAbsolute, "absolute"},
                                             {ProfileMode::kRelativeMean, "relative_mean"},
                                             {ProfileMode::kRelativeMedian, "relative_median"}};
+constexpr Names<MeasurementModel> kMeasurementModels[] = {{MeasurementModel::kSensor, "sensor"}, {MeasurementModel::kAxis, "axis"}};
 constexpr Names<MeasurementPdf> kPdfs[] = {{MeasurementPdf::kGaussian, "gaussian"}, {MeasurementPdf::kStudentT, "student_t"}};
 constexpr Names<PointEstimate> kEstimates[] = {{PointEstimate::kMmse, "mmse"}, {PointEstimate::kMl, "ml"}};
 constexpr Names<DriftConvolution> kConvolutions[] = {
@@ -94,6 +95,7 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   grid.get("depth_cells", c.depth_cells, config::Check::range(3, 401));
   get_enum(entry, "profile", c.profile, kProfiles);
   config::Section meas = entry.section("measurement");
+  get_enum(meas, "model", c.measurement_model, kMeasurementModels);
   get_enum(meas, "pdf", c.pdf, kPdfs);
   meas.get("student_nu", c.student_nu, config::Check::positive());
   meas.get("extra_std_m", c.extra_std_m, config::Check::non_negative());

@@ -9,7 +9,7 @@
 ///       prior: {std_m: 100, depth_std_m: 2, from_nav: false}
 ///       grid: {half_width_m: 400, cells: 201, depth_half_width_m: 8, depth_cells: 17}
 ///       profile: absolute              # absolute | relative_mean | relative_median (paper §V.D)
-///       measurement: {pdf: gaussian, student_nu: 4, extra_std_m: 0}   # gaussian | student_t
+///       measurement: {model: sensor, pdf: gaussian, student_nu: 4, extra_std_m: 0}   # sensor | axis; gaussian | student_t
 ///       estimate: mmse                 # mmse | ml
 ///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, from_nav: false, convolution: auto}  # auto|separable|fft
 ///       map_lookup: auto               # auto | exact | lattice
@@ -37,6 +37,10 @@ enum class Algorithm { kPmf2d, kPmf2dAdaptive, kPmf3d, kTercom, kPf2d, kPf3d };
 /// Absolute depths or relative profiles (paper §V.D): the representative level removed.
 enum class ProfileMode { kAbsolute, kRelativeMean, kRelativeMedian };
 enum class MeasurementPdf { kGaussian, kStudentT };
+/// What the beams' measurement model knows (beam_model.h): the sensor's cone and detection, the
+/// footprint covariance through the slope, the DTM's representation error and the ping-common errors;
+/// or the beam's axis only (the older model, kept to measure the difference).
+enum class MeasurementModel { kSensor, kAxis };
 enum class PointEstimate { kMmse, kMl };
 enum class DriftConvolution { kAuto, kSeparable, kFft };
 /// How grid filters ask the Map: one query_offsets lattice per beam (exact), or one shared lattice
@@ -83,6 +87,7 @@ struct EstimatorConfig {
   ProfileMode profile = ProfileMode::kAbsolute;
   MeasurementPdf pdf = MeasurementPdf::kGaussian;
   double student_nu = 4.0;
+  MeasurementModel measurement_model = MeasurementModel::kSensor;
   double extra_std_m = 0.0;  ///< added in quadrature to every beam (unmodelled errors)
   PointEstimate estimate = PointEstimate::kMmse;
 

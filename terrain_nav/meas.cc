@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/core/beam_cone.h"
 #include "common/core/wgs84.h"
 
 namespace terrlab::nav {
@@ -119,6 +120,18 @@ Meas fuse_meas(const Nav& nav, const Bat& bat, const SensorModel& sensor) {
     }
     mb.cov_N_m2 = R_frame * cov * R_frame.transpose() + J * att_var.asDiagonal() * J.transpose();
     mb.var_depth_m2 = mb.cov_N_m2(2, 2) + nav.depth_std_m * nav.depth_std_m;  // eq. (5), first terms
+    mb.J_att_N = J;
+    mb.att_var_rad2 = att_var;
+    mb.vehicle_depth_var_m2 = nav.depth_std_m * nav.depth_std_m;
+    mb.range_m = v.norm();
+    mb.beam_width_rad = sensor.beam_width_rad;
+    mb.rays_per_beam = sensor.rays_per_beam;
+    mb.detection = sensor.detection;
+    if (mb.range_m > 0) {
+      // The cone's rays are laid out about the axis in B (beam_frame), as the sensor samples them.
+      const Eigen::Vector3d axis_B = range_b ? v : Eigen::Vector3d(R_BM_B(nav.attitude.roll, nav.attitude.pitch).transpose() * v);
+      mb.R_N_beam = R_N_B_from_euler(nav.attitude) * beam_frame(axis_B);
+    }
     m.beams.push_back(mb);
   }
   return m;

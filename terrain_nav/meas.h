@@ -55,6 +55,9 @@ struct Bat {
   std::vector<BatBeam> beams;
 };
 
+/// Which return of its cone a beam's range is (SensorInfo.detection; beam_model.h).
+enum class ConeDetection { kAxis, kClosest, kCentreOfGravity };
+
 /// Mounting and the generic error model of a sensor (paper §III.B, eq. (7)-(9)).
 struct SensorModel {
   Eigen::Vector3d p_B_S_m = Eigen::Vector3d::Zero();   ///< lever arm
@@ -63,6 +66,8 @@ struct SensorModel {
   double range_std_pct = 0.5;      ///< sigma_r = pct/100 * range
   double angle_std_pct = 10.0;     ///< sigma_alpha = sigma_beta = pct/100 * beam width
   double range_std_floor_m = 0.02; ///< sigma_r never below this (quantisation)
+  int rays_per_beam = 1;           ///< rays sampling the cone (common/core/beam_cone.h); 1 = sharp beam
+  ConeDetection detection = ConeDetection::kAxis;
 };
 
 /// One beam of Meas: the footprint relative to the vehicle reference point, in N.
@@ -71,6 +76,15 @@ struct MeasBeam {
   Eigen::Matrix3d cov_N_m2 = Eigen::Matrix3d::Zero();    ///< sensor (eq. 9) + attitude errors, in N
   double var_depth_m2 = 0.0;  ///< cov_N_m2(2,2) + vehicle depth variance: eq. (5) without the DTM term
   std::int64_t stamp_ns = 0;  ///< stamp of the ping the beam came from
+  // What the measurement model (beam_model.h) needs of the beam and its ping:
+  Eigen::Matrix3d R_N_beam = Eigen::Matrix3d::Identity();  ///< beam frame in N, z along the axis (cone rays)
+  double range_m = 0.0;                                    ///< the reported range along the axis
+  double beam_width_rad = 0.0;
+  int rays_per_beam = 1;
+  ConeDetection detection = ConeDetection::kAxis;
+  Eigen::Matrix3d J_att_N = Eigen::Matrix3d::Zero();       ///< d d_N / d(roll, pitch, heading)
+  Eigen::Vector3d att_var_rad2 = Eigen::Vector3d::Zero();  ///< the ping's attitude variances
+  double vehicle_depth_var_m2 = 0.0;                       ///< the ping's vehicle depth variance
 };
 
 /// TerrLab's Meas: vehicle reference point and footprints in N, relative to the navigation
@@ -83,6 +97,9 @@ struct Meas {
   std::vector<MeasBeam> beams;
   int pings = 0;
   std::size_t invalid_beams = 0;  ///< beams of the pings that were flagged invalid or not finite
+  /// Variance of an error common to every beam (beam_model.h: vehicle depth and the shared part of the
+  /// attitude errors); var_depth_m2 then holds only each beam's own part. 0: beams independent.
+  double common_var_m2 = 0.0;
   /// Measured bottom depth of beam i (vehicle depth + relative depth), positive down.
   double bottom_depth_m(std::size_t i) const { return depth_m + beams[i].d_N_m.z(); }
 };

@@ -150,6 +150,8 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
   const std::size_t np = w_.size(), nb = meas.beams.size();
   diffuse();
   const bool rb = three_d_ && config_.pdf == MeasurementPdf::kGaussian;
+  const bool fused = !three_d_ && config_.pdf == MeasurementPdf::kGaussian && config_.profile != ProfileMode::kRelativeMedian;
+  const double common = fused && config_.profile == ProfileMode::kAbsolute ? meas.common_var_m2 : 0.0;
 
   // Footprints beam-major (k = b * np + i): each beam's answers for all particles are contiguous.
   const terrain::NorthEast centre = map.frame().to_local({meas.lat_rad, meas.lon_rad});
@@ -159,6 +161,7 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
   for (std::size_t b = 0; b < nb; ++b) {
     z_[b] = meas.bottom_depth_m(b);
     vb_[b] = std::max(1e-6, meas.beams[b].var_depth_m2 + config_.extra_std_m * config_.extra_std_m);
+    if (!fused) vb_[b] += meas.common_var_m2;  // only the fused sums integrate the common level out
     const double dn = centre.north_m + meas.beams[b].d_N_m.x(), de = centre.east_m + meas.beams[b].d_N_m.y();
     terrain::NorthEast* p = pts_.data() + b * np;
     for (std::size_t i = 0; i < np; ++i) p[i] = {dn + n_[i], de + e_[i]};
@@ -182,7 +185,6 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
   }
   ll_.resize(np);
   chi2_.resize(np);
-  const bool fused = !three_d_ && config_.pdf == MeasurementPdf::kGaussian && config_.profile != ProfileMode::kRelativeMedian;
   if (fused) {
     // Gaussian 2D, absolute or relative mean (the hot path): sufficient sums per particle, in
     // blocks of particles that stay in L1 while every beam is added.
@@ -203,14 +205,18 @@ UpdateReport ParticleFilter::do_update(const Meas& meas, const terrain::Map& map
       }
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t i = i0 + j;
-        double c2 = swee[j];
+        double c2 = swee[j], ld = sl[j];
         if (cnt[j] > 0) {
           level_[i] = swe[j] / sw[j];
           level_var_[i] = 1.0 / sw[j];
           if (relative) c2 = std::max(0.0, swee[j] - swe[j] * level_[i]);
+          if (common > 0) {  // a level common to the beams, integrated out (pmf_likelihood.h)
+            c2 = std::max(0.0, c2 - swe[j] * swe[j] / (sw[j] + 1.0 / common));
+            ld += std::log1p(common * sw[j]);
+          }
         }
         chi2_[i] = cnt[j] > 0 ? c2 / cnt[j] : 0.0;
-        ll_[i] = -0.5 * (c2 + sl[j]);
+        ll_[i] = -0.5 * (c2 + ld);
       }
     }
   }

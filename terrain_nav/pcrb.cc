@@ -64,7 +64,12 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
   const double c = config.pdf == MeasurementPdf::kStudentT ? (config.student_nu + 1.0) / (config.student_nu + 3.0) : 1.0;
   const double with_bias = depth_is_state(config.algorithm) ? 1.0 : 0.0;
   const double extra2 = config.extra_std_m * config.extra_std_m;
-  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // sum of w h (relative profiles)
+  // A level common to the beams (Meas::common_var_m2) is integrated out where the filters do (2D,
+  // Gaussian, absolute); elsewhere each beam carries it.
+  const bool integrate_common = with_bias == 0.0 && config.pdf == MeasurementPdf::kGaussian &&
+                                config.profile == ProfileMode::kAbsolute && meas.common_var_m2 > 0;
+  const double fold = integrate_common ? 0.0 : meas.common_var_m2;
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // sum of w h (relative profiles, common level)
   double w_sum = 0.0;
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.status[b] != terrain::MapStatus::kOk) {
@@ -77,7 +82,7 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
       continue;
     }
     // The variance the filters use (pmf_likelihood.cc make_beams, particle_filter.cc).
-    const double var = std::max(1e-6, meas.beams[b].var_depth_m2 + extra2) + s.std_m[b] * s.std_m[b];
+    const double var = std::max(1e-6, meas.beams[b].var_depth_m2 + extra2 + fold) + s.std_m[b] * s.std_m[b];
     const double w = c / var;
     info.J += w * h * h.transpose();
     u += w * h;
@@ -87,6 +92,9 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
   if (config.profile != ProfileMode::kAbsolute && w_sum > 0.0) {
     // The level of a relative profile is a nuisance parameter of each update: its Schur complement.
     info.J -= u * u.transpose() / w_sum;
+  } else if (integrate_common && w_sum > 0.0) {
+    // R = D + c 1 1^T (Woodbury): the common level is a nuisance with prior variance c.
+    info.J -= u * u.transpose() / (w_sum + 1.0 / meas.common_var_m2);
   }
   return info;
 }
@@ -115,6 +123,13 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     }
   }
   if (!meas) return std::nullopt;
+  if (config_.measurement_model == MeasurementModel::kSensor) {
+    // The estimator's beam model, at the true position (the bound knows where the vehicle is).
+    Estimate at_truth;
+    const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
+    at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);
+    beam_model_.apply(*meas, *map_, at_truth);
+  }
   if (config_.decimation.min_spacing_m > 0) {
     // The estimator's greedy thinning (decimation.cc): footprints placed by the navigation solution, as
     // the estimator places them, so the same beams survive; prioritised by slope^2 / variance at the

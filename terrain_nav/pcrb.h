@@ -33,6 +33,7 @@
 #include "common/terrain/map.h"
 #include "terrain_nav/estimator_config.h"
 #include "terrain_nav/meas.h"
+#include "terrain_nav/beam_model.h"
 #include "terrain_nav/ping_intake.h"
 
 namespace terrlab::nav {
@@ -114,6 +115,7 @@ class PcrbTracker {
   std::shared_ptr<const terrain::Map> gradient_map_;
   PcrbRecursion recursion_;
   PingIntake intake_;  ///< the estimator's own front end: the same pings, drift and batches
+  BeamModel beam_model_;
   std::string problem_;
   std::size_t updates_ = 0, off_map_ = 0;
 };

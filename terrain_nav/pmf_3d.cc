@@ -58,6 +58,7 @@ UpdateReport Pmf3d::do_update(const Meas& meas, const terrain::Map& map) {
   UpdateReport rep;
   const terrain::NorthEast centre = map.frame().to_local({meas.lat_rad, meas.lon_rad});
   BeamSoA beams = make_beams(meas, config_.extra_std_m);
+  beams.fold_common();  // the depth bias is a state here: the common level is not integrated out twice
   add_cell_extent_variance(map, centre, cells_, beams);
   const std::size_t nc = cells_.size();
   std::vector<double> ll(nc * static_cast<std::size_t>(nz_));

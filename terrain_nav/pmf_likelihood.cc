@@ -86,8 +86,28 @@ int divisions(double cell_m, double max_spacing_m) {
 
 }  // namespace
 
+void BeamSoA::fold_common() {
+  for (double& v : var_m2) v += common_var_m2;
+  common_var_m2 = 0.0;
+}
+
+double CellStats::absolute_chi2(std::size_t k, double b) const {
+  const double s0k = s0[k], s1k = s1[k], s2k = s2[k];
+  double chi2 = s2k - 2.0 * b * s1k + b * b * s0k;
+  if (common_var_m2 > 0 && s0k > 0) {
+    const double r = s1k - b * s0k;
+    chi2 -= r * r / (s0k + 1.0 / common_var_m2);
+  }
+  return chi2;
+}
+
+double CellStats::common_logdet(std::size_t k) const {
+  return common_var_m2 > 0 ? std::log1p(common_var_m2 * static_cast<double>(s0[k])) : 0.0;
+}
+
 BeamSoA make_beams(const Meas& meas, double extra_std_m) {
   BeamSoA b;
+  b.common_var_m2 = meas.common_var_m2;
   const std::size_t n = meas.beams.size();
   b.north_m.resize(n);
   b.east_m.resize(n);
@@ -185,6 +205,7 @@ void GridLikelihood::stats(const terrain::Map& map, const terrain::NorthEast& ce
   out.n_north = cells.n_north;
   out.n_east = cells.n_east;
   out.beams = nb;
+  out.common_var_m2 = beams.common_var_m2;
   for (auto* v : {&out.s0, &out.s1, &out.s2, &out.n, &out.logdet}) v->assign(nc, 0.0F);
   if (nb == 0) return;
   lookup = resolve(lookup, nb, nc, lattice_size(cells, beams, max_spacing_m));
@@ -341,13 +362,14 @@ void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::
   out.resize(nc);
   for (std::size_t k = 0; k < nc; ++k) {
     const double s0 = st.s0[k], s1 = st.s1[k], s2 = st.s2[k];
-    double chi2;
+    double chi2 = 0.0, logdet = st.logdet[k];
     if (mode == ProfileMode::kAbsolute) {
-      chi2 = s2 - 2.0 * bias_m * s1 + bias_m * bias_m * s0;
+      chi2 = st.absolute_chi2(k, bias_m);
+      logdet += st.common_logdet(k);
     } else {
       chi2 = s0 > 0 ? s2 - s1 * s1 / s0 : 0.0;
     }
-    out[k] = -0.5 * (std::max(chi2, 0.0) + st.logdet[k]);
+    out[k] = -0.5 * (std::max(chi2, 0.0) + logdet);
   }
 }
 
@@ -436,10 +458,11 @@ void grid_measurement(GridLikelihood& lik, const terrain::Map& map, const terrai
   const std::size_t nc = cells.size();
   BeamSoA beams = beams_in;
   add_cell_extent_variance(map, centre, cells, beams);
+  const bool gaussian_stats = cfg.pdf == MeasurementPdf::kGaussian && cfg.profile != ProfileMode::kRelativeMedian;
+  if (!gaussian_stats) beams.fold_common();
   out.level_m.assign(nc, 0.0);
   out.var_level_m2.assign(nc, 0.0);
   out.chi2_per_beam.assign(nc, 0.0);
-  const bool gaussian_stats = cfg.pdf == MeasurementPdf::kGaussian && cfg.profile != ProfileMode::kRelativeMedian;
   if (gaussian_stats) {
     CellStats st;
     lik.stats(map, centre, cells, beams, cfg.map_lookup, cfg.lattice_max_spacing_m, st);
@@ -450,7 +473,7 @@ void grid_measurement(GridLikelihood& lik, const terrain::Map& map, const terrai
         out.level_m[k] = st.s1[k] / st.s0[k];
         out.var_level_m2[k] = 1.0 / st.s0[k];
         const double chi2 = cfg.profile == ProfileMode::kAbsolute
-                                ? st.s2[k]
+                                ? st.absolute_chi2(k, 0.0)
                                 : static_cast<double>(st.s2[k]) - static_cast<double>(st.s1[k]) * st.s1[k] / st.s0[k];
         out.chi2_per_beam[k] = std::max(chi2, 0.0) / st.n[k];
       }

@@ -31,7 +31,12 @@ namespace terrlab::nav {
 /// bottom depth, and the variance of eq. (5) without the DTM term (plus extra_std_m^2).
 struct BeamSoA {
   std::vector<double> north_m, east_m, z_m, var_m2;
+  /// A depth error common to every beam (Meas::common_var_m2), integrated out by the Gaussian stats.
+  double common_var_m2 = 0.0;
   std::size_t size() const { return z_m.size(); }
+  /// Treats the common error as each beam's own (paths that cannot integrate it: residual PDFs, batches
+  /// of pings, a depth bias state).
+  void fold_common();
 };
 BeamSoA make_beams(const Meas& meas, double extra_std_m);
 
@@ -49,6 +54,11 @@ void add_cell_extent_variance(const terrain::Map& map, const terrain::NorthEast&
 struct CellStats {
   int n_north = 0, n_east = 0;
   std::size_t beams = 0;
+  double common_var_m2 = 0.0;  ///< BeamSoA::common_var_m2 of the beams
+  /// The chi2 of cell k in absolute mode with a depth offset bias_m, the common level integrated out.
+  double absolute_chi2(std::size_t k, double bias_m) const;
+  /// log(1 + common s0): the common level's share of the log-determinant of cell k.
+  double common_logdet(std::size_t k) const;
   std::vector<float> s0, s1, s2, n, logdet;
   std::size_t size() const { return s0.size(); }
   /// Whether any cell saw any beam on the map.
@@ -94,6 +104,9 @@ class GridLikelihood {
 /// Log-likelihood per cell from Gaussian stats (up to a constant shared by all cells):
 /// absolute: -0.5 (s2 + logdet); relative mean: -0.5 (s2 - s1^2/s0 + logdet);
 /// with a depth bias b (3D filters, absolute): -0.5 (s2 - 2 b s1 + b^2 s0 + logdet).
+/// A common level of variance c (CellStats::common_var_m2; absolute mode, the relative modes remove it
+/// anyway) is integrated out exactly (Woodbury, R = D + c 1 1^T): chi2 -= (s1 - b s0)^2 / (s0 + 1/c),
+/// logdet += log(1 + c s0).
 void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::vector<double>& out);
 
 /// Log-likelihood per cell from residuals for any profile mode and PDF (Gaussian or Student-t

@@ -32,6 +32,7 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
   const Eigen::Vector2d c = have_fix_ && 3 * sigma < config_.half_width_m ? fix_ : centre_;
   surface_.layout(c, config_.half_width_m, config_.cells);
   BeamSoA beams = make_beams(meas, config_.extra_std_m);
+  beams.fold_common();  // residual PDFs cannot integrate a common level out
   add_cell_extent_variance(map, centre, surface_.cells, beams);
   CellResiduals r;
   lik_.residuals(map, centre, surface_.cells, beams, config_.map_lookup, config_.lattice_max_spacing_m, r);

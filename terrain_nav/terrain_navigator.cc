@@ -53,6 +53,8 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     estimator_->reset(prior);
   }
   if (!meas) return std::nullopt;
+  // The beam model before the wild-point filter: residuals are then judged without the cone's bias.
+  if (config_.measurement_model == MeasurementModel::kSensor) beam_model_.apply(*meas, *map_, estimator_->estimate());
   if (config_.wild_point.enabled || config_.decimation.min_spacing_m > 0) {
     wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
                                                     config_.decimation.min_spacing_m > 0 ? &intake_.decimator() : nullptr);

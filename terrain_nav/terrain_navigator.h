@@ -16,6 +16,7 @@
 
 #include "common/terrain/map.h"
 #include "terrain_nav/batch_processor.h"
+#include "terrain_nav/beam_model.h"
 #include "terrain_nav/decimation.h"
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/information_increment.h"
@@ -94,6 +95,7 @@ class TerrainNavigator {
   Counters own_;
   std::size_t wild_points_ = 0;
   InformationAccumulator information_;
+  BeamModel beam_model_;
   std::deque<std::pair<double, std::size_t>> fit_window_;  ///< per applied update: chi2 sum, beams
   std::size_t reinitialisations_ = 0;
   std::size_t multimodal_fixes_ = 0;

@@ -2,6 +2,7 @@
 # Pure: Eigen and GeographicLib only.
 terrlab_library(terrlab_core
   SOURCES
+    beam_cone.cc
     csv_table.cc
     random_stream.cc
     rotations.cc

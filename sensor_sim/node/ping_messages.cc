@@ -42,6 +42,7 @@ msg::SensorInfo to_message(const SensorConfig& c) {
   m.rpy_B_S_rad().z(c.rpy_B_S_rad.z());
   m.beam_width_rad(c.beam_width_rad);
   m.rays_per_beam(static_cast<std::uint32_t>(c.rays_per_beam));
+  m.detection(c.detection == Detection::kClosest ? msg::BeamDetection::CLOSEST : msg::BeamDetection::CENTRE_OF_GRAVITY);
   m.rate_hz(c.rate_hz);
   m.max_range_m(c.max_range_m);
   m.range_std_pct(c.error.range_std_pct);

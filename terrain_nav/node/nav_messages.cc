@@ -52,6 +52,12 @@ SensorModel sensor_model(const msg::SensorInfo& info, bool beams_in_sensor_frame
     s.R_B_S = R_N_B_from_euler(info.rpy_B_S_rad().x(), info.rpy_B_S_rad().y(), info.rpy_B_S_rad().z());
   }
   s.beam_width_rad = info.beam_width_rad();
+  s.rays_per_beam = static_cast<int>(std::max<std::uint32_t>(1, info.rays_per_beam()));
+  switch (info.detection()) {
+    case msg::BeamDetection::AXIS: s.detection = ConeDetection::kAxis; break;
+    case msg::BeamDetection::CLOSEST: s.detection = ConeDetection::kClosest; break;
+    case msg::BeamDetection::CENTRE_OF_GRAVITY: s.detection = ConeDetection::kCentreOfGravity; break;
+  }
   s.range_std_pct = info.range_std_pct();
   s.angle_std_pct = info.angle_std_pct();
   return s;

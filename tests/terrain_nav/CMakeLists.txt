@@ -29,3 +29,5 @@ endif()
 terrlab_test(terrain_nav_information_increment_test SOURCES information_increment_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_multimodality_test SOURCES multimodality_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_closed_loop_coupling_test SOURCES closed_loop_coupling_test.cc DEPS terrlab_nav terrlab_ins LABELS terrain_nav)
+# The beam model against sensor_sim's own detections (the sensor it models).
+terrlab_test(terrain_nav_beam_model_test SOURCES beam_model_test.cc DEPS terrlab_nav_test_sim terrlab_sensor LABELS terrain_nav)

@@ -33,7 +33,8 @@ EstimatorConfig small(const std::string& name, Algorithm a) {
   // relief realisations was 2.24 / 3.06 / 1.38 against the PMF's 1.69 / 2.30 / 1.26 (sample
   // impoverishment: few distinct survivors understate the spread); with 5000 it is 2.00 / 2.30 / 1.27.
   c.particles = 5000;
-  c.extra_std_m = 0.2;  // representation error of a 10 m DTM of a rough 5 m truth (not in the Map's std)
+  // No extra_std_m: the representation error of the 10 m DTM of a rough 5 m truth is the beam model's
+  // (beam_model.h; it was a hand-set 0.2 m here).
   c.decimation = {0.0, 10.0, 60.0};  // one footprint per DTM cell
   return c;
 }

@@ -88,6 +88,9 @@ EstimatorConfig config(double drift_std) {
   c.half_width_m = 200.0;
   c.drift_std_m_per_sqrt_s = drift_std;
   c.extra_std_m = 0.4;
+  // The recursion against analytic Fisher information of independent beams: the axis model (the sensor
+  // model makes the vehicle depth a level common to a ping, tested in SensorModelsDepthErrorAsACommonLevel).
+  c.measurement_model = MeasurementModel::kAxis;
   return c;
 }
 

@@ -1,4 +1,4 @@
-#include "sensor_sim/beam_cone.h"
+#include "common/core/beam_cone.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-namespace terrlab::sensor {
+namespace terrlab {
 
 std::vector<ConeRay> sample_cone(double beam_width_rad, int rays) {
   auto make = [](double psi, double roll, double weight) {
@@ -72,4 +72,4 @@ Eigen::Matrix3d beam_frame(const Eigen::Vector3d& axis) {
   return R;
 }
 
-}  // namespace terrlab::sensor
+}  // namespace terrlab

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace terrlab::sensor {
+namespace terrlab {
 
 /// One ray of a sampled beam cone, in the beam's own frame (z along the beam axis).
 struct ConeRay {
@@ -27,4 +27,4 @@ std::vector<ConeRay> sample_cone(double beam_width_rad, int rays);
 /// in B the beam frame is B itself.
 Eigen::Matrix3d beam_frame(const Eigen::Vector3d& axis);
 
-}  // namespace terrlab::sensor
+}  // namespace terrlab
