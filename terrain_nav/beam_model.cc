@@ -82,6 +82,89 @@ double BeamModel::representation_var_m2(double f_nn, double f_ee, double dn, dou
   return representation_from_moments(f_nn * f_nn, f_ee * f_ee, f_nn * f_ee, dn, de);
 }
 
+namespace {
+
+/// Bilinear node weights of a point on a local lattice: node (row, col) and its weight, four of them.
+struct NodeWeights {
+  std::array<long, 4> row{}, col{};
+  std::array<double, 4> w{};
+};
+
+NodeWeights node_weights(const DtmLattice& L, double north_m, double east_m) {
+  const double fi = (north_m - L.north0_m) / L.dnorth_m, fj = (east_m - L.east0_m) / L.deast_m;
+  const double i0 = std::floor(fi), j0 = std::floor(fj), s = fi - i0, t = fj - j0;
+  NodeWeights n;
+  const double ws[4] = {(1 - s) * (1 - t), (1 - s) * t, s * (1 - t), s * t};
+  for (int k = 0; k < 4; ++k) {
+    n.row[static_cast<std::size_t>(k)] = static_cast<long>(i0) + (k >= 2 ? 1 : 0);
+    n.col[static_cast<std::size_t>(k)] = static_cast<long>(j0) + (k % 2);
+    n.w[static_cast<std::size_t>(k)] = ws[k];
+  }
+  return n;
+}
+
+/// sum_k w_k(a) w_k(b) over the nodes a and b share.
+double shared_weight(const NodeWeights& a, const NodeWeights& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = 0; j < 4; ++j) {
+      if (a.row[i] == b.row[j] && a.col[i] == b.col[j]) s += a.w[i] * b.w[j];
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+void BeamModel::navigation_jump(const Eigen::Vector2d& d) {
+  if (!d.allFinite()) return;
+  for (Footprint& f : used_) {
+    f.north_m += d.x();
+    f.east_m += d.y();
+  }
+}
+
+void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, const Estimate& est, double memory_s) {
+  const std::optional<DtmLattice> L = bilinear_dtm_lattice(map);
+  if (!L || !L->local || meas.beams.empty()) return;
+  const auto memory_ns = static_cast<std::int64_t>(memory_s * 1e9);
+  std::erase_if(used_, [&](const Footprint& f) { return meas.stamp_ns - f.stamp_ns > memory_ns; });
+  const terrain::NorthEast c = map.frame().to_local({meas.lat_rad, meas.lon_rad});
+  const Eigen::Vector2d delta = est.delta_NE_m.allFinite() ? est.delta_NE_m : Eigen::Vector2d::Zero();
+  const std::size_t nb = meas.beams.size();
+  std::vector<NodeWeights> now(nb);
+  rep_pts_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    rep_pts_[b] = {c.north_m + delta.x() + meas.beams[b].d_N_m.x(), c.east_m + delta.y() + meas.beams[b].d_N_m.y()};
+    now[b] = node_weights(*L, rep_pts_[b].north_m, rep_pts_[b].east_m);
+  }
+  map.query_batch(rep_pts_, terrain::MapFields::kStd, rep_samples_);
+  std::vector<NodeWeights> past(used_.size());
+  for (std::size_t j = 0; j < used_.size(); ++j) past[j] = node_weights(*L, used_[j].north_m, used_[j].east_m);
+  const double reach2 = 4.0 * (L->dnorth_m * L->dnorth_m + L->deast_m * L->deast_m);  // nodes can be shared
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (rep_samples_.status[b] != terrain::MapStatus::kOk) continue;
+    double own = 0.0;
+    for (double w : now[b].w) own += w * w;
+    if (!(own > 0)) continue;
+    // Node variance from the Map's std at the footprint (sigma^2 sum w^2 there).
+    const double sigma2 = rep_samples_.std_m[b] * rep_samples_.std_m[b] / own;
+    double shared = 0.0;
+    auto near = [&](double n, double e) {
+      const double dn = n - rep_pts_[b].north_m, de = e - rep_pts_[b].east_m;
+      return dn * dn + de * de < reach2;
+    };
+    for (std::size_t o = 0; o < nb; ++o) {
+      if (o != b && near(rep_pts_[o].north_m, rep_pts_[o].east_m)) shared += shared_weight(now[b], now[o]);
+    }
+    for (std::size_t j = 0; j < used_.size(); ++j) {
+      if (near(used_[j].north_m, used_[j].east_m)) shared += shared_weight(now[b], past[j]);
+    }
+    meas.beams[b].var_depth_m2 += sigma2 * shared;
+  }
+  for (std::size_t b = 0; b < nb; ++b) used_.push_back({rep_pts_[b].north_m, rep_pts_[b].east_m, meas.beams[b].stamp_ns});
+}
+
 double BeamModel::representation_near(const terrain::Map& map, const DtmLattice& L, const terrain::NorthEast& p) {
   const double dn = L.dnorth_m, de = L.deast_m;
   terrain::NorthEast base = p;

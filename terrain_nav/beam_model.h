@@ -33,10 +33,19 @@
 ///    pmf_likelihood.h), and each beam keeps the rest of its own variance. Pings of a batch do not
 ///    share their level (each ping's errors are its own): batches keep every beam independent.
 ///
+/// 5. Beams that share DTM nodes share their errors: two footprints within a cell or two of each other
+///    read some of the same nodes, so their DTM errors correlate (covariance sigma^2 sum_k w_k(a) w_k(b)
+///    over the shared nodes' bilinear weights). account_for_shared_nodes() adds to each beam kept for
+///    an update the sum of those covariances with the update's other beams and with the footprints the
+///    estimator used in the last `memory_s`: the variance that makes n equally correlated beams carry
+///    the information they have, n / (v + (n - 1) c), instead of n / v. Decimation then trades beams for
+///    this inflation instead of being the only guard.
+///
 /// Where: the terms are averaged over the 3 x 3 Gauss-Hermite points of the estimate's Gaussian (at
 /// +-sqrt(3) sigma along its axes, sigma capped at `spread_cap_m`), and the spread of the cone bias over
 /// those points is added to the variance (the bias is one number per beam, the belief is not a point).
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <utility>
@@ -80,6 +89,12 @@ class BeamModel {
   /// one entry a beam.
   void apply(Meas& meas, const terrain::Map& map, const Estimate& estimate, std::vector<BeamModelTerms>* terms = nullptr);
 
+  /// Part 5 above, after decimation: `meas` holds the beams the estimator will use (placed at
+  /// `estimate`); they are remembered for `memory_s`. Local bilinear grids only (elsewhere: nothing).
+  void account_for_shared_nodes(Meas& meas, const terrain::Map& map, const Estimate& estimate, double memory_s);
+  /// The navigation solution jumped: remembered footprints were placed by it.
+  void navigation_jump(const Eigen::Vector2d& jump_NE_m);
+
   /// The cone bias b = (u.a) rho (1 - 1/kappa) of one beam over a plane of DTM gradient g (north, east).
   double cone_bias_m(const MeasBeam& beam, const Eigen::Vector2d& g);
 
@@ -94,6 +109,11 @@ class BeamModel {
   std::map<std::pair<double, int>, std::vector<ConeRay>> cones_;
   std::vector<terrain::NorthEast> pts_;
   terrain::MapSamples samples_;
+  struct Footprint {
+    double north_m, east_m;
+    std::int64_t stamp_ns;
+  };
+  std::vector<Footprint> used_;  ///< footprints of earlier updates (account_for_shared_nodes)
   std::vector<terrain::NorthEast> rep_pts_;
   terrain::MapSamples rep_samples_;
 };

@@ -96,6 +96,7 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   get_enum(entry, "profile", c.profile, kProfiles);
   config::Section meas = entry.section("measurement");
   get_enum(meas, "model", c.measurement_model, kMeasurementModels);
+  meas.get("shared_nodes_memory_s", c.shared_nodes_memory_s, config::Check::non_negative());
   get_enum(meas, "pdf", c.pdf, kPdfs);
   meas.get("student_nu", c.student_nu, config::Check::positive());
   meas.get("extra_std_m", c.extra_std_m, config::Check::non_negative());

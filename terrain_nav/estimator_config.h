@@ -9,7 +9,8 @@
 ///       prior: {std_m: 100, depth_std_m: 2, from_nav: false}
 ///       grid: {half_width_m: 400, cells: 201, depth_half_width_m: 8, depth_cells: 17}
 ///       profile: absolute              # absolute | relative_mean | relative_median (paper §V.D)
-///       measurement: {model: sensor, pdf: gaussian, student_nu: 4, extra_std_m: 0}   # sensor | axis; gaussian | student_t
+///       measurement: {model: sensor, shared_nodes_memory_s: 60, pdf: gaussian, student_nu: 4, extra_std_m: 0}
+///                                      # sensor | axis (beam_model.h); gaussian | student_t
 ///       estimate: mmse                 # mmse | ml
 ///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, from_nav: false, convolution: auto}  # auto|separable|fft
 ///       map_lookup: auto               # auto | exact | lattice
@@ -88,6 +89,8 @@ struct EstimatorConfig {
   MeasurementPdf pdf = MeasurementPdf::kGaussian;
   double student_nu = 4.0;
   MeasurementModel measurement_model = MeasurementModel::kSensor;
+  /// Sensor model: how long footprints an update used keep sharing DTM errors with new ones (beam_model.h 5).
+  double shared_nodes_memory_s = 60.0;
   double extra_std_m = 0.0;  ///< added in quadrature to every beam (unmodelled errors)
   PointEstimate estimate = PointEstimate::kMmse;
 

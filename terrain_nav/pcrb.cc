@@ -151,6 +151,12 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     intake_.decimator().thin(*meas, map_->frame().to_local({meas->lat_rad, meas->lon_rad}), &priority);
   }
   if (meas->beams.empty()) return std::nullopt;
+  if (config_.measurement_model == MeasurementModel::kSensor) {
+    Estimate at_truth;
+    const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
+    at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);
+    beam_model_.account_for_shared_nodes(*meas, *map_, at_truth, config_.shared_nodes_memory_s);
+  }
   recursion_.predict(intake_.take_drift());
   const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_, gradient_map_.get());
   off_map_ += info.off_map;

@@ -60,6 +60,9 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
                                                     config_.decimation.min_spacing_m > 0 ? &intake_.decimator() : nullptr);
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
+  if (config_.measurement_model == MeasurementModel::kSensor) {
+    beam_model_.account_for_shared_nodes(*meas, *map_, estimator_->estimate(), config_.shared_nodes_memory_s);
+  }
   estimator_->predict(intake_.take_drift());
   Estimate pred = estimator_->estimate();
   pred.cov_NE_m2 += estimator_->update_process_noise_NE_m2();

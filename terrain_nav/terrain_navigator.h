@@ -66,6 +66,7 @@ class TerrainNavigator {
     estimator_->navigation_jump(jump_NE_m);
     intake_.navigation_jump(jump_NE_m);
     information_.navigation_jump(jump_NE_m);
+    beam_model_.navigation_jump(jump_NE_m);
   }
 
   /// Two consecutive navigation samples (PingIntake::navigation_sample: drift.from_nav).

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/core/rotations.h"
-#include "sensor_sim/beam_cone.h"
+#include "common/core/beam_cone.h"
 #include "sensor_sim/beam_pattern.h"
 
 namespace terrlab::sensor {

@@ -14,8 +14,8 @@
 namespace terrlab::nav {
 namespace {
 
-constexpr int kSeeds = 20;
-constexpr double kBandLow = 24.433 / kSeeds, kBandHigh = 59.342 / kSeeds;  // chi2(40) 2.5% / 97.5%
+constexpr int kSeeds = 40;
+constexpr double kBandLow = 57.153 / kSeeds, kBandHigh = 106.629 / kSeeds;  // chi2(80) 2.5% / 97.5%
 
 EstimatorConfig small(const std::string& name, Algorithm a) {
   EstimatorConfig c;
@@ -32,7 +32,9 @@ EstimatorConfig small(const std::string& name, Algorithm a) {
   // informative updates. With 2000 (one a 3.4 m square of the prior) the PF's NEES on the three
   // relief realisations was 2.24 / 3.06 / 1.38 against the PMF's 1.69 / 2.30 / 1.26 (sample
   // impoverishment: few distinct survivors understate the spread); with 5000 it is 2.00 / 2.30 / 1.27.
-  c.particles = 5000;
+  // Without extra_std_m (beam model, 40 seeds) 5000 gave 2.91 / 2.55 / 2.63 against the PMF's 2.36 /
+  // 2.31 / 2.39; with 10000, the scenarios' default, 2.61 / 2.45 / 2.45 (all in the upper half of the band).
+  c.particles = 10000;
   // No extra_std_m: the representation error of the 10 m DTM of a rough 5 m truth is the beam model's
   // (beam_model.h; it was a hand-set 0.2 m here).
   c.decimation = {0.0, 10.0, 60.0};  // one footprint per DTM cell
