@@ -38,14 +38,15 @@ sensors:
   - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 120, beam_width_deg: 1.5,
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
-  # Decimation and 1 m of extra measurement noise (DTM interpolation, unmodelled correlation) keep the PMF
-  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom). The aiding PMF hands the
+  # The beams' measurement model (measurement.model: sensor, terrain_nav/beam_model.h) knows the cones'
+  # closest-return bias, the footprint's error through the slope, the 10 m DTM's representation error,
+  # the ping-common depth/attitude errors and the DTM nodes beams share: no hand-set extra noise. The aiding PMF hands the
   # INS the information its pings add (not its posterior) and predicts with the INS's own covariance growth
   # (drift.from_nav): docs/CLOSED_LOOP.md.
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
+     grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
+     particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
   - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}

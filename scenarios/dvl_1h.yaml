@@ -37,6 +37,6 @@ sensors:
      max_range_m: 200, error: {model: generic, range_std_pct: 0.5, angle_std_pct: 5}}
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
+     grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
 output: {report: false}

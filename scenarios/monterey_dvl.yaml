@@ -2,8 +2,9 @@
 # about 8 x 10 m cells, 13-224 m deep) is the truth the sensors see; the filters carry a DTM resampled
 # from it to 10 m with 1 m of node noise, as Anonsen et al. used a 10 m DTM. DVL-aided strapdown INS
 # starting 50 m (1 sigma) off, lawnmower legs across the canyon at 10 m altitude; the DVL's four beams
-# are the only terrain measurements. PMF 2D aids the INS, PF 2D observes. 3 m of extra measurement noise:
-# on the canyon walls (slopes up to ~30 deg) a bilinear 10 m DTM misrepresents the seabed by metres.
+# are the only terrain measurements. PMF 2D aids the INS, PF 2D observes. No extra measurement noise:
+# on the canyon walls (slopes up to ~30 deg) the bilinear 10 m DTM's misrepresentation of the seabed is the
+# beam model's representation term (from the DTM's curvature), the cones' bias on the slopes its cone term.
 # To use your own survey, point terrain.truth.path (and optionally terrain.dtm.path) at your rasters.
 name: monterey_dvl
 seed: 1
@@ -35,7 +36,7 @@ sensors:
      max_range_m: 200, error: {model: generic, range_std_pct: 0.5, angle_std_pct: 5}}
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 3},
+     grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 10}, drift: {from_nav: true}}
   - {name: pf, algorithm: pf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     particles: {count: 5000}, measurement: {extra_std_m: 3}, decimation: {min_interval_s: 2, min_spacing_m: 10}}
+     particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 10}}

@@ -31,9 +31,9 @@ sensors:
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 3},
+     grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 20}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
-     particles: {count: 5000}, measurement: {extra_std_m: 3}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
+     particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
   - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}

@@ -26,9 +26,9 @@ sensors:
   - {name: dvl, type: dvl, source: replay}
 navigation:
   - {name: pmf, algorithm: pmf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 3},
+     grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 10}, drift: {from_nav: true}}
   - {name: pmf_adaptive, algorithm: pmf2d_adaptive, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     measurement: {extra_std_m: 3}, decimation: {min_interval_s: 2, min_spacing_m: 10}}
+     decimation: {min_interval_s: 2, min_spacing_m: 10}}
   - {name: pf, algorithm: pf2d, sensors: [dvl], prior: {std_m: 50, from_nav: true},
-     particles: {count: 5000}, measurement: {extra_std_m: 3}, decimation: {min_interval_s: 2, min_spacing_m: 10}}
+     particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 10}}
