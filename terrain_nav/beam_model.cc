@@ -139,8 +139,18 @@ void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, co
     now[b] = node_weights(*L, rep_pts_[b].north_m, rep_pts_[b].east_m);
   }
   map.query_batch(rep_pts_, terrain::MapFields::kStd, rep_samples_);
+  // Earlier footprints by DTM cell: only those within two cells can share a node.
+  auto cell_key = [&](double n, double e) {
+    const auto i = static_cast<std::int64_t>(std::floor((n - L->north0_m) / L->dnorth_m));
+    const auto j = static_cast<std::int64_t>(std::floor((e - L->east0_m) / L->deast_m));
+    return (i << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)));
+  };
+  past_by_cell_.clear();
   std::vector<NodeWeights> past(used_.size());
-  for (std::size_t j = 0; j < used_.size(); ++j) past[j] = node_weights(*L, used_[j].north_m, used_[j].east_m);
+  for (std::size_t j = 0; j < used_.size(); ++j) {
+    past[j] = node_weights(*L, used_[j].north_m, used_[j].east_m);
+    past_by_cell_[cell_key(used_[j].north_m, used_[j].east_m)].push_back(j);
+  }
   const double reach2 = 4.0 * (L->dnorth_m * L->dnorth_m + L->deast_m * L->deast_m);  // nodes can be shared
   for (std::size_t b = 0; b < nb; ++b) {
     if (rep_samples_.status[b] != terrain::MapStatus::kOk) continue;
@@ -157,8 +167,14 @@ void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, co
     for (std::size_t o = 0; o < nb; ++o) {
       if (o != b && near(rep_pts_[o].north_m, rep_pts_[o].east_m)) shared += shared_weight(now[b], now[o]);
     }
-    for (std::size_t j = 0; j < used_.size(); ++j) {
-      if (near(used_[j].north_m, used_[j].east_m)) shared += shared_weight(now[b], past[j]);
+    for (int di = -2; di <= 2; ++di) {
+      for (int dj = -2; dj <= 2; ++dj) {
+        const auto it = past_by_cell_.find(cell_key(rep_pts_[b].north_m + di * L->dnorth_m, rep_pts_[b].east_m + dj * L->deast_m));
+        if (it == past_by_cell_.end()) continue;
+        for (std::size_t j : it->second) {
+          if (near(used_[j].north_m, used_[j].east_m)) shared += shared_weight(now[b], past[j]);
+        }
+      }
     }
     meas.beams[b].var_depth_m2 += sigma2 * shared;
   }
@@ -168,40 +184,45 @@ void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, co
 double BeamModel::representation_near(const terrain::Map& map, const DtmLattice& L, const terrain::NorthEast& p) {
   const double dn = L.dnorth_m, de = L.deast_m;
   terrain::NorthEast base = p;
+  std::int64_t key = 0;
   if (L.local) {
-    base.north_m = L.north0_m + std::round((p.north_m - L.north0_m) / dn) * dn;
-    base.east_m = L.east0_m + std::round((p.east_m - L.east0_m) / de) * de;
+    // A local grid's answer depends on the nearest node only: kept per node (the DTM does not change).
+    const double i = std::round((p.north_m - L.north0_m) / dn), j = std::round((p.east_m - L.east0_m) / de);
+    base.north_m = L.north0_m + i * dn;
+    base.east_m = L.east0_m + j * de;
+    key = (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)));
+    if (const auto it = representation_cache_.find(key); it != representation_cache_.end()) return it->second;
   }
-  // Per node: itself, then +-d north, +-d east.
-  constexpr int kPer = 5, kHalf = 2, kNodes = (2 * kHalf + 1) * (2 * kHalf + 1);
-  rep_pts_.resize(kNodes * kPer);
-  for (int i = -kHalf, k = 0; i <= kHalf; ++i) {
-    for (int j = -kHalf; j <= kHalf; ++j, k += kPer) {
-      const terrain::NorthEast n{base.north_m + i * dn, base.east_m + j * de};
-      terrain::NorthEast* o = rep_pts_.data() + k;
-      o[0] = n;
-      o[1] = {n.north_m + dn, n.east_m};
-      o[2] = {n.north_m - dn, n.east_m};
-      o[3] = {n.north_m, n.east_m + de};
-      o[4] = {n.north_m, n.east_m - de};
-    }
-  }
-  map.query_batch(rep_pts_, terrain::MapFields::kDepth | terrain::MapFields::kStd, rep_samples_);
-  // Mean second differences at lag d over the nodes: squared per axis, signed per axis.
+  const double v = representation_at(map, L, base);
+  if (L.local) representation_cache_.emplace(key, v);
+  return v;
+}
+
+double BeamModel::representation_at(const terrain::Map& map, const DtmLattice& L, const terrain::NorthEast& base) {
+  const double dn = L.dnorth_m, de = L.deast_m;
+  // The 5 x 5 nodes about `base` and the ring around them: one 7 x 7 lattice.
+  constexpr int kHalf = 2, kSide = 2 * kHalf + 3;
+  map.query_offsets(base, terrain::OffsetGrid{-(kHalf + 1) * dn, -(kHalf + 1) * de, dn, de, kSide, kSide},
+                    terrain::MapFields::kDepth | terrain::MapFields::kStd, rep_samples_);
+  auto at = [&](int i, int j) { return static_cast<std::size_t>(i * kSide + j); };
+  // Mean second differences at lag d over the nodes: squared per axis, and their product.
   std::array<double, 2> v1{};
   double cross = 0.0, noise = 0.0;
   int used = 0;
-  for (int k = 0; k < kNodes * kPer; k += kPer) {
-    bool ok = true;
-    for (int q = 0; q < kPer; ++q) ok = ok && rep_samples_.status[static_cast<std::size_t>(k + q)] == terrain::MapStatus::kOk;
-    if (!ok) continue;
-    const double* h = rep_samples_.depth_m.data() + k;
-    const double dnn = h[1] + h[2] - 2.0 * h[0], dee = h[3] + h[4] - 2.0 * h[0];
-    v1[0] += dnn * dnn;
-    v1[1] += dee * dee;
-    cross += dnn * dee;
-    noise += rep_samples_.std_m[static_cast<std::size_t>(k)] * rep_samples_.std_m[static_cast<std::size_t>(k)];
-    ++used;
+  for (int i = 1; i < kSide - 1; ++i) {
+    for (int j = 1; j < kSide - 1; ++j) {
+      const std::size_t k[5] = {at(i, j), at(i + 1, j), at(i - 1, j), at(i, j + 1), at(i, j - 1)};
+      bool ok = true;
+      for (std::size_t q : k) ok = ok && rep_samples_.status[q] == terrain::MapStatus::kOk;
+      if (!ok) continue;
+      const double* h = rep_samples_.depth_m.data();
+      const double dnn = h[k[1]] + h[k[2]] - 2.0 * h[k[0]], dee = h[k[3]] + h[k[4]] - 2.0 * h[k[0]];
+      v1[0] += dnn * dnn;
+      v1[1] += dee * dee;
+      cross += dnn * dee;
+      noise += rep_samples_.std_m[k[0]] * rep_samples_.std_m[k[0]];
+      ++used;
+    }
   }
   if (used == 0) return 0.0;
   // Independent node errors of variance sigma^2 add 6 sigma^2 to a squared second difference and

@@ -47,6 +47,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -105,6 +106,7 @@ class BeamModel {
  private:
   const std::vector<ConeRay>& cone(double width_rad, int rays);
   double representation_near(const terrain::Map& map, const DtmLattice& lattice, const terrain::NorthEast& p);
+  double representation_at(const terrain::Map& map, const DtmLattice& lattice, const terrain::NorthEast& node);
   double spread_cap_m_;
   std::map<std::pair<double, int>, std::vector<ConeRay>> cones_;
   std::vector<terrain::NorthEast> pts_;
@@ -114,7 +116,9 @@ class BeamModel {
     std::int64_t stamp_ns;
   };
   std::vector<Footprint> used_;  ///< footprints of earlier updates (account_for_shared_nodes)
-  std::vector<terrain::NorthEast> rep_pts_;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> past_by_cell_;
+  std::unordered_map<std::int64_t, double> representation_cache_;  ///< per nearest node of a local grid
+  std::vector<terrain::NorthEast> rep_pts_;  ///< footprints of account_for_shared_nodes
   terrain::MapSamples rep_samples_;
 };
 

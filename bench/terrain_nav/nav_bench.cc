@@ -1,6 +1,8 @@
 /// Update times of the estimators on a rough synthetic seabed (bilinear DTM at 10 m, 0.3 m node std):
 /// PMF 2D 201 x 201 with 4 (DVL) and 128 (multibeam) beams (target <= 1 ns per cell-beam), PF 2D
-/// with 10,000 particles and 4 beams (target < 1 ms), the TERCOM correlation surface.
+/// with 10,000 particles and 4 beams (target < 1 ms), the TERCOM correlation surface. The *SensorModel
+/// variants time the whole update with the beam model (beam_model.h: apply, shared DTM nodes, then the
+/// estimator with the ping-common level) side by side with the axis model's bare update.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "common/terrain/raster_to_grid.h"
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/batch_processor.h"
+#include "terrain_nav/beam_model.h"
 #include "tests/terrain_nav/nav_sim.h"
 
 namespace terrlab::nav {
@@ -98,6 +101,37 @@ void BM_Pmf2dUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_Pmf2dUpdate)->Args({4, 0})->Args({128, 0})->Args({4, 1})->Args({128, 1})->Unit(benchmark::kMillisecond);
 
+/// The beam model and the estimator's update, every iteration from the fused Meas.
+void run_sensor_model_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, double cells) {
+  std::unique_ptr<Estimator> e = make_estimator(c);
+  e->reset(Prior{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 1e4, 1.0});
+  BeamModel model;
+  const terrain::Map& m = *world().dtm_map;
+  Meas meas = meas0;
+  for (auto _ : state) {
+    // One ping a second, the vehicle 1.5 m further north each (60 s of footprints kept, as in a run).
+    const std::int64_t stamp = meas.stamp_ns + 1'000'000'000;
+    const double lat = meas.lat_rad + 1.5 / 6.37e6;
+    meas = meas0;
+    meas.stamp_ns = stamp;
+    meas.lat_rad = lat;
+    for (MeasBeam& b : meas.beams) b.stamp_ns = stamp;
+    model.apply(meas, m, e->estimate());
+    model.account_for_shared_nodes(meas, m, e->estimate(), 60.0);
+    benchmark::DoNotOptimize(e->update(meas, m));
+  }
+  state.counters["beams"] = static_cast<double>(meas.beams.size());
+  state.counters["ns_per_cell_beam"] = benchmark::Counter(
+      cells * static_cast<double>(meas.beams.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_Pmf2dUpdateSensorModel(benchmark::State& state) {
+  const int beams = static_cast<int>(state.range(0));
+  run_sensor_model_updates(state, pmf(MapLookup::kAuto), make_meas(beams, 1), 201.0 * 201.0);
+  state.SetLabel("auto (lattice), beam model");
+}
+BENCHMARK(BM_Pmf2dUpdateSensorModel)->Arg(4)->Arg(128)->Unit(benchmark::kMillisecond);
+
 void BM_Pmf2dUpdateNativeMap(benchmark::State& state) {
   const int beams = static_cast<int>(state.range(0));
   run_updates(state, pmf(MapLookup::kAuto), make_meas(beams, 1), 201.0 * 201.0, &native_dtm_map());
@@ -114,6 +148,17 @@ void BM_Pf2dUpdate(benchmark::State& state) {
   run_updates(state, c, make_meas(4, 1), static_cast<double>(c.particles));
 }
 BENCHMARK(BM_Pf2dUpdate)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_Pf2dUpdateSensorModel(benchmark::State& state) {
+  EstimatorConfig c;
+  c.name = "bench";
+  c.algorithm = Algorithm::kPf2d;
+  c.particles = static_cast<int>(state.range(0));
+  c.resample_ess = 0.0;
+  run_sensor_model_updates(state, c, make_meas(4, 1), static_cast<double>(c.particles));
+  state.SetLabel("beam model");
+}
+BENCHMARK(BM_Pf2dUpdateSensorModel)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_TercomSurface(benchmark::State& state) {
   EstimatorConfig c;
