@@ -1,5 +1,7 @@
 #include "terrain_nav/batch_processor.h"
 
+#include <cmath>
+
 #include "common/core/wgs84.h"
 
 namespace terrlab::nav {
@@ -25,8 +27,14 @@ void BatchProcessor::navigation_jump(double north_m, double east_m) {
 }
 
 std::optional<Meas> BatchProcessor::add(const Meas& ping) {
+  if (!pending_.empty()) {
+    const Meas& last = pending_.back();
+    const geo::NorthEast d = geo::displacement({last.lat_rad, last.lon_rad}, {ping.lat_rad, ping.lon_rad}, -ping.depth_m);
+    run_m_ += std::hypot(d.north, d.east);
+  }
   pending_.push_back(ping);
   if (static_cast<int>(pending_.size()) < pings_) return std::nullopt;
+  if (distance_m_ > 0 && run_m_ < distance_m_) return std::nullopt;
   const Meas& now = pending_.back();
   Meas batch = now;
   batch.beams.clear();
@@ -38,7 +46,7 @@ std::optional<Meas> BatchProcessor::add(const Meas& ping) {
     batch.pings += p.pings;
     batch.invalid_beams += p.invalid_beams;
   }
-  pending_.clear();
+  clear();
   return batch;
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
+#include <stdexcept>
 
 namespace terrlab::nav {
 
@@ -17,17 +19,23 @@ bool Decimator::accept_ping(std::int64_t stamp_ns) {
   return true;
 }
 
-void Decimator::thin(Meas& meas, const terrain::NorthEast& p, const std::vector<double>* priority) {
-  if (config_.min_spacing_m <= 0) return;
+void Decimator::thin_subset(const Meas& meas, const terrain::NorthEast& p, const std::vector<std::size_t>& order,
+                            std::vector<bool>& keep, std::int64_t forget_before_ns) {
+  if (config_.min_spacing_m <= 0) {
+    for (std::size_t i : order) keep[i] = true;
+    return;
+  }
   const auto memory_ns = static_cast<std::int64_t>(config_.memory_s * 1e9);
-  while (!kept_.empty() && meas.stamp_ns - kept_.front().stamp_ns > memory_ns) kept_.pop_front();
-  std::vector<std::size_t> order(meas.beams.size());
-  std::iota(order.begin(), order.end(), 0);
-  if (priority) {
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return (*priority)[a] > (*priority)[b]; });
+  while (!kept_.empty() && (meas.stamp_ns - kept_.front().stamp_ns > memory_ns || kept_.front().stamp_ns < forget_before_ns)) {
+    kept_.pop_front();
+  }
+  // Footprints are remembered in arrival order, not stamp order, within one call: drop the rest of the
+  // forgotten ones too.
+  if (forget_before_ns != std::numeric_limits<std::int64_t>::min()) {
+    kept_.erase(std::remove_if(kept_.begin(), kept_.end(), [&](const Kept& k) { return k.stamp_ns < forget_before_ns; }),
+                kept_.end());
   }
   const double d2 = config_.min_spacing_m * config_.min_spacing_m;
-  std::vector<bool> keep(meas.beams.size(), false);
   for (std::size_t i : order) {
     const double n = p.north_m + meas.beams[i].d_N_m.x(), e = p.east_m + meas.beams[i].d_N_m.y();
     const bool close = std::any_of(kept_.begin(), kept_.end(), [&](const Kept& k) {
@@ -40,6 +48,18 @@ void Decimator::thin(Meas& meas, const terrain::NorthEast& p, const std::vector<
     keep[i] = true;
     kept_.push_back({n, e, meas.beams[i].stamp_ns});
   }
+}
+
+void Decimator::thin(Meas& meas, const terrain::NorthEast& p, const std::vector<double>* priority,
+                     std::int64_t forget_before_ns) {
+  if (config_.min_spacing_m <= 0) return;
+  std::vector<std::size_t> order(meas.beams.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (priority) {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return (*priority)[a] > (*priority)[b]; });
+  }
+  std::vector<bool> keep(meas.beams.size(), false);
+  thin_subset(meas, p, order, keep, forget_before_ns);
   std::vector<MeasBeam> out;
   for (std::size_t i = 0; i < keep.size(); ++i) {
     if (keep[i]) out.push_back(meas.beams[i]);
@@ -47,8 +67,40 @@ void Decimator::thin(Meas& meas, const terrain::NorthEast& p, const std::vector<
   meas.beams.swap(out);
 }
 
-std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& est,
-                                            const WildPointConfig& wild, Decimator* decimator) {
+SensorDecimators::SensorDecimators(const EstimatorConfig& config)
+    : flat_(config.decimation), per_sensor_(config.sensor_decimation) {
+  for (const std::string& s : config.sensors) slot(s);
+}
+
+int SensorDecimators::slot(std::string_view sensor) {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == sensor) return static_cast<int>(i);
+  }
+  const auto it = per_sensor_.find(sensor);
+  names_.emplace_back(sensor);
+  decimators_.emplace_back(it == per_sensor_.end() ? flat_ : it->second);
+  return static_cast<int>(names_.size() - 1);
+}
+
+std::size_t SensorDecimators::dropped_pings() const {
+  std::size_t n = 0;
+  for (const Decimator& d : decimators_) n += d.dropped_pings();
+  return n;
+}
+
+std::size_t SensorDecimators::dropped_beams() const {
+  std::size_t n = 0;
+  for (const Decimator& d : decimators_) n += d.dropped_beams();
+  return n;
+}
+
+namespace {
+
+/// The filter over beams in `groups` groups (group_of(b) in [0, groups)): a robust level and a Decimator
+/// (decimator_of(g), may be null: no thinning) per group.
+std::size_t wild_and_thin(Meas& meas, const terrain::Map& map, const Estimate& est, const WildPointConfig& wild, int groups,
+                          const std::function<int(std::size_t)>& group_of, const std::function<Decimator*(int)>& decimator_of,
+                          std::int64_t forget_before_ns) {
   const terrain::NorthEast c = map.frame().to_local({meas.lat_rad, meas.lon_rad});
   const std::size_t nb = meas.beams.size();
   std::vector<terrain::NorthEast> pts(nb);
@@ -57,7 +109,8 @@ std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map,
   }
   terrain::MapSamples s;
   map.query_batch(pts, terrain::MapFields::kAll, s);
-  std::vector<double> e, priority(nb, 0.0), sigma(nb, 0.0), res(nb, 0.0);
+  std::vector<double> priority(nb, 0.0), sigma(nb, 0.0), res(nb, 0.0);
+  std::vector<std::vector<double>> e(static_cast<std::size_t>(groups));
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.status[b] != terrain::MapStatus::kOk) continue;
     const Eigen::Vector2d g(s.ddepth_dnorth[b], s.ddepth_deast[b]);
@@ -65,31 +118,70 @@ std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map,
     res[b] = meas.bottom_depth_m(b) - s.depth_m[b];
     sigma[b] = std::sqrt(var + g.dot(est.cov_NE_m2 * g));
     priority[b] = g.squaredNorm() / var;
-    e.push_back(res[b]);
+    e[static_cast<std::size_t>(group_of(b))].push_back(res[b]);
   }
+  std::vector<bool> wild_beam(nb, false);
   std::size_t rejected = 0;
-  if (wild.enabled && e.size() >= 3) {
-    auto mid = e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2);
-    std::nth_element(e.begin(), mid, e.end());
-    const double level = *mid;
-    // The level's own uncertainty (about 1.25 sigma / sqrt(n) for a median) widens the gate a little.
-    std::vector<MeasBeam> kept;
-    std::vector<double> kp;
-    for (std::size_t b = 0; b < nb; ++b) {
-      const bool on_map = s.status[b] == terrain::MapStatus::kOk;
-      const double gate = wild.k_sigma * sigma[b] * (1.0 + 1.25 / std::sqrt(static_cast<double>(e.size())));
-      if (on_map && std::abs(res[b] - level) > gate) {
-        ++rejected;
-        continue;
+  if (wild.enabled) {
+    for (int g = 0; g < groups; ++g) {
+      std::vector<double>& eg = e[static_cast<std::size_t>(g)];
+      if (eg.size() < 3) continue;
+      auto mid = eg.begin() + static_cast<std::ptrdiff_t>(eg.size() / 2);
+      std::nth_element(eg.begin(), mid, eg.end());
+      const double level = *mid;
+      // The level's own uncertainty (about 1.25 sigma / sqrt(n) for a median) widens the gate a little.
+      const double widen = 1.0 + 1.25 / std::sqrt(static_cast<double>(eg.size()));
+      for (std::size_t b = 0; b < nb; ++b) {
+        if (group_of(b) != g || s.status[b] != terrain::MapStatus::kOk) continue;
+        if (std::abs(res[b] - level) > wild.k_sigma * sigma[b] * widen) {
+          wild_beam[b] = true;
+          ++rejected;
+        }
       }
-      kept.push_back(meas.beams[b]);
-      kp.push_back(priority[b]);
     }
-    meas.beams.swap(kept);
-    priority.swap(kp);
   }
-  if (decimator) decimator->thin(meas, c, &priority);
+  std::vector<bool> keep(nb, false);
+  for (int g = 0; g < groups; ++g) {
+    std::vector<std::size_t> order;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (group_of(b) == g && !wild_beam[b]) order.push_back(b);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return priority[a] > priority[b]; });
+    if (Decimator* d = decimator_of(g)) {
+      d->thin_subset(meas, c, order, keep, forget_before_ns);
+    } else {
+      for (std::size_t b : order) keep[b] = true;
+    }
+  }
+  std::vector<MeasBeam> out;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (keep[b]) out.push_back(meas.beams[b]);
+  }
+  meas.beams.swap(out);
   return rejected;
+}
+
+}  // namespace
+
+std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& est,
+                                            const WildPointConfig& wild, Decimator* decimator) {
+  return wild_and_thin(
+      meas, map, est, wild, 1, [](std::size_t) { return 0; }, [&](int) { return decimator; },
+      std::numeric_limits<std::int64_t>::min());
+}
+
+std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& est,
+                                            const WildPointConfig& wild, SensorDecimators& decimators,
+                                            std::int64_t forget_before_ns) {
+  for (const MeasBeam& b : meas.beams) {
+    if (b.sensor_slot < 0 || b.sensor_slot >= decimators.size()) {
+      throw std::out_of_range("filter_wild_points_and_decimate: beam of sensor slot " + std::to_string(b.sensor_slot) +
+                              ", " + std::to_string(decimators.size()) + " sensors known");
+    }
+  }
+  return wild_and_thin(
+      meas, map, est, wild, decimators.size(), [&](std::size_t b) { return meas.beams[b].sensor_slot; },
+      [&](int g) { return &decimators.at(g); }, forget_before_ns);
 }
 
 }  // namespace terrlab::nav

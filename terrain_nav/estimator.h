@@ -110,6 +110,9 @@ class Estimator {
     if (jump_NE_m.allFinite()) do_shift(-jump_NE_m);
   }
   const Counters& counters() const { return counters_; }
+  /// The navigation solution's own horizontal covariance at the newest ping, given before each update
+  /// (TERCOM sizes its search window from it, tercom.h); the other estimators ignore it.
+  virtual void set_navigation_covariance(const Eigen::Matrix2d& /*cov_NE_m2*/) {}
   /// Process noise the filter adds inside its update rather than in predict() (the particle filters'
   /// noise floor): part of its prediction, so the belief before an update is estimate() widened by it.
   virtual Eigen::Matrix2d update_process_noise_NE_m2() const { return Eigen::Matrix2d::Zero(); }

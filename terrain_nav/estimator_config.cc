@@ -60,6 +60,17 @@ bool EstimatorConfig::uses_sensor(std::string_view sensor) const {
   return sensors.empty() || std::find(sensors.begin(), sensors.end(), sensor) != sensors.end();
 }
 
+const DecimationConfig& EstimatorConfig::decimation_for(std::string_view sensor) const {
+  const auto it = sensor_decimation.find(sensor);
+  return it == sensor_decimation.end() ? decimation : it->second;
+}
+
+bool EstimatorConfig::spatial_decimation() const {
+  if (decimation.min_spacing_m > 0) return true;
+  return std::any_of(sensor_decimation.begin(), sensor_decimation.end(),
+                     [](const auto& kv) { return kv.second.min_spacing_m > 0; });
+}
+
 void EstimatorConfig::validate() const {
   auto fail = [&](const std::string& what) { throw std::invalid_argument("estimator '" + name + "': " + what); };
   if (name.empty()) fail("empty name");
@@ -76,9 +87,11 @@ void EstimatorConfig::validate() const {
   if (prior_std_m <= 0 || half_width_m <= 0) fail("prior std and window must be positive");
   if (particles < 1) fail("particles.count must be >= 1");
   if (batch_pings < 1) fail("batch_pings must be >= 1");
+  if (!(batch_distance_m >= 0)) fail("batch_distance_m must be >= 0");
+  if (!(tercom_gate_k > 0) || !(tercom_min_half_width_m > 0)) fail("tercom.gate_k and tercom.min_half_width_m must be positive");
 }
 
-EstimatorConfig read_estimator_config(config::Section entry) {
+EstimatorConfig read_estimator_config(config::Section entry, const std::vector<std::string>& scenario_sensors) {
   EstimatorConfig c;
   entry.require("name", c.name);
   get_enum(entry, "algorithm", c.algorithm, kAlgorithms);
@@ -106,10 +119,29 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   get_enum(entry, "map_lookup", c.map_lookup, kLookups);
   entry.get("lattice_max_spacing_m", c.lattice_max_spacing_m, config::Check::positive());
   entry.get("batch_pings", c.batch_pings, config::Check::range(1, 100000));
+  entry.get("batch_distance_m", c.batch_distance_m, config::Check::non_negative());
   config::Section dec = entry.section("decimation");
   dec.get("min_interval_s", c.decimation.min_interval_s, config::Check::non_negative());
   dec.get("min_spacing_m", c.decimation.min_spacing_m, config::Check::non_negative());
   dec.get("memory_s", c.decimation.memory_s, config::Check::non_negative());
+  config::Section per_sensor = dec.section("sensors");
+  for (const std::string& sensor : per_sensor.keys()) {
+    const std::vector<std::string>& known = c.sensors.empty() ? scenario_sensors : c.sensors;
+    if (!known.empty() && std::find(known.begin(), known.end(), sensor) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      per_sensor.fail(sensor, std::string(c.sensors.empty() ? "no sensor of that name in the scenario's sensors ("
+                                                            : "not one of the estimator's sensors (") +
+                                  list + ")");
+    }
+    DecimationConfig d = c.decimation;
+    config::Section s = per_sensor.section(sensor);
+    s.get("min_interval_s", d.min_interval_s, config::Check::non_negative());
+    s.get("min_spacing_m", d.min_spacing_m, config::Check::non_negative());
+    s.get("memory_s", d.memory_s, config::Check::non_negative());
+    s.finish();
+    c.sensor_decimation.emplace(sensor, d);
+  }
   config::Section wp = entry.section("wild_point");
   wp.get("enabled", c.wild_point.enabled);
   wp.get("k_sigma", c.wild_point.k_sigma, config::Check::positive());
@@ -125,6 +157,8 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   config::Section tc = entry.section("tercom");
   get_enum(tc, "metric", c.tercom_metric, kMetrics);
   get_enum(tc, "covariance", c.tercom_covariance, kTercomCovs);
+  tc.get("gate_k", c.tercom_gate_k, config::Check::positive());
+  tc.get("min_half_width_m", c.tercom_min_half_width_m, config::Check::positive());
   config::Section st = entry.section("status");
   st.get("converged_std_m", c.converged_std_m, config::Check::positive());
   st.get("diverged_chi2", c.diverged_chi2, config::Check::positive());
@@ -137,7 +171,7 @@ EstimatorConfig read_estimator_config(config::Section entry) {
   health.get("reinitialise", c.health_reinitialise);
   health.get("window_updates", c.health_window_updates, config::Check::range(1, 100000));
   health.get("probability", c.health_probability, config::Check::range(0.5, 0.999999999));
-  for (auto* s : {&prior, &grid, &meas, &drift, &dec, &wp, &ad, &pf, &tc, &st, &aid, &health}) s->finish();
+  for (auto* s : {&prior, &grid, &meas, &drift, &per_sensor, &dec, &wp, &ad, &pf, &tc, &st, &aid, &health}) s->finish();
   entry.finish();
   const bool windowed = c.algorithm != Algorithm::kPf2d && c.algorithm != Algorithm::kPf3d;
   if (windowed && !c.prior_from_nav && c.half_width_m < 3.0 * c.prior_std_m) {

@@ -15,16 +15,39 @@
 ///       map_lookup: auto               # auto | exact | lattice
 ///       lattice_max_spacing_m: 5
 ///       batch_pings: 1                 # 1 = recursive; n: a batch of n pings (paper §III.D)
-///       decimation: {min_interval_s: 0, min_spacing_m: 0, memory_s: 30}
+///       batch_distance_m: 0            # > 0: a batch also spans this much navigated track (see below)
+///       decimation: {min_interval_s: 0, min_spacing_m: 0, memory_s: 30,
+///                    sensors: {mbes: {min_interval_s: 5, min_spacing_m: 10}}}   # per-sensor overrides
 ///       wild_point: {enabled: false, k_sigma: 4}
 ///       adaptive: {cells: 81, sigma_span: 5, min_cell_m: 0.25}
 ///       particles: {count: 10000, resample_ess: 0.5, noise_floor_m: 0.3, roughening_k: 0.2}
-///       tercom: {metric: mad, covariance: pdf}   # mad | msd ; pdf | ml_theory
+///       tercom: {metric: mad, covariance: pdf, gate_k: 4, min_half_width_m: 30}   # mad | msd ; pdf | ml_theory
 ///       status: {converged_std_m: 15, diverged_chi2: 9}
 ///       aiding: {fix: information, min_gain: 0.01, max_mass_outside_mode: 0.05}  # information | posterior
 ///       health: {reinitialise: true, window_updates: 20, probability: 0.999}
 ///       snapshot_interval_s: 10
+///
+/// Decimation is per sensor (issue 15): each sensor of the estimator has its own time decimation (its
+/// last used ping), its own spatial memory of kept footprints and its own wild-point level, so a DVL ping
+/// never blocks a multibeam ping nor a multibeam footprint a DVL one. The flat keys apply to every sensor;
+/// `decimation.sensors.<name>` overrides any of them for one sensor (keys it leaves out keep the flat
+/// values). A name there that is not one of the estimator's `sensors:` (or, with `sensors:` empty, of the
+/// scenario's) is a configuration error naming the key.
+///
+/// Batches: with `batch_distance_m` > 0 a batch is complete at the first ping at which it holds at least
+/// `batch_pings` pings AND the navigation solution has run at least `batch_distance_m` (path length
+/// between its pings) since its first ping. For TERCOM (memoryless) the spatial decimation's memory never
+/// reaches back past the first ping of the batch being thinned, so the previous batch's footprints cannot
+/// starve a batch.
+///
+/// TERCOM's search window is centred on the navigation solution (never on its own last fix) and its half
+/// width is a validation gate from the navigation's covariance at the batch's last ping:
+/// min(grid.half_width_m, max(tercom.min_half_width_m, gate_k * sigma_max)), sigma_max the square root of
+/// the largest eigenvalue of NavSolution cov_NE. For a Gaussian navigation error the truth is outside a
+/// disc of radius k sigma_max with probability at most exp(-k^2/2): 3.4e-4 for the default k = 4. The
+/// window keeps its `grid.cells` (finer cells when it is narrow).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -97,7 +120,14 @@ struct EstimatorConfig {
   double lattice_max_spacing_m = 5.0;
 
   int batch_pings = 1;
-  DecimationConfig decimation;
+  double batch_distance_m = 0.0;  ///< > 0: a batch also spans this much navigated track (see the header)
+  DecimationConfig decimation;    ///< every sensor's decimation unless overridden
+  /// decimation.sensors: per-sensor overrides, complete (keys left out there hold the flat values).
+  std::map<std::string, DecimationConfig, std::less<>> sensor_decimation;
+  /// The decimation of `sensor`'s pings: its override, or the flat one.
+  const DecimationConfig& decimation_for(std::string_view sensor) const;
+  /// Whether any sensor has spatial decimation.
+  bool spatial_decimation() const;
   WildPointConfig wild_point;
 
   int adaptive_cells = 81;
@@ -111,6 +141,8 @@ struct EstimatorConfig {
 
   TercomMetric tercom_metric = TercomMetric::kMad;
   TercomCovariance tercom_covariance = TercomCovariance::kPdf;
+  double tercom_gate_k = 4.0;             ///< window half width = gate_k sigma_max of the navigation
+  double tercom_min_half_width_m = 30.0;  ///< never narrower than this (an overconfident navigation)
 
   double converged_std_m = 15.0;  ///< CONVERGED when the largest 1-sigma is below this
   double diverged_chi2 = 9.0;     ///< DIVERGED when the mean chi2 per beam stays above this
@@ -135,6 +167,8 @@ struct EstimatorConfig {
 
 /// Reads one `navigation:` entry. Throws config::Error "FILE:LINE: key 'navigation.0.grid...': ..."
 /// for unknown keys, wrong types, bad values, and a window smaller than 3 sigma of the prior.
-EstimatorConfig read_estimator_config(terrlab::config::Section entry);
+/// `scenario_sensors`: the names of the scenario's `sensors:`, against which `decimation.sensors` keys
+/// are checked when the entry's own `sensors:` is empty (none given: not checked then).
+EstimatorConfig read_estimator_config(terrlab::config::Section entry, const std::vector<std::string>& scenario_sensors = {});
 
 }  // namespace terrlab::nav

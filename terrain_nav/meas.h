@@ -71,6 +71,7 @@ struct MeasBeam {
   Eigen::Matrix3d cov_N_m2 = Eigen::Matrix3d::Zero();    ///< sensor (eq. 9) + attitude errors, in N
   double var_depth_m2 = 0.0;  ///< cov_N_m2(2,2) + vehicle depth variance: eq. (5) without the DTM term
   std::int64_t stamp_ns = 0;  ///< stamp of the ping the beam came from
+  int sensor_slot = 0;        ///< which sensor of the estimator (SensorDecimators::slot; set by PingIntake)
 };
 
 /// TerrLab's Meas: vehicle reference point and footprints in N, relative to the navigation

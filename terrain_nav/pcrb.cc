@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -115,7 +116,7 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     }
   }
   if (!meas) return std::nullopt;
-  if (config_.decimation.min_spacing_m > 0) {
+  if (config_.spatial_decimation()) {
     // The estimator's greedy thinning (decimation.cc): footprints placed by the navigation solution, as
     // the estimator places them, so the same beams survive; prioritised by slope^2 / variance at the
     // true footprints (the estimator uses its estimate's: only the order of the greedy choice differs).
@@ -133,7 +134,29 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
       const double g2 = s.ddepth_dnorth[b] * s.ddepth_dnorth[b] + s.ddepth_deast[b] * s.ddepth_deast[b];
       priority[b] = std::isfinite(g2 / var) ? g2 / var : 0.0;
     }
-    intake_.decimator().thin(*meas, map_->frame().to_local({meas->lat_rad, meas->lon_rad}), &priority);
+    // Each sensor's beams by its own Decimator (SensorDecimators), TERCOM's memory no longer than its batch,
+    // as TerrainNavigator does.
+    const terrain::NorthEast c = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
+    std::int64_t forget_before_ns = std::numeric_limits<std::int64_t>::min();
+    if (config_.algorithm == Algorithm::kTercom && nb > 0) {
+      forget_before_ns = meas->beams[0].stamp_ns;
+      for (const MeasBeam& b : meas->beams) forget_before_ns = std::min(forget_before_ns, b.stamp_ns);
+    }
+    SensorDecimators& decimators = intake_.decimators();
+    std::vector<bool> keep(nb, false);
+    for (int g = 0; g < decimators.size(); ++g) {
+      std::vector<std::size_t> order;
+      for (std::size_t b = 0; b < nb; ++b) {
+        if (meas->beams[b].sensor_slot == g) order.push_back(b);
+      }
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return priority[a] > priority[b]; });
+      decimators.at(g).thin_subset(*meas, c, order, keep, forget_before_ns);
+    }
+    std::vector<MeasBeam> kept;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (keep[b]) kept.push_back(meas->beams[b]);
+    }
+    meas->beams.swap(kept);
   }
   if (meas->beams.empty()) return std::nullopt;
   recursion_.predict(intake_.take_drift());

@@ -58,9 +58,11 @@ PingIntake::Outcome PingIntake::add(const Nav& nav, const Bat& bat, const Sensor
     pending_Q_ += drift_covariance(config_, last_nav_, nav);
   }
   last_nav_ = nav;
-  if (!decimator_.accept_ping(bat.stamp_ns)) return Outcome::kDecimated;
-  const Meas ping = fuse_meas(nav, bat, sensor);
+  const int slot = decimators_.slot(bat.sensor);
+  if (!decimators_.at(slot).accept_ping(bat.stamp_ns)) return Outcome::kDecimated;
+  Meas ping = fuse_meas(nav, bat, sensor);
   if (ping.beams.empty()) return Outcome::kNoValidBeams;
+  for (MeasBeam& b : ping.beams) b.sensor_slot = slot;
   meas = batch_.add(ping);
   return meas ? Outcome::kBatch : Outcome::kCollecting;
 }

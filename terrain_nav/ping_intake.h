@@ -1,7 +1,7 @@
 #pragma once
 /// The front of an estimator's processing (paper §II.B), shared by TerrainNavigator and the PCRB's replay
 /// of it (pcrb.h) so that both take exactly the same pings: the order check, the drift accumulated
-/// between pings (drift_covariance), time decimation, Meas fusion and batching.
+/// between pings (drift_covariance), time decimation (per sensor), Meas fusion and batching.
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -33,7 +33,8 @@ class PingIntake {
     kNoValidBeams,  ///< the ping had no valid beam
   };
 
-  explicit PingIntake(const EstimatorConfig& config) : config_(config), batch_(config.batch_pings), decimator_(config.decimation) {}
+  explicit PingIntake(const EstimatorConfig& config)
+      : config_(config), batch_(config.batch_pings, config.batch_distance_m), decimators_(config) {}
 
   /// One ping with the navigation solution at its stamp. `first` is set when this is the first ping that
   /// passed the order check (the caller starts its prior from `nav` then). A complete batch is put in
@@ -50,13 +51,15 @@ class PingIntake {
 
   bool started() const { return started_; }
   const Nav& last_nav() const { return last_nav_; }
-  Decimator& decimator() { return decimator_; }
-  const Decimator& decimator() const { return decimator_; }
+  /// Each sensor's decimation (time here, space in filter_wild_points_and_decimate); a ping's beams carry
+  /// its sensor's slot (MeasBeam::sensor_slot).
+  SensorDecimators& decimators() { return decimators_; }
+  const SensorDecimators& decimators() const { return decimators_; }
 
  private:
   EstimatorConfig config_;
   BatchProcessor batch_;
-  Decimator decimator_;
+  SensorDecimators decimators_;
   bool started_ = false;
   std::int64_t last_ping_ns_ = 0;
   bool has_last_ping_ = false;

@@ -13,24 +13,29 @@
 namespace terrlab::nav {
 
 void Tercom::do_reset(const Prior& prior) {
-  centre_ = prior.mean_NE_m;
-  prior_cov_ = prior.cov_NE_m2;
   fix_ = prior.mean_NE_m;
   cov_ = prior.cov_NE_m2;
-  have_fix_ = false;
-  surface_.layout(centre_, config_.half_width_m, config_.cells);
+  surface_.layout(Eigen::Vector2d::Zero(), config_.half_width_m, config_.cells);
   surface_.set_uniform();
 }
 
 void Tercom::do_predict(const Eigen::Matrix3d& Q) { cov_ += Q.topLeftCorner<2, 2>(); }
 
+double Tercom::window_half_width_m() const {
+  if (!nav_cov_.allFinite()) return config_.half_width_m;
+  // sigma_max: the navigation error's largest standard deviation (a validation gate of gate_k of it).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 * (nav_cov_ + nav_cov_.transpose()), Eigen::EigenvaluesOnly);
+  const double sigma_max = std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
+  return std::min(config_.half_width_m, std::max(config_.tercom_min_half_width_m, config_.tercom_gate_k * sigma_max));
+}
+
 UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
   UpdateReport rep;
   const terrain::NorthEast centre = map.frame().to_local({meas.lat_rad, meas.lon_rad});
-  // Search about the last fix when it is trusted, otherwise about the prior.
-  const double sigma = std::sqrt(std::max(cov_(0, 0), cov_(1, 1)));
-  const Eigen::Vector2d c = have_fix_ && 3 * sigma < config_.half_width_m ? fix_ : centre_;
-  surface_.layout(c, config_.half_width_m, config_.cells);
+  // The window is centred on the navigation solution (delta = 0) and gated by its covariance: a false
+  // fix of the last batch does not move this batch's search.
+  const double hw = window_half_width_m();
+  surface_.layout(Eigen::Vector2d::Zero(), hw, config_.cells);
   BeamSoA beams = make_beams(meas, config_.extra_std_m);
   add_cell_extent_variance(map, centre, surface_.cells, beams);
   CellResiduals r;
@@ -79,9 +84,10 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
   }
   fix_ = surface_.position(best);
   bias_m_ = level[best];
-  // Matching-strength surface as a PDF (uniform prior, Gaussian uncorrelated beams, ML).
+  // Matching-strength surface as a PDF (uniform prior over the window, uncorrelated beams with the PMF's
+  // per-beam likelihood and variance, ML).
   std::vector<double> ll;
-  residual_loglik(r, config_.profile, MeasurementPdf::kGaussian, 0.0, 0.0, ll);
+  residual_loglik(r, config_.profile, config_.pdf, config_.student_nu, 0.0, ll);
   surface_.set_uniform();
   surface_.multiply(ll);
   double sw = 0;
@@ -128,7 +134,6 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
     info = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
     // Information no better than the window allows (uniform prior over the search area).
-    const double hw = config_.half_width_m;
     info += Eigen::Matrix2d::Identity() * 3.0 / (hw * hw);
     cov_ = info.inverse();
     // The large-batch assumption fails when the surface has other minima or a long valley (flat or
@@ -138,7 +143,6 @@ UpdateReport Tercom::do_update(const Meas& meas, const terrain::Map& map) {
     const Eigen::Matrix2d excess = cov_pdf - 9.0 * cov_;
     if (excess.eigenvalues().real().maxCoeff() > 0.0) cov_ = cov_pdf;
   }
-  have_fix_ = true;
   rep.applied = true;
   rep.beams_used = beams_used_ = nb;
   double chi2 = 0;

@@ -1,8 +1,13 @@
 #pragma once
 /// TERCOM (paper §V.B): the MAD (mean absolute difference) or MSD (mean squared difference)
 /// correlation surface of the (batched) profile against the DTM over a grid about the position;
-/// the surface minimum is the fix. Memoryless: each update searches the window about the last
-/// converged fix (or the navigation solution). Covariance, two variants (paper §V.B):
+/// the surface minimum is the fix. Memoryless: each update searches a window centred on the
+/// navigation solution (delta = 0), never on its own last fix (one false fix would drag every later
+/// search after it), with a half width gated by the navigation's covariance:
+/// min(grid.half_width_m, max(tercom.min_half_width_m, tercom.gate_k sigma_max)) (estimator_config.h;
+/// the whole grid.half_width_m until a navigation covariance was given). The per-beam likelihood of
+/// the surface-as-PDF is the PMF's (residual_loglik with measurement.pdf, the same beam variance:
+/// eq. (5) + the Map's std + extra_std_m^2 + the cell extent). Covariance, two variants (paper §V.B):
 /// - kPdf: the matching-strength surface as the position PDF in the PMF framework ([9]): uniform
 ///   prior over the search area, uncorrelated Gaussian errors, no drift, ML; covariance of that
 ///   PDF about the fix.
@@ -14,6 +19,8 @@
 ///   (nonlinearity), beams sharing DTM nodes (correlated). Where the surface is 3x
 ///   wider (in sigma) than that in some direction, the assumption has failed (flat or self-similar
 ///   terrain, several minima) and the surface's covariance is reported instead.
+#include <limits>
+
 #include "terrain_nav/estimator.h"
 #include "terrain_nav/pmf_likelihood.h"
 #include "terrain_nav/point_mass_grid.h"
@@ -27,6 +34,9 @@ class Tercom final : public Estimator {
   /// The last correlation surface (MAD or MSD per cell, NaN without beams) over surface_cells().
   const std::vector<double>& correlation() const { return correlation_; }
   const terrain::OffsetGrid& surface_cells() const { return surface_.cells; }
+  void set_navigation_covariance(const Eigen::Matrix2d& cov_NE_m2) override { nav_cov_ = cov_NE_m2; }
+  /// The half width the next search window gets from the navigation covariance given last.
+  double window_half_width_m() const;
 
  protected:
   void do_reset(const Prior& prior) override;
@@ -35,7 +45,6 @@ class Tercom final : public Estimator {
   Estimate do_estimate() const override;
   void do_shift(const Eigen::Vector2d& d) override {
     fix_ += d;
-    centre_ += d;
     surface_.translate(d);
   }
 
@@ -43,10 +52,11 @@ class Tercom final : public Estimator {
   PointMassGrid surface_;  ///< the matching-strength PDF of the last update
   GridLikelihood lik_;
   std::vector<double> correlation_;
-  Eigen::Vector2d fix_ = Eigen::Vector2d::Zero(), centre_ = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d cov_ = Eigen::Matrix2d::Zero(), prior_cov_ = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d fix_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov_ = Eigen::Matrix2d::Zero();
+  /// The navigation's covariance at the newest ping (NaN: none given; the window is grid.half_width_m).
+  Eigen::Matrix2d nav_cov_ = Eigen::Matrix2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double bias_m_ = 0.0, bias_std_m_ = 0.0;
-  bool have_fix_ = false;
   std::size_t beams_used_ = 0;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -53,15 +54,27 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     estimator_->reset(prior);
   }
   if (!meas) return std::nullopt;
-  if (config_.wild_point.enabled || config_.decimation.min_spacing_m > 0) {
+  if (config_.wild_point.enabled || config_.spatial_decimation()) {
+    // TERCOM forgets its past with every batch: the footprints of the previous batch do not thin this one.
+    std::int64_t forget_before_ns = std::numeric_limits<std::int64_t>::min();
+    if (config_.algorithm == Algorithm::kTercom && !meas->beams.empty()) {
+      forget_before_ns = std::min_element(meas->beams.begin(), meas->beams.end(), [](const MeasBeam& a, const MeasBeam& b) {
+                           return a.stamp_ns < b.stamp_ns;
+                         })->stamp_ns;
+    }
     wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
-                                                    config_.decimation.min_spacing_m > 0 ? &intake_.decimator() : nullptr);
+                                                    intake_.decimators(), forget_before_ns);
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
   estimator_->predict(intake_.take_drift());
   Estimate pred = estimator_->estimate();
   pred.cov_NE_m2 += estimator_->update_process_noise_NE_m2();
+  estimator_->set_navigation_covariance(intake_.last_nav().cov_NE_m2);
   const UpdateReport rep = estimator_->update(*meas, *map_);
+  if (rep.applied) {
+    beams_used_slot_.resize(static_cast<std::size_t>(intake_.decimators().size()), 0);
+    for (const MeasBeam& b : meas->beams) ++beams_used_slot_[static_cast<std::size_t>(b.sensor_slot)];
+  }
   const bool reinitialised = rep.applied && check_health(rep);
   if (rep.applied && !reinitialised) {
     const Estimate post = estimator_->estimate();
@@ -90,6 +103,16 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     }
   }
   return fix;
+}
+
+std::vector<std::pair<std::string, std::size_t>> TerrainNavigator::beams_used_by_sensor() const {
+  std::vector<std::pair<std::string, std::size_t>> out;
+  const SensorDecimators& d = intake_.decimators();
+  for (int i = 0; i < d.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    out.emplace_back(d.name(i), k < beams_used_slot_.size() ? beams_used_slot_[k] : 0);
+  }
+  return out;
 }
 
 bool TerrainNavigator::check_health(const UpdateReport& rep) {

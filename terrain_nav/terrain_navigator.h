@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -79,7 +81,11 @@ class TerrainNavigator {
   /// The estimator's counters plus the pings this engine skipped itself.
   Counters counters() const;
   std::size_t wild_points() const { return wild_points_; }
-  const Decimator& decimator() const { return intake_.decimator(); }
+  /// Each sensor's decimation (their dropped_pings / dropped_beams totals: the node's counters).
+  const SensorDecimators& decimators() const { return intake_.decimators(); }
+  /// Beams that entered an applied estimator update, per sensor (after decimation and the wild-point
+  /// filter), every sensor of `sensors:` listed (in that order) even when none of its beams was used.
+  std::vector<std::pair<std::string, std::size_t>> beams_used_by_sensor() const;
   bool initialised() const { return intake_.started(); }
 
  private:
@@ -93,6 +99,7 @@ class TerrainNavigator {
   PingIntake intake_;
   Counters own_;
   std::size_t wild_points_ = 0;
+  std::vector<std::size_t> beams_used_slot_;  ///< by SensorDecimators slot
   InformationAccumulator information_;
   std::deque<std::pair<double, std::size_t>> fit_window_;  ///< per applied update: chi2 sum, beams
   std::size_t reinitialisations_ = 0;

@@ -597,6 +597,13 @@ void Section::fail(std::string_view key, const std::string& problem) const {
 
 bool Section::has(std::string_view key) const { return find_key(node_, key).has_value(); }
 
+std::vector<std::string> Section::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
 std::optional<YAML::Node> Section::take(std::string_view key, bool required) {
   state_->asked[path()].insert(std::string(key));
   auto kv = find_key(node_, key);

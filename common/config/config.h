@@ -137,6 +137,8 @@ class Section {
   YAML::Node node(std::string_view key);
   /// Whether the key is present (does not count as asking for it).
   bool has(std::string_view key) const;
+  /// The keys of this mapping in document order (none when absent or empty; asks for none of them).
+  std::vector<std::string> keys() const;
   /// Throws Error naming the first key (in document order) that was never asked for
   /// ("unknown key", with a suggestion when a known key is close).
   void finish() const;

@@ -81,10 +81,13 @@ void read_component_sections(config::Section root, const fs::path& scenario_dir)
     }
   }
   if (root.has("ins")) ins::read_ins_config(root.section("ins"));
-  if (root.has("sensors")) sensor::read_sensors_config(root);
+  std::vector<std::string> sensor_names;
+  if (root.has("sensors")) {
+    for (const auto& s : sensor::read_sensors_config(root)) sensor_names.push_back(s.name);
+  }
   std::set<std::string> names;
   for (auto entry : root.list("navigation")) {
-    const auto est = nav::read_estimator_config(entry);
+    const auto est = nav::read_estimator_config(entry, sensor_names);
     if (!names.insert(est.name).second) entry.fail("name", "estimator '" + est.name + "' is defined twice");
   }
   if (root.has("navigation") && !root.has("terrain")) root.fail("navigation", "needs a terrain: section (the DTM)");

@@ -288,6 +288,15 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     j["multimodal_fixes"] = multimodal;
     j["fixes_with_information"] = with_information;
     j["reinitialisations"] = list.empty() ? 0u : list.back().reinitialisations();
+    // Beams that entered an applied update, per sensor, as the estimator's node counted them (issue 15);
+    // null when no node reported them (a recording without its config/ folder).
+    j["beams_used"] = nullptr;
+    for (const auto& [component, c] : components.items()) {
+      if (c.contains("terrain_nav") && c["terrain_nav"].value("estimator", std::string()) == name &&
+          c["terrain_nav"].contains("beams_used")) {
+        j["beams_used"] = c["terrain_nav"]["beams_used"];
+      }
+    }
     estimators[name] = j;
   }
   add_pcrb(run_dir, rec, truth_track, errors_of, info.evaluation.burn_in_s, estimators);

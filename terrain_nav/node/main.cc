@@ -37,7 +37,7 @@ struct NodeCounters {
 
 void write_metrics(const fs::path& file, const std::string& name, const nav::Counters& c, const NodeCounters& n,
                    std::size_t wild, std::size_t dec_pings, std::size_t dec_beams, std::size_t reinits,
-                   std::size_t multimodal) {
+                   std::size_t multimodal, const std::vector<std::pair<std::string, std::size_t>>& beams_used) {
   std::ofstream out(file);
   out << "{\n  \"terrain_nav\": {\n    \"estimator\": \"" << name << "\",\n    \"pings\": " << n.pings
       << ",\n    \"fixes\": " << n.fixes << ",\n    \"snapshots\": " << n.snapshots << ",\n    \"updates\": " << c.updates
@@ -50,7 +50,12 @@ void write_metrics(const fs::path& file, const std::string& name, const nav::Cou
       << ",\n    \"resamples\": " << c.resamples << ",\n    \"beams_in_dtm_holes\": " << c.beams_in_dtm_holes
       << ",\n    \"beams_off_dtm\": " << c.beams_off_dtm
       << ",\n    \"reinitialisations\": " << reinits << ",\n    \"multimodal_fixes\": " << multimodal
-      << "\n  }\n}\n";
+      << ",\n    \"beams_used\": {";
+  // Sensor names are the scenario's (config-checked identifiers); beams that entered an applied update.
+  for (std::size_t i = 0; i < beams_used.size(); ++i) {
+    out << (i ? ", " : "") << '"' << beams_used[i].first << "\": " << beams_used[i].second;
+  }
+  out << "}\n  }\n}\n";
 }
 
 }  // namespace
@@ -162,12 +167,13 @@ int main(int argc, char** argv) {
                  "{} beams in DTM holes, {} off its edge",
                  node.participant.name, counters.pings, counters.fixes, c.updates, c.skipped_no_valid_beams,
                  c.skipped_off_map, c.skipped_bad_nav, c.skipped_out_of_order, counters.pings_without_nav,
-                 counters.pings_unknown_sensor, navigator.wild_points(), navigator.decimator().dropped_pings(),
-                 navigator.decimator().dropped_beams(), c.beams_in_dtm_holes, c.beams_off_dtm);
+                 counters.pings_unknown_sensor, navigator.wild_points(), navigator.decimators().dropped_pings(),
+                 navigator.decimators().dropped_beams(), c.beams_in_dtm_holes, c.beams_off_dtm);
     fs::path metrics = node.config_file;
     metrics.replace_extension(".metrics.json");
-    write_metrics(metrics, config.name, c, counters, navigator.wild_points(), navigator.decimator().dropped_pings(),
-                  navigator.decimator().dropped_beams(), navigator.reinitialisations(), navigator.multimodal_fixes());
+    write_metrics(metrics, config.name, c, counters, navigator.wild_points(), navigator.decimators().dropped_pings(),
+                  navigator.decimators().dropped_beams(), navigator.reinitialisations(), navigator.multimodal_fixes(),
+                  navigator.beams_used_by_sensor());
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", node.participant.name, e.what());

@@ -14,10 +14,14 @@ NodeConfig read_node_config(const std::filesystem::path& file) {
   scenario.get("duration_s", c.duration_s);
   scenario.get("step_s", c.step_s, config::Check::positive());
   scenario.finish();
-  c.estimator = read_estimator_config(root.section("estimator"));
+  // The scenario's sensor names, against which decimation.sensors is checked (the runner did it too).
+  std::vector<std::string> sensor_names;
+  for (const auto& s : root.node("sensors")) {
+    if (s.IsMap() && s["name"]) sensor_names.push_back(s["name"].as<std::string>());
+  }
+  c.estimator = read_estimator_config(root.section("estimator"), sensor_names);
   c.estimator.seed = c.seed;
   c.terrain = terrain::read_terrain_config(root.section("terrain"));
-  root.node("sensors");
   root.node("ins");
   root.finish();
   return c;
