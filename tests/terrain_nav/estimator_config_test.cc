@@ -1,5 +1,6 @@
 /// The `navigation:` entry reader: defaults, every key, and errors that name the key and line.
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -84,6 +85,80 @@ TEST(EstimatorConfig, BadValuesNameTheKey) {
   EXPECT_NE(error_of("navigation:\n  - {name: x, particles: {count: 0}}\n").find("navigation.0.particles.count"), std::string::npos);
   EXPECT_NE(error_of("navigation:\n  - {name: x, gird: {cells: 3}}\n").find("unknown key"), std::string::npos);
   EXPECT_NE(error_of("navigation:\n  - {algorithm: pmf2d}\n").find("missing required key"), std::string::npos);
+}
+
+EstimatorConfig read_with(const std::string& yaml, const std::vector<std::string>& scenario_sensors) {
+  auto doc = config::Document::from_string(yaml, "scenario.yaml");
+  auto list = doc.root().list("navigation");
+  return read_estimator_config(list.at(0), scenario_sensors);
+}
+
+std::string error_with(const std::string& yaml, const std::vector<std::string>& scenario_sensors) {
+  try {
+    read_with(yaml, scenario_sensors);
+  } catch (const config::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EstimatorConfig, PerSensorDecimationOverridesTheFlatOne) {
+  // The old flat form: the same for every sensor.
+  const EstimatorConfig flat = read("navigation:\n  - {name: p, sensors: [dvl, mbes], decimation: {min_interval_s: 2, min_spacing_m: 20}}\n");
+  EXPECT_TRUE(flat.sensor_decimation.empty());
+  EXPECT_DOUBLE_EQ(flat.decimation_for("mbes").min_interval_s, 2.0);
+  EXPECT_DOUBLE_EQ(flat.decimation_for("dvl").min_spacing_m, 20.0);
+  EXPECT_TRUE(flat.spatial_decimation());
+  const EstimatorConfig c = read(
+      "navigation:\n  - {name: p, sensors: [dvl, mbes], decimation: {min_interval_s: 2, min_spacing_m: 20, memory_s: 40,\n"
+      "     sensors: {mbes: {min_interval_s: 5, min_spacing_m: 10}}}}\n");
+  ASSERT_EQ(c.sensor_decimation.size(), 1U);
+  EXPECT_DOUBLE_EQ(c.decimation_for("mbes").min_interval_s, 5.0);
+  EXPECT_DOUBLE_EQ(c.decimation_for("mbes").min_spacing_m, 10.0);
+  EXPECT_DOUBLE_EQ(c.decimation_for("mbes").memory_s, 40.0);  // left out: the flat value
+  EXPECT_DOUBLE_EQ(c.decimation_for("dvl").min_interval_s, 2.0);
+  EXPECT_DOUBLE_EQ(c.decimation_for("dvl").min_spacing_m, 20.0);
+  // Spatial decimation for one sensor only still counts.
+  const EstimatorConfig one = read("navigation:\n  - {name: p, sensors: [dvl, mbes], decimation: {sensors: {mbes: {min_spacing_m: 5}}}}\n");
+  EXPECT_TRUE(one.spatial_decimation());
+  EXPECT_DOUBLE_EQ(one.decimation_for("dvl").min_spacing_m, 0.0);
+}
+
+TEST(EstimatorConfig, UnknownSensorInTheDecimationOverridesIsAnErrorNamingTheKey) {
+  const std::string e = error_of(
+      "navigation:\n  - {name: p, sensors: [dvl, mbes],\n     decimation: {sensors: {mbse: {min_interval_s: 5}}}}\n");
+  EXPECT_NE(e.find("navigation.0.decimation.sensors.mbse"), std::string::npos) << e;
+  EXPECT_NE(e.find("not one of the estimator's sensors (dvl, mbes)"), std::string::npos) << e;
+  EXPECT_NE(e.find("scenario.yaml:"), std::string::npos) << e;
+  // With `sensors:` empty, against the scenario's.
+  const std::string all = "navigation:\n  - {name: p, decimation: {sensors: {sss: {min_interval_s: 5}}}}\n";
+  const std::string e2 = error_with(all, {"dvl", "mbes"});
+  EXPECT_NE(e2.find("navigation.0.decimation.sensors.sss"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("scenario's sensors (dvl, mbes)"), std::string::npos) << e2;
+  EXPECT_EQ(error_with(all, {"dvl", "sss"}), "");
+  // A wrong key inside an override, and a bad value.
+  EXPECT_NE(error_of("navigation:\n  - {name: p, sensors: [mbes], decimation: {sensors: {mbes: {interval_s: 5}}}}\n")
+                .find("navigation.0.decimation.sensors.mbes.interval_s"),
+            std::string::npos);
+  EXPECT_NE(error_of("navigation:\n  - {name: p, sensors: [mbes], decimation: {sensors: {mbes: {min_spacing_m: -1}}}}\n")
+                .find("navigation.0.decimation.sensors.mbes.min_spacing_m"),
+            std::string::npos);
+}
+
+TEST(EstimatorConfig, BatchDistanceAndTercomGate) {
+  const EstimatorConfig d = read("navigation:\n  - {name: t, algorithm: tercom}\n");
+  EXPECT_DOUBLE_EQ(d.batch_distance_m, 0.0);
+  EXPECT_DOUBLE_EQ(d.tercom_gate_k, 4.0);
+  EXPECT_DOUBLE_EQ(d.tercom_min_half_width_m, 30.0);
+  const EstimatorConfig c = read(
+      "navigation:\n  - {name: t, algorithm: tercom, batch_pings: 10, batch_distance_m: 40,\n"
+      "     tercom: {gate_k: 5, min_half_width_m: 25}}\n");
+  EXPECT_EQ(c.batch_pings, 10);
+  EXPECT_DOUBLE_EQ(c.batch_distance_m, 40.0);
+  EXPECT_DOUBLE_EQ(c.tercom_gate_k, 5.0);
+  EXPECT_DOUBLE_EQ(c.tercom_min_half_width_m, 25.0);
+  EXPECT_NE(error_of("navigation:\n  - {name: t, batch_distance_m: -3}\n").find("navigation.0.batch_distance_m"), std::string::npos);
+  EXPECT_NE(error_of("navigation:\n  - {name: t, tercom: {gate_k: 0}}\n").find("navigation.0.tercom.gate_k"), std::string::npos);
 }
 
 }  // namespace

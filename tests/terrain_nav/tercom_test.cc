@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <optional>
+#include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
@@ -138,6 +142,124 @@ TEST(Tercom, MadAndMsdFindTheSameMinimumOnCleanData) {
     const auto& t = dynamic_cast<const Tercom&>(nav.estimator());
     EXPECT_EQ(t.correlation().size(), t.surface_cells().size());
   }
+}
+
+// ---- Issue 15: the search window on the navigation, gated by its covariance; batches not starved ----
+
+/// One 6-ping batch of a 32-beam multibeam with the navigation `delta` off the truth, at start `start`.
+Meas batch_with_error(const test::World& w, const test::SensorSim& s, const Eigen::Vector2d& delta,
+                      const Eigen::Vector2d& start, std::uint64_t seed) {
+  test::RunSpec spec;
+  spec.pings = 6;
+  spec.start_NE_m = start;
+  spec.nav_error_NE_m = delta;
+  BatchProcessor batch(6);
+  std::optional<Meas> meas;
+  for (const test::Sample& smp : test::simulate_run(w, s, spec, seed)) meas = batch.add(fuse_meas(smp.nav, smp.bat, s.model));
+  return *meas;
+}
+
+EstimatorConfig gated_tercom() {
+  EstimatorConfig c;
+  c.name = "t";
+  c.algorithm = Algorithm::kTercom;
+  c.prior_std_m = 30;
+  c.half_width_m = 100;
+  c.cells = 101;  // 2 m cells at the full window
+  return c;
+}
+
+TEST(Tercom, WindowHalfWidthIsAGateOnTheNavigationCovariance) {
+  const EstimatorConfig c = gated_tercom();  // gate_k 4, floor 30 m, cap 100 m
+  std::unique_ptr<Estimator> e = make_estimator(c);
+  auto& t = dynamic_cast<Tercom&>(*e);
+  EXPECT_DOUBLE_EQ(t.window_half_width_m(), 100.0);  // no navigation covariance yet: the whole window
+  t.set_navigation_covariance(Eigen::Matrix2d::Identity() * 400.0);
+  EXPECT_NEAR(t.window_half_width_m(), 80.0, 1e-9);  // 4 x 20 m
+  t.set_navigation_covariance(Eigen::Vector2d(25.0, 400.0).asDiagonal());
+  EXPECT_NEAR(t.window_half_width_m(), 80.0, 1e-9);  // the largest sigma
+  Eigen::Matrix2d rotated;
+  rotated << 212.5, 187.5, 187.5, 212.5;  // eigenvalues 400 and 25
+  t.set_navigation_covariance(rotated);
+  EXPECT_NEAR(t.window_half_width_m(), 80.0, 1e-9);
+  t.set_navigation_covariance(Eigen::Matrix2d::Identity() * 1.0);
+  EXPECT_DOUBLE_EQ(t.window_half_width_m(), 30.0);  // an overconfident navigation: the floor
+  t.set_navigation_covariance(Eigen::Matrix2d::Identity() * 1e4);
+  EXPECT_DOUBLE_EQ(t.window_half_width_m(), 100.0);  // capped by grid.half_width_m
+}
+
+TEST(Tercom, WindowIsCentredOnTheNavigationEvenAfterAFalseFix) {
+  const test::World w = test::make_world(test::Seabed::kRough, 7);
+  const test::SensorSim s = test::multibeam(32);
+  std::unique_ptr<Estimator> e = make_estimator(gated_tercom());
+  auto& t = dynamic_cast<Tercom&>(*e);
+  e->reset(Prior{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 900.0, 1.0});
+  // A fix 90 m north of the navigation (false for the next batch: the navigation was corrected since).
+  ASSERT_TRUE(e->update(batch_with_error(w, s, {90.0, 0.0}, {-300.0, -300.0}, 1), *w.dtm_map).applied);
+  EXPECT_LT((e->estimate().delta_NE_m - Eigen::Vector2d(90.0, 0.0)).norm(), 3.0);
+  // The next batch: the truth 60 m south of the navigation, which claims 20 m. A window about the last
+  // fix (+-100 m about 90 m north) does not even hold the truth; about the navigation (+-80 m) it does.
+  t.set_navigation_covariance(Eigen::Matrix2d::Identity() * 400.0);
+  ASSERT_TRUE(e->update(batch_with_error(w, s, {-60.0, 0.0}, {-250.0, -250.0}, 2), *w.dtm_map).applied);
+  EXPECT_DOUBLE_EQ(t.surface_cells().north0_m, -80.0);
+  EXPECT_DOUBLE_EQ(t.surface_cells().east0_m, -80.0);
+  EXPECT_NEAR(t.surface_cells().north0_m + (t.surface_cells().n_north - 1) * t.surface_cells().dnorth_m, 80.0, 1e-9);
+  EXPECT_LT((e->estimate().delta_NE_m - Eigen::Vector2d(-60.0, 0.0)).norm(), 3.0);
+  // A navigation jump moves the fix with the navigation error, never the window: the next batch gives
+  // exactly what a TERCOM that never saw the earlier batches gives.
+  e->navigation_jump(Eigen::Vector2d(10.0, 0.0));
+  const Meas third = batch_with_error(w, s, {5.0, 5.0}, {-200.0, -200.0}, 3);
+  ASSERT_TRUE(e->update(third, *w.dtm_map).applied);
+  EXPECT_DOUBLE_EQ(t.surface_cells().north0_m, -80.0);
+  std::unique_ptr<Estimator> fresh = make_estimator(gated_tercom());
+  fresh->reset(Prior{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 900.0, 1.0});
+  fresh->set_navigation_covariance(Eigen::Matrix2d::Identity() * 400.0);
+  ASSERT_TRUE(fresh->update(third, *w.dtm_map).applied);
+  EXPECT_EQ(e->estimate().delta_NE_m, fresh->estimate().delta_NE_m);
+  EXPECT_EQ(e->estimate().cov_NE_m2, fresh->estimate().cov_NE_m2);
+}
+
+TEST(Tercom, DecimationMemoryDoesNotReachIntoThePreviousBatch) {
+  // A slow vehicle (0.2 m/s) and a spatial memory far longer than a batch (1000 s, 10 m): every batch
+  // covers the footprints of the one before. Each batch must still keep as many beams as the first (with
+  // the memory reaching back, the second and later batches kept none and gave no fix).
+  const test::World w = test::make_world(test::Seabed::kRough, 8);
+  const test::SensorSim s = test::multibeam(32);
+  test::RunSpec spec;
+  spec.pings = 40;
+  spec.speed_mps = 0.2;
+  spec.nav_error_NE_m = Eigen::Vector2d(12.0, -9.0);
+  EstimatorConfig c = gated_tercom();
+  c.batch_pings = 10;
+  c.decimation = {0.0, 10.0, 1000.0};
+  TerrainNavigator nav(c, w.dtm_map);
+  std::vector<std::size_t> beams;
+  for (const test::Sample& smp : test::simulate_run(w, s, spec, 9)) {
+    if (auto f = nav.process(smp.nav, smp.bat, s.model); f && f->updated) beams.push_back(f->estimate.beams_used);
+  }
+  ASSERT_EQ(beams.size(), 4U);
+  EXPECT_GT(beams[0], 8U);
+  for (std::size_t b : beams) EXPECT_GE(b * 10, beams[0] * 8) << b << " beams against " << beams[0];
+  ASSERT_EQ(nav.beams_used_by_sensor().size(), 1U);
+  EXPECT_EQ(nav.beams_used_by_sensor()[0].first, "sim");
+}
+
+TEST(Tercom, BatchesByDistanceRun) {
+  const test::World w = test::make_world(test::Seabed::kRough, 9);
+  const test::SensorSim s = test::multibeam(32);
+  test::RunSpec spec;
+  spec.pings = 60;  // 2 m/s at 1 Hz: 118 m
+  EstimatorConfig c = gated_tercom();
+  c.batch_distance_m = 30.0;
+  TerrainNavigator nav(c, w.dtm_map);
+  std::vector<int> pings;
+  for (const test::Sample& smp : test::simulate_run(w, s, spec, 10)) {
+    if (auto f = nav.process(smp.nav, smp.bat, s.model); f && f->updated) {
+      pings.push_back(1);
+      EXPECT_LT((f->estimate.delta_NE_m - spec.nav_error_NE_m).norm(), 3.0);
+    }
+  }
+  EXPECT_EQ(pings.size(), 3U);  // 16 pings (30 m) a batch: 3 of 60 pings
 }
 
 }  // namespace
