@@ -39,13 +39,28 @@ sensors:
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
   # Decimation and 1 m of extra measurement noise (DTM interpolation, unmodelled correlation) keep the PMF
-  # and PF consistent in this loop (mean NEES 1.1-1.4 for 2 degrees of freedom). The aiding PMF hands the
-  # INS the information its pings add (not its posterior) and predicts with the INS's own covariance growth
-  # (drift.from_nav): docs/CLOSED_LOOP.md.
+  # and PF consistent in this loop. The aiding PMF hands the INS the information its pings add (not its
+  # posterior) and predicts with the INS's own covariance growth (drift.from_nav): docs/CLOSED_LOOP.md.
+  # Decimation is per sensor (issue 15): each of dvl and mbes keeps one ping every 2 s and footprints 20 m
+  # apart within 30 s of its own. Before, one decimator served both and every update sat on a DVL ping
+  # (the multibeam was never used): RMS after the 300 s burn-in over seeds 1-4, PMF 4.33 -> 3.19 m, PF
+  # 4.68 -> 3.48 m; now about 85 DVL and 280 multibeam beams a run. Multibeam overrides measured on the same
+  # seeds (PMF / PF RMS, PMF mean NEES): 2 s 20 m (= the flat values) 3.19 / 3.48, 2.3; 1 s 20 m 3.53 /
+  # 3.76; 2 s 10 m 3.68 / 3.26, 4.8; 5 s 10 m 3.38 / 3.47, 3.8; 1 s 10 m 3.50 / 3.45, 4.3; 2 s 30 m 3.74 /
+  # 4.10; 2 s 20 m with 60 s memory 3.37 / 3.31. Multibeam footprints closer than 20 m (two 10 m DTM cells)
+  # share DTM errors and make the PMF overconfident without making it more accurate, so the multibeam keeps
+  # the flat values (decimation.sensors.mbes would override them).
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 201}, measurement: {extra_std_m: 1},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
-  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}
+  # TERCOM (issue 15): its search window is centred on the navigation and gated by the navigation's
+  # covariance (4 sigma, 30 m to 200 m); a batch spans 90 m of track with its multibeam footprints 7 m apart
+  # (memory: the batch); the PMF's 1 m of extra noise. Measured over seeds 1-10 (median error after the
+  # 300 s burn-in, mean over the seeds; PMF 3.56 m): 90 m / 7 m 3.85 m with no fix above the 0.999 NEES
+  # quantile; 90 m / 10 m 4.39 m, 0 %; 90 m / 6 m 3.78 m, 0 %; 105 m / 7 m 3.61 m but 12.5 % of one seed's
+  # fixes above it; over seeds 1-4 60 m / 10 m 4.53 m and without the 1 m extra noise 24-77 % of the fixes
+  # above it (overconfident), 5 pings (the old setting, 1.7 beams a batch) 129 m RMS.
+  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true}, measurement: {extra_std_m: 1},
+     grid: {half_width_m: 200, cells: 101}, batch_distance_m: 90, decimation: {min_spacing_m: 7}}

@@ -44,5 +44,7 @@ navigation:
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
      particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
-  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
-     grid: {half_width_m: 200, cells: 101}, batch_pings: 5, decimation: {min_spacing_m: 20}}
+  # TERCOM as in default.yaml (issue 15: window on the navigation, 90 m batches, footprints 7 m apart,
+  # the PMF's extra noise); measured there, not here.
+  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true}, measurement: {extra_std_m: 1},
+     grid: {half_width_m: 200, cells: 101}, batch_distance_m: 90, decimation: {min_spacing_m: 7}}

@@ -36,6 +36,8 @@ sensors:
   - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 150, beam_width_deg: 1.5,
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
+  # Decimation is per sensor (issue 15): the flat values apply to dvl and mbes each, so the multibeam's
+  # pings are no longer all dropped behind the DVL's (values measured on default.yaml).
   - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true},
      grid: {half_width_m: 150, cells: 151}, measurement: {extra_std_m: 1},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}

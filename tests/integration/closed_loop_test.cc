@@ -47,14 +47,23 @@ TEST(ClosedLoop, ShortDefaultRunProducesSaneMetrics) {
   for (const char* f : {"truth.csv", "nav.csv", "fix_pmf.csv", "record.mcap", "scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
+  // Decimation per sensor (issue 15): the PMF and PF use multibeam beams, not only the DVL's.
+  for (const char* name : {"pmf", "pf"}) {
+    const auto& used = m["estimators"][name]["beams_used"];
+    ASSERT_TRUE(used.is_object()) << name << ": " << used;
+    EXPECT_GT(used.value("dvl", 0), 0) << name;
+    EXPECT_GT(used.value("mbes", 0), 0) << name;
+  }
 }
 
 TEST(ClosedLoop, SameSeedGivesIdenticalFiles) {
   const auto a = fresh_dir("a");
   const auto b = fresh_dir("b");
-  ASSERT_EQ(run_short(a, {"--set", "duration_s=20"}).exit_code, 0);
-  ASSERT_EQ(run_short(b, {"--set", "duration_s=20"}).exit_code, 0);
+  // 80 s: TERCOM's batches span 90 m of track (60 s at 1.5 m/s), so its first fix is in.
+  ASSERT_EQ(run_short(a, {"--set", "duration_s=80"}).exit_code, 0);
+  ASSERT_EQ(run_short(b, {"--set", "duration_s=80"}).exit_code, 0);
   for (const char* f : {"truth.csv", "nav.csv", "fix_pmf.csv", "fix_pf.csv", "fix_tercom.csv", "record.mcap"}) {
+    EXPECT_TRUE(fs::exists(a / f)) << f;
     EXPECT_TRUE(read_file(a / f) == read_file(b / f)) << f << " differs between two runs of the same seed";
   }
   auto ma = nlohmann::json::parse(read_file(a / "metrics.json"));
