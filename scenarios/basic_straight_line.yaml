@@ -39,6 +39,8 @@ navigation:
   - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true},
      particles: {count: 5000}, measurement: {extra_std_m: 1}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
   # TERCOM as in default.yaml (issue 15: window on the navigation, 90 m batches, footprints 7 m apart,
-  # the PMF's extra noise); measured there, not here.
+  # the PMF's extra noise); tuned there. Here one run (seed 1) gave TERCOM 3.5 m RMS after the burn-in (was
+  # 23 m over 10 seeds) but 60 % of its fixes above the 0.999 NEES quantile: overconfident on this straight
+  # line (so are the PMF and PF here, 73 % and 25 % of theirs).
   - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 30, from_nav: true}, measurement: {extra_std_m: 1},
      grid: {half_width_m: 150, cells: 101}, batch_distance_m: 90, decimation: {min_spacing_m: 7}}
