@@ -85,6 +85,7 @@ struct MeasBeam {
   Eigen::Matrix3d J_att_N = Eigen::Matrix3d::Zero();       ///< d d_N / d(roll, pitch, heading)
   Eigen::Vector3d att_var_rad2 = Eigen::Vector3d::Zero();  ///< the ping's attitude variances
   double vehicle_depth_var_m2 = 0.0;                       ///< the ping's vehicle depth variance
+  int sensor_slot = 0;        ///< which sensor of the estimator (SensorDecimators::slot; set by PingIntake)
 };
 
 /// TerrLab's Meas: vehicle reference point and footprints in N, relative to the navigation
