@@ -174,7 +174,8 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     meas->beams.swap(kept);
   }
   if (meas->beams.empty()) return std::nullopt;
-  if (config_.measurement_model == MeasurementModel::kSensor) {
+  if (config_.measurement_model == MeasurementModel::kSensor && config_.algorithm != Algorithm::kTercom) {
+    // As TerrainNavigator: the DTM nodes beams share (not for TERCOM there either).
     Estimate at_truth;
     const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
     at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);

@@ -68,7 +68,9 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
                                                     intake_.decimators(), forget_before_ns);
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
-  if (config_.measurement_model == MeasurementModel::kSensor) {
+  // Not for TERCOM: in a dense multibeam batch the row-sum inflation flattened its matching surface until
+  // a second minimum took a third of the mass (contract test: 1 sigma 33 m at a 2 m error).
+  if (config_.measurement_model == MeasurementModel::kSensor && config_.algorithm != Algorithm::kTercom) {
     beam_model_.account_for_shared_nodes(*meas, *map_, estimator_->estimate(), config_.shared_nodes_memory_s);
   }
   estimator_->predict(intake_.take_drift());

@@ -311,7 +311,7 @@ TEST(BatchProcessor, BatchesByDistanceRun) {
   EXPECT_EQ(sizes(4, 0.0, false).size(), 10U);
 }
 
-double mean_nees(bool decimate, int seeds) {
+double mean_nees(bool decimate, int seeds, MeasurementModel model = MeasurementModel::kSensor) {
   double sum = 0;
   for (int seed = 0; seed < seeds; ++seed) {
     // A coarse DTM (20 m) with large node errors (1 m): the DVL beams of many pings share cells.
@@ -329,6 +329,7 @@ double mean_nees(bool decimate, int seeds) {
     c.half_width_m = 80;
     c.cells = 81;
     if (decimate) c.decimation = {0.0, 20.0, 60.0};
+    c.measurement_model = model;
     TerrainNavigator nav(c, w.dtm_map);
     std::optional<Fix> f;
     for (const test::Sample& smp : test::simulate_run(w, s, spec, 50 + seed)) {
@@ -340,10 +341,16 @@ double mean_nees(bool decimate, int seeds) {
 }
 
 TEST(Decimation, LowersTheNeesOfCorrelatedBeams) {
+  // The axis model treats every beam as independent: only decimation guards against the shared DTM
+  // errors (measured: NEES 285 without, 5.8 with). The sensor model counts the DTM nodes beams share
+  // (beam_model.h), so decimation becomes an optimisation (measured: 31.8 without, 4.3 with).
+  const double axis_without = mean_nees(false, 6, MeasurementModel::kAxis), axis_with = mean_nees(true, 6, MeasurementModel::kAxis);
   const double without = mean_nees(false, 6), with = mean_nees(true, 6);
-  std::printf("mean NEES over 6 seeds: %.2f without decimation, %.2f with (2 = consistent)\n", without, with);
+  std::printf("mean NEES over 6 seeds (2 = consistent): axis model %.2f without decimation, %.2f with; sensor model "
+              "%.2f without, %.2f with\n", axis_without, axis_with, without, with);
+  EXPECT_LT(axis_with, 0.1 * axis_without);
   EXPECT_LT(with, without);
-  EXPECT_LT(with, 0.1 * without);
+  EXPECT_LT(without, 0.2 * axis_without) << "shared DTM nodes counted";
   EXPECT_LT(with, 8.0);
 }
 

@@ -358,7 +358,11 @@ TEST_P(EstimatorContract, LostFilterReinitialisesFromTheNavigation) {
   if (GetParam().config.algorithm == Algorithm::kPmf2dAdaptive || !GetParam().grid()) {
     EXPECT_GT(lost_for_good.error_m, 30.0) << "precondition: the filter is lost";
   }
-  EXPECT_GE(r.last.reinitialisations, 1u);
+  // Where the filter recovers alone before the health window fills (pmf3d with the sensor beam model:
+  // 3.8 m), no restart is owed; where it stays lost without the check, the check must restart it.
+  if (lost_for_good.error_m > 15.0) {
+    EXPECT_GE(r.last.reinitialisations, 1u);
+  }
   EXPECT_LT(r.error_m, 15.0);
   EXPECT_EQ(lost_for_good.last.reinitialisations, 0u);
 }
