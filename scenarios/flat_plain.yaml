@@ -39,12 +39,16 @@ sensors:
   - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 120, beam_width_deg: 1.5,
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
-  - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
+  # Open (issue 15 part 8): 1 m of extra noise stays here. On this featureless seabed the multibeam's
+  # beams, used since decimation is per sensor, fit the DTM's node noise: with the sensor beam model alone
+  # the PMF and PF had 13 % and 8 % of their epochs over 13.8 (false fixes). The cure is tempering or
+  # a terrain prior that knows the DTM's noise from its relief, not this number.
+  - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true}, measurement: {extra_std_m: 1},
      grid: {half_width_m: 200, cells: 201},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
-  - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
+  - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true}, measurement: {extra_std_m: 1},
      particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 20}}
   # TERCOM as in default.yaml (issue 15: window on the navigation, 90 m batches, footprints 7 m apart,
   # no extra noise: the beam model); the window and batch measured there, not here.
-  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
+  - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true}, measurement: {extra_std_m: 1},
      grid: {half_width_m: 200, cells: 101}, batch_distance_m: 90, decimation: {min_spacing_m: 7}}

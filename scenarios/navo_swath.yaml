@@ -36,10 +36,14 @@ sensors:
   - {name: mbes, type: multibeam, rate_hz: 1, geometry: range_b, beam_count: 64, swath_deg: 150, beam_width_deg: 1.5,
      rays_per_beam: 4, max_range_m: 300, error: {model: generic, range_std_pct: 0.2, angle_std_pct: 5}}
 navigation:
+  # Open (issue 15 part 8): 1 m of extra noise stays here. On this featureless seabed the multibeam's
+  # beams, used since decimation is per sensor, fit the DTM's node noise: with the sensor beam model alone
+  # the PMF and PF had 100 % and 100 % of their epochs over 13.8 (false fixes). The cure is tempering or
+  # a terrain prior that knows the DTM's noise from its relief, not this number.
   # Decimation is per sensor (issue 15): the flat values apply to dvl and mbes each, so the multibeam's
   # pings are no longer all dropped behind the DVL's (values measured on default.yaml).
-  - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true},
+  - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true}, measurement: {extra_std_m: 1},
      grid: {half_width_m: 150, cells: 151},
      decimation: {min_interval_s: 2, min_spacing_m: 20}, drift: {from_nav: true}}
-  - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true},
+  - {name: pf, algorithm: pf2d, sensors: [dvl, mbes], prior: {std_m: 30, from_nav: true}, measurement: {extra_std_m: 1},
      particles: {count: 5000}, decimation: {min_interval_s: 2, min_spacing_m: 20}}

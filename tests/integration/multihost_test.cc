@@ -140,7 +140,9 @@ class Lan {
 
 std::vector<std::string> short_run_args() {
   // The ready timeout leaves time for nodes started by hand on a loaded machine (it is recorded: the same for all).
-  return {"--set", "duration_s=60", "--set", "output.report=false", "--set", "run.ready_timeout_s=120"};
+  // TERCOM's 90 m batches would give no fix in 60 s of track: 30 m batches, so its fixes are compared too.
+  return {"--set", "duration_s=60", "--set", "output.report=false", "--set", "run.ready_timeout_s=120",
+          "--set", "navigation.2.batch_distance_m=30"};
 }
 
 /// The single-host run all variants compare with, made once per build (shared by the test processes of this
