@@ -18,8 +18,6 @@ namespace {
 constexpr std::array<double, 3> kNode = {-1.7320508075688772, 0.0, 1.7320508075688772};
 constexpr std::array<double, 3> kWeight = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
 constexpr int kPoints = 9;
-/// Per belief point: the footprint.
-constexpr int kPerPoint = 1;
 
 /// The mean square bilinear interpolation error (beam_model.h) from E[f_nn^2], E[f_ee^2], E[f_nn f_ee].
 double representation_from_moments(double nn, double ee, double ne, double dn, double de) {
@@ -27,7 +25,16 @@ double representation_from_moments(double nn, double ee, double ne, double dn, d
   return (nn * dn2 * dn2 / 30.0 + ee * de2 * de2 / 30.0 + 2.0 * ne * dn2 * de2 / 36.0) / 4.0;
 }
 
+/// One key for a node or cell (row i, column j) of a lattice.
+std::int64_t node_key(std::int64_t i, std::int64_t j) {
+  return (i << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)));
+}
+
 }  // namespace
+
+bool counts_shared_nodes(const EstimatorConfig& config) {
+  return config.measurement_model == MeasurementModel::kSensor && config.algorithm != Algorithm::kTercom;
+}
 
 std::optional<DtmLattice> bilinear_dtm_lattice(const terrain::Map& map) {
   if (const auto* m = dynamic_cast<const terrain::BilinearMap*>(&map)) {
@@ -84,11 +91,7 @@ double BeamModel::representation_var_m2(double f_nn, double f_ee, double dn, dou
 
 namespace {
 
-/// Bilinear node weights of a point on a local lattice: node (row, col) and its weight, four of them.
-struct NodeWeights {
-  std::array<long, 4> row{}, col{};
-  std::array<double, 4> w{};
-};
+using NodeWeights = BeamModel::NodeWeights;
 
 NodeWeights node_weights(const DtmLattice& L, double north_m, double east_m) {
   const double fi = (north_m - L.north0_m) / L.dnorth_m, fj = (east_m - L.east0_m) / L.deast_m;
@@ -102,6 +105,9 @@ NodeWeights node_weights(const DtmLattice& L, double north_m, double east_m) {
   }
   return n;
 }
+
+/// The key of the cell a footprint is in (its first node).
+std::int64_t cell_key(const NodeWeights& n) { return node_key(n.row[0], n.col[0]); }
 
 /// sum_k w_k(a) w_k(b) over the nodes a and b share.
 double shared_weight(const NodeWeights& a, const NodeWeights& b) {
@@ -122,6 +128,7 @@ void BeamModel::navigation_jump(const Eigen::Vector2d& d) {
     f.north_m += d.x();
     f.east_m += d.y();
   }
+  used_moved_ = !used_.empty();
 }
 
 void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, const Estimate& est, double memory_s) {
@@ -139,18 +146,16 @@ void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, co
     now[b] = node_weights(*L, rep_pts_[b].north_m, rep_pts_[b].east_m);
   }
   map.query_batch(rep_pts_, terrain::MapFields::kStd, rep_samples_);
-  // Earlier footprints by DTM cell: only those within two cells can share a node.
-  auto cell_key = [&](double n, double e) {
-    const auto i = static_cast<std::int64_t>(std::floor((n - L->north0_m) / L->dnorth_m));
-    const auto j = static_cast<std::int64_t>(std::floor((e - L->east0_m) / L->deast_m));
-    return (i << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)));
-  };
-  past_by_cell_.clear();
-  std::vector<NodeWeights> past(used_.size());
-  for (std::size_t j = 0; j < used_.size(); ++j) {
-    past[j] = node_weights(*L, used_[j].north_m, used_[j].east_m);
-    past_by_cell_[cell_key(used_[j].north_m, used_[j].east_m)].push_back(j);
+  if (used_moved_) {
+    for (Footprint& f : used_) {
+      f.nodes = node_weights(*L, f.north_m, f.east_m);
+      f.cell = cell_key(f.nodes);
+    }
+    used_moved_ = false;
   }
+  // Earlier footprints by DTM cell: only those within two cells can share a node.
+  past_by_cell_.clear();
+  for (std::size_t j = 0; j < used_.size(); ++j) past_by_cell_[used_[j].cell].push_back(j);
   const double reach2 = 4.0 * (L->dnorth_m * L->dnorth_m + L->deast_m * L->deast_m);  // nodes can be shared
   for (std::size_t b = 0; b < nb; ++b) {
     if (rep_samples_.status[b] != terrain::MapStatus::kOk) continue;
@@ -169,16 +174,18 @@ void BeamModel::account_for_shared_nodes(Meas& meas, const terrain::Map& map, co
     }
     for (int di = -2; di <= 2; ++di) {
       for (int dj = -2; dj <= 2; ++dj) {
-        const auto it = past_by_cell_.find(cell_key(rep_pts_[b].north_m + di * L->dnorth_m, rep_pts_[b].east_m + dj * L->deast_m));
+        const auto it = past_by_cell_.find(node_key(now[b].row[0] + di, now[b].col[0] + dj));
         if (it == past_by_cell_.end()) continue;
         for (std::size_t j : it->second) {
-          if (near(used_[j].north_m, used_[j].east_m)) shared += shared_weight(now[b], past[j]);
+          if (near(used_[j].north_m, used_[j].east_m)) shared += shared_weight(now[b], used_[j].nodes);
         }
       }
     }
     meas.beams[b].var_depth_m2 += sigma2 * shared;
   }
-  for (std::size_t b = 0; b < nb; ++b) used_.push_back({rep_pts_[b].north_m, rep_pts_[b].east_m, meas.beams[b].stamp_ns});
+  for (std::size_t b = 0; b < nb; ++b) {
+    used_.push_back({rep_pts_[b].north_m, rep_pts_[b].east_m, meas.beams[b].stamp_ns, now[b], cell_key(now[b])});
+  }
 }
 
 double BeamModel::representation_near(const terrain::Map& map, const DtmLattice& L, const terrain::NorthEast& p) {
@@ -190,7 +197,7 @@ double BeamModel::representation_near(const terrain::Map& map, const DtmLattice&
     const double i = std::round((p.north_m - L.north0_m) / dn), j = std::round((p.east_m - L.east0_m) / de);
     base.north_m = L.north0_m + i * dn;
     base.east_m = L.east0_m + j * de;
-    key = (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)));
+    key = node_key(static_cast<std::int64_t>(i), static_cast<std::int64_t>(j));
     if (const auto it = representation_cache_.find(key); it != representation_cache_.end()) return it->second;
   }
   const double v = representation_at(map, L, base);
@@ -264,11 +271,10 @@ void BeamModel::apply(Meas& meas, const terrain::Map& map, const Estimate& est, 
   }
   const std::optional<DtmLattice> lattice = bilinear_dtm_lattice(map);
   const terrain::NorthEast c = map.frame().to_local({meas.lat_rad, meas.lon_rad});
-  pts_.resize(nb * kPoints * kPerPoint);
+  pts_.resize(nb * kPoints);
   for (std::size_t b = 0; b < nb; ++b) {
     for (std::size_t q = 0; q < kPoints; ++q) {
-      terrain::NorthEast p{c.north_m + off[q].x() + meas.beams[b].d_N_m.x(), c.east_m + off[q].y() + meas.beams[b].d_N_m.y()};
-      pts_[b * kPoints + q] = p;
+      pts_[b * kPoints + q] = {c.north_m + off[q].x() + meas.beams[b].d_N_m.x(), c.east_m + off[q].y() + meas.beams[b].d_N_m.y()};
     }
   }
   map.query_batch(pts_, terrain::MapFields::kAll, samples_);
@@ -282,7 +288,7 @@ void BeamModel::apply(Meas& meas, const terrain::Map& map, const Estimate& est, 
     double sw = 0, bias = 0, bias2 = 0, foot = 0, rep = 0;
     Eigen::Vector2d gbar = Eigen::Vector2d::Zero();
     for (std::size_t q = 0; q < kPoints; ++q) {
-      const std::size_t k = (b * kPoints + q) * kPerPoint;
+      const std::size_t k = b * kPoints + q;
       if (samples_.status[k] != terrain::MapStatus::kOk) continue;
       const Eigen::Vector2d g(samples_.ddepth_dnorth[k], samples_.ddepth_deast[k]);
       if (!g.allFinite()) continue;

@@ -45,6 +45,7 @@
 /// +-sqrt(3) sigma along its axes, sigma capped at `spread_cap_m`), and the spread of the cone bias over
 /// those points is added to the variance (the bias is one number per beam, the belief is not a point).
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <unordered_map>
@@ -55,6 +56,7 @@
 #include "common/core/beam_cone.h"
 #include "common/terrain/map.h"
 #include "terrain_nav/estimator.h"
+#include "terrain_nav/estimator_config.h"
 #include "terrain_nav/meas.h"
 
 namespace terrlab::nav {
@@ -77,6 +79,11 @@ struct BeamModelTerms {
   double footprint_var_m2 = 0.0;     ///< u^T C u
   double representation_var_m2 = 0.0;
 };
+
+/// Whether an estimator counts the DTM nodes its beams share (part 5): not TERCOM. In a dense multibeam
+/// batch the row-sum inflation flattened its matching surface until a second minimum took a third of the
+/// mass (contract test: 1 sigma 33 m at a 2 m error), so its batches keep their beams independent (open).
+bool counts_shared_nodes(const EstimatorConfig& config);
 
 class BeamModel {
  public:
@@ -103,6 +110,12 @@ class BeamModel {
   /// derivatives f_nn, f_ee (the formula above).
   static double representation_var_m2(double f_nn, double f_ee, double dn_m, double de_m);
 
+  /// Bilinear node weights of a footprint on a local lattice: its four nodes and their weights.
+  struct NodeWeights {
+    std::array<long, 4> row{}, col{};
+    std::array<double, 4> w{};
+  };
+
  private:
   const std::vector<ConeRay>& cone(double width_rad, int rays);
   double representation_near(const terrain::Map& map, const DtmLattice& lattice, const terrain::NorthEast& p);
@@ -114,14 +127,15 @@ class BeamModel {
   struct Footprint {
     double north_m, east_m;
     std::int64_t stamp_ns;
+    NodeWeights nodes;   ///< on the lattice of the update that used it
+    std::int64_t cell;   ///< node_key of its cell
   };
   std::vector<Footprint> used_;  ///< footprints of earlier updates (account_for_shared_nodes)
+  bool used_moved_ = false;      ///< a navigation jump moved them: their nodes are stale
   std::unordered_map<std::int64_t, std::vector<std::size_t>> past_by_cell_;
   std::unordered_map<std::int64_t, double> representation_cache_;  ///< per nearest node of a local grid
   std::vector<terrain::NorthEast> rep_pts_;  ///< footprints of account_for_shared_nodes
   terrain::MapSamples rep_samples_;
 };
-
-
 
 }  // namespace terrlab::nav

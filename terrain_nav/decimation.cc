@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -96,6 +97,32 @@ std::size_t SensorDecimators::dropped_beams() const {
 
 namespace {
 
+/// Each group's beams (less the `skip`ped ones) thinned by its Decimator (null: all kept) in priority
+/// order, highest first; the rest removed from `meas`.
+void thin_groups(Meas& meas, const terrain::NorthEast& c, int groups, const std::function<int(std::size_t)>& group_of,
+                 const std::function<Decimator*(int)>& decimator_of, const std::vector<double>& priority,
+                 const std::vector<bool>* skip, std::int64_t forget_before_ns) {
+  const std::size_t nb = meas.beams.size();
+  std::vector<bool> keep(nb, false);
+  for (int g = 0; g < groups; ++g) {
+    std::vector<std::size_t> order;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (group_of(b) == g && !(skip && (*skip)[b])) order.push_back(b);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return priority[a] > priority[b]; });
+    if (Decimator* d = decimator_of(g)) {
+      d->thin_subset(meas, c, order, keep, forget_before_ns);
+    } else {
+      for (std::size_t b : order) keep[b] = true;
+    }
+  }
+  std::vector<MeasBeam> out;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (keep[b]) out.push_back(meas.beams[b]);
+  }
+  meas.beams.swap(out);
+}
+
 /// The filter over beams in `groups` groups (group_of(b) in [0, groups)): a robust level and a Decimator
 /// (decimator_of(g), may be null: no thinning) per group.
 std::size_t wild_and_thin(Meas& meas, const terrain::Map& map, const Estimate& est, const WildPointConfig& wild, int groups,
@@ -140,28 +167,25 @@ std::size_t wild_and_thin(Meas& meas, const terrain::Map& map, const Estimate& e
       }
     }
   }
-  std::vector<bool> keep(nb, false);
-  for (int g = 0; g < groups; ++g) {
-    std::vector<std::size_t> order;
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (group_of(b) == g && !wild_beam[b]) order.push_back(b);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return priority[a] > priority[b]; });
-    if (Decimator* d = decimator_of(g)) {
-      d->thin_subset(meas, c, order, keep, forget_before_ns);
-    } else {
-      for (std::size_t b : order) keep[b] = true;
-    }
-  }
-  std::vector<MeasBeam> out;
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (keep[b]) out.push_back(meas.beams[b]);
-  }
-  meas.beams.swap(out);
+  thin_groups(meas, c, groups, group_of, decimator_of, priority, &wild_beam, forget_before_ns);
   return rejected;
 }
 
 }  // namespace
+
+void SensorDecimators::thin(Meas& meas, const terrain::NorthEast& p_NE, const std::vector<double>& priority,
+                            std::int64_t forget_before_ns) {
+  thin_groups(
+      meas, p_NE, size(), [&](std::size_t b) { return meas.beams[b].sensor_slot; }, [&](int g) { return &at(g); }, priority,
+      nullptr, forget_before_ns);
+}
+
+std::int64_t decimation_memory_start_ns(const EstimatorConfig& config, const Meas& meas) {
+  if (config.algorithm != Algorithm::kTercom || meas.beams.empty()) return std::numeric_limits<std::int64_t>::min();
+  return std::min_element(meas.beams.begin(), meas.beams.end(), [](const MeasBeam& a, const MeasBeam& b) {
+           return a.stamp_ns < b.stamp_ns;
+         })->stamp_ns;
+}
 
 std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& est,
                                             const WildPointConfig& wild, Decimator* decimator) {

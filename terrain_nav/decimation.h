@@ -67,6 +67,10 @@ class SensorDecimators {
   const Decimator& at(int slot) const { return decimators_.at(static_cast<std::size_t>(slot)); }
   const std::string& name(int slot) const { return names_.at(static_cast<std::size_t>(slot)); }
   int size() const { return static_cast<int>(names_.size()); }
+  /// Spatial decimation of every sensor's beams of `meas` (vehicle at `p_NE`) by its own Decimator, each
+  /// in `priority` order (one per beam, higher first); forget_before_ns as in Decimator::thin.
+  void thin(Meas& meas, const terrain::NorthEast& p_NE, const std::vector<double>& priority,
+            std::int64_t forget_before_ns = std::numeric_limits<std::int64_t>::min());
   /// Totals over the sensors.
   std::size_t dropped_pings() const;
   std::size_t dropped_beams() const;
@@ -81,6 +85,10 @@ class SensorDecimators {
 /// The combined wild-point and decimation filter; returns the number of beams rejected as wild.
 /// `estimate`: the filter's current belief (its delta and covariance enter the residual's std).
 /// Every beam of `meas` is one group: one robust level, one Decimator.
+/// Where spatial decimation's memory of kept footprints starts for `meas`: TERCOM forgets its past with
+/// every batch (the batch's first ping), the others remember (the lowest stamp).
+std::int64_t decimation_memory_start_ns(const EstimatorConfig& config, const Meas& meas);
+
 std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& estimate,
                                             const WildPointConfig& wild, Decimator* decimator);
 /// Per sensor (MeasBeam::sensor_slot, which must be a slot of `decimators`): each sensor's beams are

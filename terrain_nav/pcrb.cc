@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -124,13 +123,11 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     }
   }
   if (!meas) return std::nullopt;
-  if (config_.measurement_model == MeasurementModel::kSensor) {
-    // The estimator's beam model, at the true position (the bound knows where the vehicle is).
-    Estimate at_truth;
-    const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
-    at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);
-    beam_model_.apply(*meas, *map_, at_truth);
-  }
+  // The estimator's beam model, at the true position (the bound knows where the vehicle is).
+  Estimate at_truth;
+  const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
+  at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);
+  if (config_.measurement_model == MeasurementModel::kSensor) beam_model_.apply(*meas, *map_, at_truth);
   if (config_.spatial_decimation()) {
     // The estimator's greedy thinning (decimation.cc): footprints placed by the navigation solution, as
     // the estimator places them, so the same beams survive; prioritised by slope^2 / variance at the
@@ -149,38 +146,12 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
       const double g2 = s.ddepth_dnorth[b] * s.ddepth_dnorth[b] + s.ddepth_deast[b] * s.ddepth_deast[b];
       priority[b] = std::isfinite(g2 / var) ? g2 / var : 0.0;
     }
-    // Each sensor's beams by its own Decimator (SensorDecimators), TERCOM's memory no longer than its batch,
-    // as TerrainNavigator does.
-    const terrain::NorthEast c = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
-    std::int64_t forget_before_ns = std::numeric_limits<std::int64_t>::min();
-    if (config_.algorithm == Algorithm::kTercom && nb > 0) {
-      forget_before_ns = meas->beams[0].stamp_ns;
-      for (const MeasBeam& b : meas->beams) forget_before_ns = std::min(forget_before_ns, b.stamp_ns);
-    }
-    SensorDecimators& decimators = intake_.decimators();
-    std::vector<bool> keep(nb, false);
-    for (int g = 0; g < decimators.size(); ++g) {
-      std::vector<std::size_t> order;
-      for (std::size_t b = 0; b < nb; ++b) {
-        if (meas->beams[b].sensor_slot == g) order.push_back(b);
-      }
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return priority[a] > priority[b]; });
-      decimators.at(g).thin_subset(*meas, c, order, keep, forget_before_ns);
-    }
-    std::vector<MeasBeam> kept;
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (keep[b]) kept.push_back(meas->beams[b]);
-    }
-    meas->beams.swap(kept);
+    // Each sensor's beams by its own Decimator, TERCOM's memory no longer than its batch, as TerrainNavigator does.
+    intake_.decimators().thin(*meas, p_nav, priority, decimation_memory_start_ns(config_, *meas));
   }
   if (meas->beams.empty()) return std::nullopt;
-  if (config_.measurement_model == MeasurementModel::kSensor && config_.algorithm != Algorithm::kTercom) {
-    // As TerrainNavigator: the DTM nodes beams share (not for TERCOM there either).
-    Estimate at_truth;
-    const terrain::NorthEast p_nav = map_->frame().to_local({meas->lat_rad, meas->lon_rad});
-    at_truth.delta_NE_m = Eigen::Vector2d(p_true_NE.north_m - p_nav.north_m, p_true_NE.east_m - p_nav.east_m);
-    beam_model_.account_for_shared_nodes(*meas, *map_, at_truth, config_.shared_nodes_memory_s);
-  }
+  // As TerrainNavigator: the DTM nodes beams share.
+  if (counts_shared_nodes(config_)) beam_model_.account_for_shared_nodes(*meas, *map_, at_truth, config_.shared_nodes_memory_s);
   recursion_.predict(intake_.take_drift());
   const BeamInformation info = beam_information(*meas, p_true_NE, *map_, config_, gradient_map_.get());
   off_map_ += info.off_map;

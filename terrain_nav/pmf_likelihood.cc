@@ -357,9 +357,11 @@ void GridLikelihood::residuals(const terrain::Map& map, const terrain::NorthEast
   }
 }
 
-void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::vector<double>& out) {
+void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::vector<double>& out,
+                     std::vector<double>* chi2_out) {
   const std::size_t nc = st.size();
   out.resize(nc);
+  if (chi2_out) chi2_out->resize(nc);
   for (std::size_t k = 0; k < nc; ++k) {
     const double s0 = st.s0[k], s1 = st.s1[k], s2 = st.s2[k];
     double chi2 = 0.0, logdet = st.logdet[k];
@@ -370,6 +372,7 @@ void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::
       chi2 = s0 > 0 ? s2 - s1 * s1 / s0 : 0.0;
     }
     out[k] = -0.5 * (std::max(chi2, 0.0) + logdet);
+    if (chi2_out) (*chi2_out)[k] = std::max(chi2, 0.0);
   }
 }
 
@@ -467,15 +470,13 @@ void grid_measurement(GridLikelihood& lik, const terrain::Map& map, const terrai
     CellStats st;
     lik.stats(map, centre, cells, beams, cfg.map_lookup, cfg.lattice_max_spacing_m, st);
     out.any_valid = st.any_valid();
-    gaussian_loglik(st, cfg.profile, 0.0, out.loglik);
+    std::vector<double> chi2;
+    gaussian_loglik(st, cfg.profile, 0.0, out.loglik, &chi2);
     for (std::size_t k = 0; k < nc; ++k) {
       if (st.s0[k] > 0) {
         out.level_m[k] = st.s1[k] / st.s0[k];
         out.var_level_m2[k] = 1.0 / st.s0[k];
-        const double chi2 = cfg.profile == ProfileMode::kAbsolute
-                                ? st.absolute_chi2(k, 0.0)
-                                : static_cast<double>(st.s2[k]) - static_cast<double>(st.s1[k]) * st.s1[k] / st.s0[k];
-        out.chi2_per_beam[k] = std::max(chi2, 0.0) / st.n[k];
+        out.chi2_per_beam[k] = chi2[k] / st.n[k];
       }
     }
     return;

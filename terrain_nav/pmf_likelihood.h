@@ -107,7 +107,9 @@ class GridLikelihood {
 /// A common level of variance c (CellStats::common_var_m2; absolute mode, the relative modes remove it
 /// anyway) is integrated out exactly (Woodbury, R = D + c 1 1^T): chi2 -= (s1 - b s0)^2 / (s0 + 1/c),
 /// logdet += log(1 + c s0).
-void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::vector<double>& out);
+/// chi2_out (optional): each cell's chi2 (the same that enters its log-likelihood).
+void gaussian_loglik(const CellStats& st, ProfileMode mode, double bias_m, std::vector<double>& out,
+                     std::vector<double>* chi2_out = nullptr);
 
 /// Log-likelihood per cell from residuals for any profile mode and PDF (Gaussian or Student-t
 /// with nu degrees of freedom, the heavy-tailed option); bias_m is subtracted in absolute mode.

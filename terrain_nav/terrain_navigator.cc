@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -54,25 +53,16 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     estimator_->reset(prior);
   }
   if (!meas) return std::nullopt;
+  // The belief before this update, once (a PMF's or PF's moments are a pass over its cells or particles).
+  const Estimate before = estimator_->estimate();
   // The beam model before the wild-point filter: residuals are then judged without the cone's bias.
-  if (config_.measurement_model == MeasurementModel::kSensor) beam_model_.apply(*meas, *map_, estimator_->estimate());
+  if (config_.measurement_model == MeasurementModel::kSensor) beam_model_.apply(*meas, *map_, before);
   if (config_.wild_point.enabled || config_.spatial_decimation()) {
-    // TERCOM forgets its past with every batch: the footprints of the previous batch do not thin this one.
-    std::int64_t forget_before_ns = std::numeric_limits<std::int64_t>::min();
-    if (config_.algorithm == Algorithm::kTercom && !meas->beams.empty()) {
-      forget_before_ns = std::min_element(meas->beams.begin(), meas->beams.end(), [](const MeasBeam& a, const MeasBeam& b) {
-                           return a.stamp_ns < b.stamp_ns;
-                         })->stamp_ns;
-    }
-    wild_points_ += filter_wild_points_and_decimate(*meas, *map_, estimator_->estimate(), config_.wild_point,
-                                                    intake_.decimators(), forget_before_ns);
+    wild_points_ += filter_wild_points_and_decimate(*meas, *map_, before, config_.wild_point, intake_.decimators(),
+                                                    decimation_memory_start_ns(config_, *meas));
   }
   if (meas->beams.empty()) return std::nullopt;  // every beam decimated away (or wild): nothing new
-  // Not for TERCOM: in a dense multibeam batch the row-sum inflation flattened its matching surface until
-  // a second minimum took a third of the mass (contract test: 1 sigma 33 m at a 2 m error).
-  if (config_.measurement_model == MeasurementModel::kSensor && config_.algorithm != Algorithm::kTercom) {
-    beam_model_.account_for_shared_nodes(*meas, *map_, estimator_->estimate(), config_.shared_nodes_memory_s);
-  }
+  if (counts_shared_nodes(config_)) beam_model_.account_for_shared_nodes(*meas, *map_, before, config_.shared_nodes_memory_s);
   estimator_->predict(intake_.take_drift());
   Estimate pred = estimator_->estimate();
   pred.cov_NE_m2 += estimator_->update_process_noise_NE_m2();

@@ -68,6 +68,13 @@ const terrain::Map& native_dtm_map() {
   return *map;
 }
 
+/// The beams of an update and the time per cell-beam (cells: grid cells or particles).
+void report_cell_beams(benchmark::State& state, const Meas& meas, double cells) {
+  state.counters["beams"] = static_cast<double>(meas.beams.size());
+  state.counters["ns_per_cell_beam"] = benchmark::Counter(
+      cells * static_cast<double>(meas.beams.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void run_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, double cells,
                  const terrain::Map* map = nullptr) {
   std::unique_ptr<Estimator> e = make_estimator(c);
@@ -78,9 +85,7 @@ void run_updates(benchmark::State& state, EstimatorConfig c, const Meas& meas0, 
     meas.stamp_ns += 1;
     benchmark::DoNotOptimize(e->update(meas, m));
   }
-  state.counters["beams"] = static_cast<double>(meas.beams.size());
-  state.counters["ns_per_cell_beam"] = benchmark::Counter(
-      cells * static_cast<double>(meas.beams.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  report_cell_beams(state, meas, cells);
 }
 
 EstimatorConfig pmf(MapLookup lookup) {
@@ -117,12 +122,10 @@ void run_sensor_model_updates(benchmark::State& state, EstimatorConfig c, const 
     meas.lat_rad = lat;
     for (MeasBeam& b : meas.beams) b.stamp_ns = stamp;
     model.apply(meas, m, e->estimate());
-    model.account_for_shared_nodes(meas, m, e->estimate(), 60.0);
+    model.account_for_shared_nodes(meas, m, e->estimate(), c.shared_nodes_memory_s);
     benchmark::DoNotOptimize(e->update(meas, m));
   }
-  state.counters["beams"] = static_cast<double>(meas.beams.size());
-  state.counters["ns_per_cell_beam"] = benchmark::Counter(
-      cells * static_cast<double>(meas.beams.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  report_cell_beams(state, meas, cells);
 }
 
 void BM_Pmf2dUpdateSensorModel(benchmark::State& state) {

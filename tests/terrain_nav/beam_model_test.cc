@@ -5,6 +5,7 @@
 #include "terrain_nav/beam_model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -17,6 +18,7 @@
 #include "common/terrain/grid.h"
 #include "sensor_sim/sensor_simulator.h"
 #include "terrain_nav/pmf_likelihood.h"
+#include "tests/sensor_sim/test_terrains.h"
 #include "tests/terrain_nav/nav_sim.h"
 
 namespace terrlab::nav {
@@ -24,23 +26,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::shared_ptr<terrain::Grid> make_grid(int half_nodes, double spacing_m, const std::function<double(double, double)>& depth) {
-  terrain::GridGeometry g;
-  g.north0_m = -half_nodes * spacing_m;
-  g.east0_m = -half_nodes * spacing_m;
-  g.dnorth_m = spacing_m;
-  g.deast_m = spacing_m;
-  g.rows = 2 * half_nodes + 1;
-  g.cols = 2 * half_nodes + 1;
-  auto grid = std::make_shared<terrain::Grid>(terrain::LocalFrame(terrain::GeoPoint{0.6422811, -2.1258846}), g);
-  for (int r = 0; r < g.rows; ++r) {
-    for (int c = 0; c < g.cols; ++c) {
-      const terrain::NorthEast p = grid->node_position(r, c);
-      grid->set_depth_m(r, c, static_cast<float>(depth(p.north_m, p.east_m)));
-    }
-  }
-  return grid;
-}
+using sensor::testing::make_terrain;
 
 struct Plane {
   double gn, ge;
@@ -49,8 +35,8 @@ struct Plane {
 
 /// A noise-free sensor_sim ping over `plane` from a tilted vehicle at 80 m depth, fused into a Meas
 /// with the true attitude (what the filter would compute with a perfect navigation).
-Meas ping_over(const Plane& plane, sensor::SensorConfig c, std::shared_ptr<terrain::Grid>& grid_out) {
-  grid_out = make_grid(60, 2.0, [&](double n, double e) { return plane.depth(n, e); });
+Meas ping_over(const Plane& plane, sensor::SensorConfig c, std::shared_ptr<const terrain::Grid>& grid_out) {
+  grid_out = make_terrain(60, 2.0, [&](double n, double e) { return plane.depth(n, e); });
   auto tracer = std::make_shared<const sensor::TerrainTracer>(grid_out);
   c.error.range_std_pct = 0.0;
   c.error.angle_std_pct = 0.0;
@@ -83,28 +69,43 @@ Meas ping_over(const Plane& plane, sensor::SensorConfig c, std::shared_ptr<terra
   return fuse_meas(nav, bat, s);
 }
 
-sensor::SensorConfig dvl(sensor::Detection d) {
+/// A noise-free sensor with a sampled cone (the generic error model's stds are zeroed in ping_over).
+sensor::SensorConfig cone_sensor(const char* name, sensor::SensorType type, int beams, double width_deg, int rays,
+                                 sensor::Detection d) {
   sensor::SensorConfig c;
-  c.name = "dvl";
-  c.type = sensor::SensorType::kDvl;
-  c.beam_count = 4;
+  c.name = name;
+  c.type = type;
+  c.beam_count = beams;
   c.dvl_beam_angle_rad = 25 * kDeg;
-  c.beam_width_rad = 4 * kDeg;
-  c.rays_per_beam = 4;
+  c.swath_rad = 120 * kDeg;
+  c.beam_width_rad = width_deg * kDeg;
+  c.rays_per_beam = rays;
   c.detection = d;
   return c;
 }
 
+sensor::SensorConfig dvl(sensor::Detection d) { return cone_sensor("dvl", sensor::SensorType::kDvl, 4, 4.0, 4, d); }
+
 sensor::SensorConfig multibeam(int rays) {
-  sensor::SensorConfig c;
-  c.name = "mbes";
-  c.type = sensor::SensorType::kMultibeam;
-  c.beam_count = 32;
-  c.swath_rad = 120 * kDeg;
-  c.beam_width_rad = 1.5 * kDeg;
-  c.rays_per_beam = rays;
-  c.detection = sensor::Detection::kClosest;
-  return c;
+  return cone_sensor("mbes", sensor::SensorType::kMultibeam, 32, 1.5, rays, sensor::Detection::kClosest);
+}
+
+/// A one-ping Meas with the vehicle at `p` (the grid's frame) and `beams`.
+Meas meas_at(const terrain::LocalFrame& frame, const terrain::NorthEast& p, std::vector<MeasBeam> beams) {
+  Meas m;
+  const terrain::GeoPoint g0 = frame.to_geodetic(p);
+  m.lat_rad = g0.lat_rad;
+  m.lon_rad = g0.lon_rad;
+  m.pings = 1;
+  m.beams = std::move(beams);
+  return m;
+}
+
+/// One beam with its footprint `d_N_m` from the vehicle.
+MeasBeam beam_at(const Eigen::Vector3d& d_N_m) {
+  MeasBeam b;
+  b.d_N_m = d_N_m;
+  return b;
 }
 
 /// Measured minus DTM depth at each beam's footprint (the navigation is the truth here).
@@ -119,7 +120,7 @@ std::vector<double> residuals(const Meas& m, const terrain::Map& map) {
 }
 
 void expect_cone_bias_removed(const Plane& plane, const sensor::SensorConfig& c, double min_bias_m) {
-  std::shared_ptr<terrain::Grid> grid;
+  std::shared_ptr<const terrain::Grid> grid;
   Meas m = ping_over(plane, c, grid);
   ASSERT_EQ(m.beams.size(), static_cast<std::size_t>(c.beam_count));
   const terrain::BilinearMap map(grid);
@@ -136,6 +137,7 @@ void expect_cone_bias_removed(const Plane& plane, const sensor::SensorConfig& c,
     EXPECT_NEAR(terms[b].cone_bias_m, before[b], 2e-3) << c.name << " beam " << b;
   }
   EXPECT_GT(largest, min_bias_m) << "the case must have a bias to remove";
+  std::printf("[ CONE ] %s, plane (%.2f, %.2f): largest raw residual %.3f m\n", c.name.c_str(), plane.gn, plane.ge, largest);
 }
 
 TEST(BeamModel, ClosestReturnBiasOfTheSimulatedDvlIsRemovedOverPlanes) {
@@ -174,7 +176,7 @@ TEST(BeamModel, RepresentationVarianceIsTheBilinearErrorOfAParaboloid) {
   // f = a n^2 + b e^2 + c n e: the bilinear interpolant of its 10 m nodes misses it by the formula
   // exactly (the n e term is interpolated exactly).
   const double a = 0.004, bq = -0.0025, cq = 0.003, d = 10.0;
-  auto grid = make_grid(40, d, [&](double n, double e) { return 200.0 + a * n * n + bq * e * e + cq * n * e; });
+  auto grid = make_terrain(40, d, [&](double n, double e) { return 200.0 + a * n * n + bq * e * e + cq * n * e; });
   const terrain::BilinearMap map(grid);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-150.0, 150.0);
@@ -189,15 +191,8 @@ TEST(BeamModel, RepresentationVarianceIsTheBilinearErrorOfAParaboloid) {
   const double formula = BeamModel::representation_var_m2(2 * a, 2 * bq, d, d);
   EXPECT_NEAR(ms, formula, 0.03 * formula);
   // And the model finds it from the DTM's own second differences (no node noise here).
-  Meas m;
-  const terrain::GeoPoint g0 = grid->frame().to_geodetic({13.0, -27.0});
-  m.lat_rad = g0.lat_rad;
-  m.lon_rad = g0.lon_rad;
+  Meas m = meas_at(grid->frame(), {13.0, -27.0}, {beam_at({0, 0, 50})});
   m.depth_m = 150;
-  m.pings = 1;
-  MeasBeam beam;
-  beam.d_N_m = Eigen::Vector3d(0, 0, 50);
-  m.beams = {beam};
   BeamModel model;
   std::vector<BeamModelTerms> terms;
   model.apply(m, map, Estimate{}, &terms);
@@ -207,7 +202,7 @@ TEST(BeamModel, RepresentationVarianceIsTheBilinearErrorOfAParaboloid) {
 TEST(BeamModel, NodeNoiseIsNotMistakenForCurvature) {
   // A plane with 0.5 m node noise: the squared second differences are noise (6 sigma^2 / d^4 on
   // average); the debiased representation variance stays well below the noise's own 0.25 m^2.
-  auto grid = make_grid(60, 10.0, [](double n, double e) { return 100.0 + 0.1 * n - 0.05 * e; });
+  auto grid = std::make_shared<terrain::Grid>(*make_terrain(60, 10.0, [](double n, double e) { return 100.0 + 0.1 * n - 0.05 * e; }));
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 0.5);
   for (int r = 0; r < grid->geometry().rows; ++r) {
@@ -220,14 +215,8 @@ TEST(BeamModel, NodeNoiseIsNotMistakenForCurvature) {
   const int n = 400;
   std::uniform_real_distribution<double> u(-400.0, 400.0);
   for (int i = 0; i < n; ++i) {
-    Meas m;
-    const terrain::GeoPoint g0 = grid->frame().to_geodetic({u(rng), u(rng)});
-    m.lat_rad = g0.lat_rad;
-    m.lon_rad = g0.lon_rad;
-    m.pings = 1;
-    MeasBeam beam;
-    beam.d_N_m = Eigen::Vector3d(0, 0, 20);
-    m.beams = {beam};
+    const double pn = u(rng), pe = u(rng);
+    Meas m = meas_at(grid->frame(), {pn, pe}, {beam_at({0, 0, 20})});
     std::vector<BeamModelTerms> terms;
     model.apply(m, map, Estimate{}, &terms);
     mean_rep += terms[0].representation_var_m2 / n;
@@ -250,13 +239,7 @@ std::pair<double, double> fractal_representation(double node_std_m) {
     const terrain::NorthEast p{u(rng), u(rng)};
     const double e = clean.dtm_map->query(p).depth_m - w.truth_map->query(p).depth_m;
     actual += e * e / n;
-    Meas m;
-    const terrain::GeoPoint g0 = w.dtm->frame().to_geodetic(p);
-    m.lat_rad = g0.lat_rad;
-    m.lon_rad = g0.lon_rad;
-    m.pings = 1;
-    MeasBeam beam;
-    m.beams = {beam};
+    Meas m = meas_at(w.dtm->frame(), p, {MeasBeam{}});
     std::vector<BeamModelTerms> terms;
     model.apply(m, *w.dtm_map, Estimate{}, &terms);
     modelled += terms[0].representation_var_m2 / n;
@@ -276,19 +259,13 @@ TEST(BeamModel, RepresentationOfAFractalSeabedIsSeenThroughTheDtmsCurvature) {
 }
 
 TEST(BeamModel, FootprintVarianceGoesThroughTheSlope) {
-  auto grid = make_grid(40, 10.0, [](double n, double e) { return 100.0 + 0.3 * n - 0.2 * e; });
+  auto grid = make_terrain(40, 10.0, [](double n, double e) { return 100.0 + 0.3 * n - 0.2 * e; });
   const terrain::BilinearMap map(grid);
-  Meas m;
-  const terrain::GeoPoint g0 = grid->frame().to_geodetic({0, 0});
-  m.lat_rad = g0.lat_rad;
-  m.lon_rad = g0.lon_rad;
-  m.pings = 1;
-  MeasBeam beam;
-  beam.d_N_m = Eigen::Vector3d(5, 5, 50);
+  MeasBeam beam = beam_at({5, 5, 50});
   beam.cov_N_m2 << 1.0, 0.2, 0.3,  //
       0.2, 0.5, -0.1,              //
       0.3, -0.1, 0.04;
-  m.beams = {beam};
+  Meas m = meas_at(grid->frame(), {0, 0}, {beam});
   BeamModel model;
   std::vector<BeamModelTerms> terms;
   model.apply(m, map, Estimate{}, &terms);
@@ -302,16 +279,11 @@ TEST(BeamModel, FootprintVarianceGoesThroughTheSlope) {
 }
 
 TEST(BeamModel, VehicleDepthErrorBecomesACommonLevel) {
-  auto grid = make_grid(40, 10.0, [](double, double) { return 100.0; });
+  auto grid = make_terrain(40, 10.0, [](double, double) { return 100.0; });
   const terrain::BilinearMap map(grid);
-  Meas m;
-  const terrain::GeoPoint g0 = grid->frame().to_geodetic({0, 0});
-  m.lat_rad = g0.lat_rad;
-  m.lon_rad = g0.lon_rad;
-  m.pings = 1;
+  Meas m = meas_at(grid->frame(), {0, 0}, {});
   for (int i = 0; i < 4; ++i) {
-    MeasBeam beam;
-    beam.d_N_m = Eigen::Vector3d(10 * i, 0, 20);
+    MeasBeam beam = beam_at({10.0 * i, 0, 20});
     beam.cov_N_m2(2, 2) = 0.01;
     beam.vehicle_depth_var_m2 = 0.04;
     m.beams.push_back(beam);
