@@ -9,6 +9,7 @@
 
 #include "common/core/rotations.h"
 #include "ins_bridge/fix_measurement.h"
+#include "ins_bridge/marginal_replacement.h"
 #include "ins_bridge/so3.h"
 
 namespace terrlab::ins {
@@ -180,6 +181,15 @@ UpdateResult AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix, double 
   Eigen::Matrix2d R_unused;
   horizontal_position_model(e.x, m.lat_rad, m.lon_rad, Eigen::Matrix2d::Identity(), to_seconds(fix.t - e.t), y, H,
                             R_unused);
+  if (m.replaces) {
+    // Feedback: not gated. The estimator holds everything the INS holds plus its pings; its own health
+    // check and multimodality flag are what guard this (docs/CLOSED_LOOP.md).
+    const MarginalReplacement<kErrorStates> r = replace_marginal<kErrorStates>(e.P, y, H, m.cov_NE_m2);
+    if (!r.ok) return {};
+    eskf_inject(e.x, r.dx);
+    if (dof) *dof = r.dof;
+    return {true, r.nis};
+  }
   // Only the informative directions: y_r = U y, H_r = U H, R_r = diag(variance).
   const Eigen::Vector2d y_r = m.U_NE * y;
   const Eigen::Matrix<double, 2, kErrorStates> H_r = m.U_NE * H;

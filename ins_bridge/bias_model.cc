@@ -12,6 +12,7 @@
 #include "common/core/wgs84.h"
 #include "ins_bridge/eskf.h"
 #include "ins_bridge/fix_measurement.h"
+#include "ins_bridge/marginal_replacement.h"
 
 namespace terrlab::ins {
 
@@ -91,31 +92,42 @@ void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
   for (const auto& f : next.fixes) apply_fix(next, f, 1.0, nullptr);
 }
 
-bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis) const {
+bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof) const {
   FixMeasurement m;
   if (fix_measurement(fix, m) != FixOutcome::kAccepted) return false;
   const geo::NorthEast d = geo::displacement({e.lat, e.lon}, {m.lat_rad, m.lon_rad}, -e.truth.depth_m);
   const double ahead = to_seconds(fix.t - e.t);
   // The position innovation along the fix's informative directions (fix_measurement.h).
   const Eigen::Vector2d y2(d.north - e.v_NE.x() * ahead, d.east - e.v_NE.y() * ahead);
-  const int r = m.dof;
-  const Eigen::VectorXd y = (m.U_NE * y2).head(r);
   Eigen::Matrix<double, 2, 4> H2 = Eigen::Matrix<double, 2, 4>::Zero();
   H2(0, 0) = 1;
   H2(1, 1) = 1;
-  const Eigen::MatrixXd H = (m.U_NE * H2).topRows(r);
-  const Eigen::MatrixXd R = m.variance_m2.head(r).asDiagonal();
-  const Eigen::MatrixXd S = H * e.P * H.transpose() + R;
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
-  const double q = y.dot(ldlt.solve(y));
-  if (nis) *nis = q;
-  const double gate = gate_probability < 1 ? chi2_quantile(r, gate_probability) : std::numeric_limits<double>::infinity();
-  if (!(q <= gate)) return false;
-  const Eigen::MatrixXd K = ldlt.solve(H * e.P).transpose();
-  const Eigen::Vector4d dx = K * y;
-  const Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity() - K * H;
-  e.P = IKH * e.P * IKH.transpose() + K * R * K.transpose();
-  e.P = 0.5 * (e.P + e.P.transpose()).eval();
+  Eigen::Vector4d dx;
+  if (m.replaces) {
+    // Feedback: the estimator's posterior becomes the position marginal, not gated (as AidedIns).
+    const MarginalReplacement<4> rep = replace_marginal<4>(e.P, y2, H2, m.cov_NE_m2);
+    if (!rep.ok) return false;
+    if (nis) *nis = rep.nis;
+    if (dof) *dof = rep.dof;
+    dx = rep.dx;
+  } else {
+    const int r = m.dof;
+    const Eigen::VectorXd y = (m.U_NE * y2).head(r);
+    const Eigen::MatrixXd H = (m.U_NE * H2).topRows(r);
+    const Eigen::MatrixXd R = m.variance_m2.head(r).asDiagonal();
+    const Eigen::MatrixXd S = H * e.P * H.transpose() + R;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
+    const double q = y.dot(ldlt.solve(y));
+    if (nis) *nis = q;
+    if (dof) *dof = r;
+    const double gate = gate_probability < 1 ? chi2_quantile(r, gate_probability) : std::numeric_limits<double>::infinity();
+    if (!(q <= gate)) return false;
+    const Eigen::MatrixXd K = ldlt.solve(H * e.P).transpose();
+    dx = K * y;
+    const Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity() - K * H;
+    e.P = IKH * e.P * IKH.transpose() + K * R * K.transpose();
+    e.P = 0.5 * (e.P + e.P.transpose()).eval();
+  }
   const geo::LatLon p = geo::offset({e.lat, e.lon}, dx(0), dx(1), -e.truth.depth_m);
   e.lat = p.lat;
   e.lon = p.lon;
@@ -143,13 +155,14 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
   auto it = std::upper_bound(history_.begin(), history_.end(), fix.t, [](SimTime t, const Epoch& e) { return t < e.t; });
   const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
   double nis = 0;
-  if (!apply_fix(history_[j], fix, options_.gate_probability, &nis)) {
+  int dof = 0;
+  if (!apply_fix(history_[j], fix, options_.gate_probability, &nis, &dof)) {
     counts_.count(FixOutcome::kRejectedGate, nis);
     return FixOutcome::kRejectedGate;
   }
   history_[j].fixes.push_back(fix);
   for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
-  counts_.count(FixOutcome::kAccepted, nis, m.dof);
+  counts_.count(FixOutcome::kAccepted, nis, dof);
   return FixOutcome::kAccepted;
 }
 

@@ -65,7 +65,7 @@ class BiasModel final : public NavModel {
   };
   void propagate(const Epoch& prev, Epoch& next) const;
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
-  bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis) const;
+  bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof = nullptr) const;
   NavOutput output(const Epoch& e) const;
   Eigen::Vector2d dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est, double scale_est) const;
 

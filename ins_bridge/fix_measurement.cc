@@ -52,6 +52,11 @@ FixOutcome fix_measurement(const PositionFixSample& fix, FixMeasurement& m) {
   if (!(es.eigenvalues().minCoeff() > 0)) return FixOutcome::kRejectedInvalid;
   m.lat_rad = fix.lat_rad;
   m.lon_rad = fix.lon_rad;
+  if (fix.kind == FixKind::kFeedback) {
+    m.replaces = true;
+    m.cov_NE_m2 = S;
+    return FixOutcome::kAccepted;
+  }
   m.dof = 2;
   m.U_NE = es.eigenvectors().transpose();
   m.variance_m2 = es.eigenvalues();

@@ -6,6 +6,8 @@
 /// the slope), an independent fix its posterior. Both filters of ins_bridge (AidedIns, BiasModel)
 /// project their 2D position innovation y and Jacobian H on the directions: y_r = U y, H_r = U H,
 /// R_r = diag(variance); the gate is the χ² quantile of that many degrees of freedom.
+/// A feedback fix is not a measurement: its posterior replaces the INS's horizontal position marginal
+/// (marginal_replacement.h), the rest of the state following through its correlations.
 
 #include <Eigen/Core>
 
@@ -18,6 +20,8 @@ struct FixMeasurement {
   int dof = 0;                      ///< informative directions (rows of U used)
   Eigen::Matrix2d U_NE = Eigen::Matrix2d::Identity();  ///< rows: unit directions in north/east
   Eigen::Vector2d variance_m2 = Eigen::Vector2d::Zero();  ///< measurement variance along each
+  bool replaces = false;                    ///< feedback: (lat, lon, cov_NE_m2) is the new marginal
+  Eigen::Matrix2d cov_NE_m2 = Eigen::Matrix2d::Zero();
 };
 
 /// kAccepted when `m` holds a measurement; otherwise why not (kRejectedInvalid: NaN, a matrix asymmetric

@@ -31,6 +31,8 @@ enum class FixKind {
                   ///< its information increment (inc_*) is fused, never the posterior
   kIndependent,   ///< a flat-prior batch posterior (TERCOM): the posterior is the measurement
   kPosterior,     ///< the posterior fused as if independent (double counts; kept to measure that)
+  kFeedback,      ///< the posterior replaces the INS's horizontal position marginal (fix_measurement.h);
+                  ///< the estimator follows the INS's jump, so what it holds is what the INS holds
 };
 
 /// A terrain-navigation position estimate (PositionFix), valid at its own stamp t.

@@ -40,9 +40,9 @@ sensors:
 navigation:
   # The beams' measurement model (measurement.model: sensor, terrain_nav/beam_model.h) knows the cones'
   # closest-return bias, the footprint's error through the slope, the 10 m DTM's representation error,
-  # the ping-common depth/attitude errors and the DTM nodes beams share: no hand-set extra noise. The aiding
-  # PMF hands the INS the information its pings add (not its posterior) and predicts with the INS's own
-  # covariance growth (drift.from_nav): docs/CLOSED_LOOP.md.
+  # the ping-common depth/attitude errors and the DTM nodes beams share: no hand-set extra noise. The INS
+  # takes the aiding PMF's posterior as its position (aiding.fix: feedback, the default) and the PMF
+  # follows the INS's jumps and predicts with its covariance growth (drift.from_nav): docs/CLOSED_LOOP.md.
   # Decimation is per sensor (issue 15): each of dvl and mbes keeps one ping every 2 s and footprints 20 m
   # apart within 30 s of its own. Before, one decimator served both and every update sat on a DVL ping
   # (the multibeam was never used): RMS after the 300 s burn-in over seeds 1-4 (with the older axis model

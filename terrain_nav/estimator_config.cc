@@ -26,7 +26,8 @@ constexpr Names<DriftConvolution> kConvolutions[] = {
     {DriftConvolution::kAuto, "auto"}, {DriftConvolution::kSeparable, "separable"}, {DriftConvolution::kFft, "fft"}};
 constexpr Names<MapLookup> kLookups[] = {{MapLookup::kAuto, "auto"}, {MapLookup::kExact, "exact"}, {MapLookup::kLattice, "lattice"}};
 constexpr Names<TercomMetric> kMetrics[] = {{TercomMetric::kMad, "mad"}, {TercomMetric::kMsd, "msd"}};
-constexpr Names<AidingFix> kAidingFixes[] = {{AidingFix::kInformation, "information"}, {AidingFix::kPosterior, "posterior"}};
+constexpr Names<AidingFix> kAidingFixes[] = {
+    {AidingFix::kInformation, "information"}, {AidingFix::kFeedback, "feedback"}, {AidingFix::kPosterior, "posterior"}};
 constexpr Names<TercomCovariance> kTercomCovs[] = {{TercomCovariance::kPdf, "pdf"}, {TercomCovariance::kMlTheory, "ml_theory"}};
 
 template <class E, std::size_t N>

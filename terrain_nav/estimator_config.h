@@ -73,9 +73,11 @@ enum class MapLookup { kAuto, kExact, kLattice };
 enum class TercomMetric { kMad, kMsd };
 enum class TercomCovariance { kPdf, kMlTheory };
 /// What a recursive estimator offers an aided INS (issue 14): the information new since its last fix
-/// (information_increment.h), or its posterior as if it were independent (double counts; kept to
-/// measure that). Batch estimators (TERCOM) are independent either way.
-enum class AidingFix { kInformation, kPosterior };
+/// (information_increment.h), its posterior for the INS to take as its horizontal position (feedback:
+/// the estimator follows the INS's jump, docs/CLOSED_LOOP.md), or its posterior as if it were
+/// independent (double counts; kept to measure that). Batch estimators (TERCOM) are independent
+/// either way.
+enum class AidingFix { kInformation, kFeedback, kPosterior };
 
 const char* to_string(Algorithm a);
 const char* to_string(ProfileMode m);
@@ -156,8 +158,8 @@ struct EstimatorConfig {
   double diverged_chi2 = 9.0;     ///< DIVERGED when the mean chi2 per beam stays above this
   double snapshot_interval_s = 10.0;
 
-  AidingFix aiding_fix = AidingFix::kInformation;
-  double aiding_min_gain = 0.01;          ///< publish a direction once it gained this share of the posterior information
+  AidingFix aiding_fix = AidingFix::kFeedback;  ///< docs/CLOSED_LOOP.md: measured against the others
+  double aiding_min_gain = 0.01;          ///< information: publish a direction once it gained this share of the posterior information
   double max_mass_outside_mode = 0.05;    ///< above: the fix is flagged multimodal (multimodality.h)
 
   /// Filter health (onboard TRN practice): when the fit of the last `health_window_updates` updates at

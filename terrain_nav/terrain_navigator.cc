@@ -73,7 +73,7 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     for (const MeasBeam& b : meas->beams) ++beams_used_slot_[static_cast<std::size_t>(b.sensor_slot)];
   }
   const bool reinitialised = rep.applied && check_health(rep);
-  if (rep.applied && !reinitialised) {
+  if (rep.applied && !reinitialised && config_.aiding_fix == AidingFix::kInformation) {
     const Estimate post = estimator_->estimate();
     information_.add(pred.delta_NE_m, pred.cov_NE_m2, post.delta_NE_m, post.cov_NE_m2);
   }
@@ -87,6 +87,8 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     fix.kind = FixKind::kIndependent;  // a flat prior over its window each batch
   } else if (config_.aiding_fix == AidingFix::kPosterior) {
     fix.kind = FixKind::kPosterior;
+  } else if (config_.aiding_fix == AidingFix::kFeedback) {
+    fix.kind = FixKind::kFeedback;  // the posterior itself; the INS's jump brings the belief back to it
   } else if (rep.applied && !fix.multimodal) {
     // While multimodal the information stays in the accumulator: the increments telescope, and the
     // whole gain is handed over once the belief is one blob again.

@@ -33,7 +33,7 @@ namespace terrlab::nav {
 std::optional<Eigen::Vector2d> navigation_jump_between(const Nav& prev, const Nav& next, const terrain::LocalFrame& frame);
 
 /// What of a fix an aided INS may fuse (PositionFix.kind).
-enum class FixKind { kRecursive, kIndependent, kPosterior };
+enum class FixKind { kRecursive, kIndependent, kPosterior, kFeedback };
 
 /// TerrLab's Pos: the corrected position with covariance (N, E, D), and what an aided INS may fuse of it.
 struct Fix {

@@ -39,6 +39,7 @@ PositionFixSample to_fix_sample(const msg::PositionFix& s) {
     case msg::FixKind::RECURSIVE: f.kind = FixKind::kRecursive; break;
     case msg::FixKind::INDEPENDENT: f.kind = FixKind::kIndependent; break;
     case msg::FixKind::POSTERIOR: f.kind = FixKind::kPosterior; break;
+    case msg::FixKind::FEEDBACK: f.kind = FixKind::kFeedback; break;
   }
   f.inc_lat_rad = s.inc_lat_rad();
   f.inc_lon_rad = s.inc_lon_rad();

@@ -284,7 +284,8 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     }
     j["kind"] = list.empty() ? "none"
                 : list.back().kind() == msg::FixKind::RECURSIVE ? "recursive"
-                : list.back().kind() == msg::FixKind::INDEPENDENT ? "independent" : "posterior";
+                : list.back().kind() == msg::FixKind::INDEPENDENT ? "independent"
+                : list.back().kind() == msg::FixKind::FEEDBACK ? "feedback" : "posterior";
     j["multimodal_fixes"] = multimodal;
     j["fixes_with_information"] = with_information;
     j["reinitialisations"] = list.empty() ? 0u : list.back().reinitialisations();

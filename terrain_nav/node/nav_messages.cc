@@ -102,6 +102,7 @@ msg::PositionFix to_message(const Fix& fix, const std::string& estimator, const 
     case FixKind::kRecursive: m.kind(msg::FixKind::RECURSIVE); break;
     case FixKind::kIndependent: m.kind(msg::FixKind::INDEPENDENT); break;
     case FixKind::kPosterior: m.kind(msg::FixKind::POSTERIOR); break;
+    case FixKind::kFeedback: m.kind(msg::FixKind::FEEDBACK); break;
   }
   if (fix.increment) {
     m.inc_lat_rad(fix.inc_lat_rad);

@@ -6,6 +6,7 @@ target_link_libraries(terrlab_ins_test_trajectory PUBLIC terrlab_ins)
 
 terrlab_test(ins_strapdown_test SOURCES strapdown_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_eskf_test SOURCES eskf_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
+terrlab_test(ins_marginal_replacement_test SOURCES marginal_replacement_test.cc DEPS terrlab_ins LABELS ins_bridge)
 terrlab_test(ins_aided_ins_test SOURCES aided_ins_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_dvl_drift_test SOURCES dvl_drift_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_depth_formula_test SOURCES depth_formula_test.cc DEPS terrlab_depth_command LABELS ins_bridge)

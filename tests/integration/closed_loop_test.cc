@@ -147,13 +147,12 @@ TEST(ClosedLoop, TrnAidingBeatsOpenLoopFiveTimesAndKeepsTheTrackOnTheLines) {
   // its RMS after the burn-in close to the PMF's.
   EXPECT_LE(ma["ins"]["nees_over_999_pct"].get<double>(), 1.0);
   EXPECT_EQ(ma["ins"]["fixes_rejected_invalid"].get<int>(), 0);
-  // Issue 14 asked for an INS RMS within 1.2x the PMF's (0.90-1.09 with the older measurement model). Since
-  // issue 15's beam model the PMF is twice as accurate and the INS lags it: 0.65-10.7x over seeds 1-10
-  // (seed 1: 1.41x; README, "Measurement models after issue 15"). Issue 14 stays open for it; asserted here
-  // is what seed 1 holds, an INS no worse than 1.5x the PMF that aids it.
-  EXPECT_LE(ma["ins"]["rms_after_burn_in_m"].get<double>(), 1.5 * ma["estimators"]["pmf"]["rms_after_burn_in_m"].get<double>());
-  EXPECT_EQ(ma["estimators"]["pmf"]["kind"], "recursive");
-  EXPECT_GT(ma["estimators"]["pmf"]["fixes_with_information"].get<int>(), 20);
+  // The INS takes the PMF's posterior as its position (feedback): its RMS after the burn-in within 1.2x
+  // the PMF's (issue 14; 0.97-1.02 over seeds 1-10, README "The closed loop").
+  EXPECT_LE(ma["ins"]["rms_after_burn_in_m"].get<double>(), 1.2 * ma["estimators"]["pmf"]["rms_after_burn_in_m"].get<double>());
+  EXPECT_EQ(ma["estimators"]["pmf"]["kind"], "feedback");
+  EXPECT_GT(ma["ins"]["fixes_accepted"].get<int>(), 100) << "a posterior taken at every update";
+  EXPECT_EQ(ma["ins"]["fixes_rejected_gate"].get<int>(), 0) << "feedback is not gated";
   // TERCOM's RMS after the burn-in is its real RMS after 300 s, large errors included.
   const auto tercom = after_burn_in(aided / "fix_tercom.csv");
   std::cout << "TERCOM RMS after the burn-in: " << ma["estimators"]["tercom"]["rms_after_burn_in_m"] << " m\n";

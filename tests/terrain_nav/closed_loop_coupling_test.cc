@@ -1,8 +1,9 @@
 // The coupling of terrain navigation and an aided INS without DDS (issue 14): on a plane seabed the
 // terrain measurement is linear, so the exact answer is a Kalman filter of the INS's own error model
 // that fuses every beam directly. The closed loop (INS -> PMF -> information increments -> INS, the PMF
-// following the INS's jumps) must give the INS that covariance; fusing the PMF's posterior as an
-// independent fix (the old coupling) must not.
+// following the INS's jumps) must give the INS that covariance, and so must feedback (the INS takes the
+// PMF's posterior as its position marginal); fusing the PMF's posterior as an independent fix (the old
+// coupling) must not.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,7 +130,9 @@ LoopResult closed_loop(nav::AidingFix coupling, int pings) {
     f.lat_rad = fix->lat_rad;
     f.lon_rad = fix->lon_rad;
     f.cov_NED_m2 = fix->cov_NED_m2;
-    f.kind = coupling == nav::AidingFix::kPosterior ? ins::FixKind::kPosterior : ins::FixKind::kRecursive;
+    f.kind = coupling == nav::AidingFix::kPosterior   ? ins::FixKind::kPosterior
+             : coupling == nav::AidingFix::kFeedback ? ins::FixKind::kFeedback
+                                                     : ins::FixKind::kRecursive;
     f.multimodal = fix->multimodal;
     if (fix->increment) {
       f.inc_lat_rad = fix->inc_lat_rad;
@@ -164,6 +167,19 @@ TEST(ClosedLoopCoupling, InformationIncrementsGiveTheExactKalmanFilter) {
   EXPECT_GT(r.accepted, 10u);
   EXPECT_NEAR(ins.x() / ref.x(), 1.0, 0.10) << "along the slope";
   EXPECT_NEAR(ins.y() / ref.y(), 1.0, 0.10) << "across the slope (no terrain information)";
+}
+
+TEST(ClosedLoopCoupling, FeedbackGivesTheExactKalmanFilter) {
+  const LoopResult r = closed_loop(nav::AidingFix::kFeedback, 600);
+  const Eigen::Vector2d ins = along_across(r.P_ins), ref = along_across(r.P_ref);
+  std::cout << "feedback: INS sigma along/across the slope " << std::sqrt(ins.x()) << " / " << std::sqrt(ins.y())
+            << " m, exact " << std::sqrt(ref.x()) << " / " << std::sqrt(ref.y()) << " m, " << r.accepted
+            << " posteriors taken, mean NIS per degree of freedom " << r.nis_per_dof << "\n";
+  EXPECT_GT(r.accepted, 10u);
+  EXPECT_NEAR(ins.x() / ref.x(), 1.0, 0.10) << "along the slope";
+  EXPECT_NEAR(ins.y() / ref.y(), 1.0, 0.10) << "across the slope (no terrain information)";
+  EXPECT_GT(r.nis_per_dof, 0.75) << "the moves' statistic, per informed direction";
+  EXPECT_LT(r.nis_per_dof, 1.25);
 }
 
 TEST(ClosedLoopCoupling, FusingThePosteriorAsIndependentIsOverconfident) {

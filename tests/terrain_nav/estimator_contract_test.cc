@@ -375,7 +375,8 @@ TEST_P(EstimatorContract, SaysWhatAnAidedInsMayFuse) {
     EXPECT_EQ(r.last.kind, FixKind::kIndependent);
     EXPECT_FALSE(r.last.increment.has_value());
   } else {
-    EXPECT_EQ(r.last.kind, FixKind::kRecursive);
+    EXPECT_EQ(r.last.kind, FixKind::kFeedback) << "the default coupling (docs/CLOSED_LOOP.md)";
+    EXPECT_FALSE(r.last.increment.has_value()) << "feedback hands over the posterior, not increments";
   }
   const Eigen::Matrix2d P = r.last.cov_NED_m2.topLeftCorner<2, 2>();
   EXPECT_EQ(P(0, 1), P(1, 0)) << "symmetric by construction";
