@@ -3,6 +3,7 @@ terrlab_test(sensor_config_test SOURCES sensor_config_test.cc DEPS terrlab_senso
 terrlab_test(sensor_beam_geometry_test SOURCES beam_geometry_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 terrlab_test(sensor_simulator_test SOURCES sensor_simulator_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 terrlab_test(sensor_contract_test SOURCES sensor_contract_test.cc DEPS terrlab_sensor LABELS sensor_sim)
+terrlab_test(sensor_error_model_contract_test SOURCES error_model_contract_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 terrlab_test(sensor_svp_test SOURCES svp_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 terrlab_test(sensor_truth_track_test SOURCES truth_track_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 
