@@ -14,6 +14,7 @@ terrlab_test(ins_bias_model_test SOURCES bias_model_test.cc DEPS terrlab_ins_tes
 terrlab_test(ins_translation_model_test SOURCES translation_model_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_external_nav_test SOURCES external_nav_test.cc DEPS terrlab_ins LABELS ins_bridge)
 terrlab_test(ins_config_test SOURCES ins_config_test.cc DEPS terrlab_ins LABELS ins_bridge)
+terrlab_test(ins_nav_model_contract_test SOURCES nav_model_contract_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 
 # The node: core <-> message mapping, and `terrlab run` with ins_bridge beside a test truth publisher.
 terrlab_test(ins_node_test SOURCES ins_node_test.cc DEPS terrlab_ins_node terrlab_ins_test_trajectory LABELS ins_bridge)
