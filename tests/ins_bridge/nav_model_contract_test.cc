@@ -586,6 +586,41 @@ TEST_P(NavModelContract, LateFixChangesTheEpochsFromItsStampOnOnly) {
   }
 }
 
+/// DISABLED: a real limitation of AidedIns and BiasModel, reported, not fixed here (issue 19 part 4). The NIS gate
+/// is decided once, against the state at arrival, and a rejected fix is dropped: re-propagation re-applies the
+/// accepted fixes without a gate but never reconsiders a rejected one. So with the gate on, a sharp fix that
+/// arrives before an older, wider one it agrees with is gated against the uncorrected state and rejected,
+/// while in stamp order both are accepted: the solution depends on arrival order, which nav_model.h and
+/// aided_ins.h say it does not. Here: a wide fix F1 and a sharp fix F2 0.5 s later, both 4 sigma_INS off the
+/// solution; in order NIS(F1) ~ 8 and NIS(F2) ~ 7 (both accepted); F2 first, NIS(F2) ~ 15 > 13.8 (rejected).
+TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
+  if (!GetParam().fuses_fixes) return;  // nothing is gated
+  const auto in_order = make(), reversed = make();
+  feed(*in_order, 0, 1600);
+  feed(*reversed, 0, 1600);
+  const NavOutput n1 = *in_order->nav_at(track40()[1000].t);
+  const double p = n1.cov_NE_m2.eigenvalues().real().maxCoeff();
+  auto fix = [&](std::size_t k, double variance_m2) {
+    const NavOutput nk = *in_order->nav_at(track40()[k].t);
+    PositionFixSample f;
+    f.t = nk.t;
+    f.estimator = "contract";
+    const geo::LatLon q = geo::offset({nk.lat_rad, nk.lon_rad}, 4.0 * std::sqrt(p), 0.0, -nk.depth_m);
+    f.lat_rad = q.lat;
+    f.lon_rad = q.lon;
+    f.cov_NED_m2 = Eigen::Matrix3d::Identity() * variance_m2;
+    return f;
+  };
+  const PositionFixSample f1 = fix(1000, p), f2 = fix(1050, 0.04 * p);
+  EXPECT_EQ(in_order->add_fix(f1), FixOutcome::kAccepted);
+  EXPECT_EQ(in_order->add_fix(f2), FixOutcome::kAccepted);
+  reversed->add_fix(f2);
+  reversed->add_fix(f1);
+  EXPECT_EQ(reversed->fixes_accepted(), in_order->fixes_accepted());
+  const SimTime end = track40()[1600].t;
+  EXPECT_LT(horizontal_distance(*in_order->nav_at(end), *reversed->nav_at(end)), 1e-9);
+}
+
 TEST(NavModelContractCoverage, EveryModelOfMakeNavModelIsInTheSuite) {
   std::vector<std::string> in_suite;
   for (const Case& c : cases()) in_suite.push_back(config_of(c.yaml).model == InsModelKind::kExternal ? "" : c.label);
