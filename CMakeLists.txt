@@ -20,7 +20,7 @@ set(TERRLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # the fuzz preset: clang spells GCC's -Wshadow=local this way
   list(TRANSFORM TERRLAB_WARNINGS REPLACE "^-Wshadow=local$" "-Wshadow-uncaptured-local")
 endif()
-# ON in the build of `./terrlab test` (what CI runs), OFF for `./terrlab run` (see the terrlab script).
+# OFF for a plain CMake build; ./terrlab (and so CI) turns it on (TERRLAB_WERROR=OFF ./terrlab opts out).
 option(TERRLAB_WERROR "Treat warnings as errors" OFF)
 if(TERRLAB_WERROR)
   list(APPEND TERRLAB_WARNINGS -Werror)
