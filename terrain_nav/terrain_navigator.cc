@@ -51,6 +51,7 @@ std::optional<Fix> TerrainNavigator::process(const Nav& nav, const Bat& bat, con
     prior.cov_NE_m2 = config_.prior_from_nav ? nav.cov_NE_m2 : Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
     prior.depth_std_m = config_.prior_depth_std_m;
     estimator_->reset(prior);
+    first_prior_cov_NE_m2_ = prior.cov_NE_m2;
   }
   if (!meas) return std::nullopt;
   // The belief before this update, once (a PMF's or PF's moments are a pass over its cells or particles).
@@ -140,6 +141,11 @@ void TerrainNavigator::reinitialise() {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(prior.cov_NE_m2);
   if (!prior.cov_NE_m2.allFinite() || !(es.eigenvalues().minCoeff() > 0)) {
     prior.cov_NE_m2 = Eigen::Matrix2d::Identity() * config_.prior_std_m * config_.prior_std_m;
+  }
+  // With feedback the navigation's covariance is this filter's own last claim when it aids the INS, the
+  // claim the health check just found wrong: restart from the wider of it and the filter's first prior.
+  if (config_.aiding_fix == AidingFix::kFeedback && first_prior_cov_NE_m2_.trace() > prior.cov_NE_m2.trace()) {
+    prior.cov_NE_m2 = first_prior_cov_NE_m2_;
   }
   const bool windowed = config_.algorithm != Algorithm::kPf2d && config_.algorithm != Algorithm::kPf3d;
   const double three_sigma = 3.0 * std::sqrt(prior.cov_NE_m2.eigenvalues().real().maxCoeff());

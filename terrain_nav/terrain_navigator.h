@@ -106,6 +106,7 @@ class TerrainNavigator {
   BeamModel beam_model_;
   std::deque<std::pair<double, std::size_t>> fit_window_;  ///< per applied update: chi2 sum, beams
   std::size_t reinitialisations_ = 0;
+  Eigen::Matrix2d first_prior_cov_NE_m2_ = Eigen::Matrix2d::Zero();  ///< the prior of the first ping
   std::size_t multimodal_fixes_ = 0;
 };
 

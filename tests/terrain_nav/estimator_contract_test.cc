@@ -367,6 +367,37 @@ TEST_P(EstimatorContract, LostFilterReinitialisesFromTheNavigation) {
   EXPECT_EQ(lost_for_good.last.reinitialisations, 0u);
 }
 
+TEST_P(EstimatorContract, UnderFeedbackALostFilterRestartsAsWideAsItsFirstPrior) {
+  if (GetParam().config.algorithm == Algorithm::kTercom) GTEST_SKIP() << "TERCOM is memoryless: nothing to restart";
+  // An INS that takes this filter's posterior claims what the filter claims (2 m here). When the
+  // navigation then jumps by 64 m unannounced, the filter is lost; restarting from the navigation's
+  // covariance would restart it 2 m wide about the wrong place. It must restart from its first prior.
+  test::RunSpec spec;
+  spec.pings = 260;
+  EstimatorConfig cfg = dvl_config();
+  ASSERT_EQ(cfg.aiding_fix, AidingFix::kFeedback) << "the default coupling";
+  TerrainNavigator nav(cfg, rough().dtm_map);
+  const terrain::LocalFrame& frame = rough().dtm_map->frame();
+  const Eigen::Vector2d jump(50.0, 40.0);
+  double error_m = 0;
+  int k = 0;
+  for (test::Sample smp : test::simulate_run(rough(), test::dvl(), spec, 1)) {
+    if (k > 0) smp.nav.cov_NE_m2 = Eigen::Matrix2d::Identity() * 4.0;
+    if (k >= 100) {
+      const terrain::NorthEast p = frame.to_local({smp.nav.lat_rad, smp.nav.lon_rad});
+      const terrain::GeoPoint g = frame.to_geodetic({p.north_m + jump.x(), p.east_m + jump.y()});
+      smp.nav.lat_rad = g.lat_rad;
+      smp.nav.lon_rad = g.lon_rad;
+      smp.true_delta_NE_m -= jump;
+    }
+    if (auto f = nav.process(smp.nav, smp.bat, test::dvl().model)) error_m = (f->estimate.delta_NE_m - smp.true_delta_NE_m).norm();
+    ++k;
+  }
+  std::cout << GetParam().label << ": " << error_m << " m off at the end after " << nav.reinitialisations() << " restart(s)\n";
+  EXPECT_GE(nav.reinitialisations(), 1u);
+  EXPECT_LT(error_m, 15.0);
+}
+
 TEST_P(EstimatorContract, SaysWhatAnAidedInsMayFuse) {
   test::RunSpec spec;
   const RunResult r = run(GetParam(), rough(), test::dvl(), spec, dvl_config());
