@@ -23,15 +23,9 @@
 #include <vector>
 
 #include "common/dds/endpoints.h"
+#include "common/dds/step_context.h"
 
 namespace terrlab::dds {
-
-struct StepContext {
-  uint64_t step = 0;                ///< k
-  std::chrono::nanoseconds t{0};    ///< t_k: outputs are stamped in (t_prev, t]
-  std::chrono::nanoseconds t_prev{0};  ///< t_{k-1} (equal to t at step 0)
-  std::chrono::nanoseconds step_length{0};
-};
 
 /// An input whose samples are released step by step in a deterministic order.
 class LockstepInputBase {

@@ -1,0 +1,3 @@
+# tests/node: the skeleton every node shares (common/node), without DDS.
+terrlab_test(node_file_test SOURCES node_file_test.cc DEPS terrlab_node_ports LABELS node)
+terrlab_test(node_ports_test SOURCES ports_test.cc DEPS terrlab_node_ports LABELS node)
