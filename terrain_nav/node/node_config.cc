@@ -4,16 +4,13 @@
 
 namespace terrlab::nav {
 
-NodeConfig read_node_config(const std::filesystem::path& file) {
+NodeConfig read_node_config(node::NodeFile& file) {
   NodeConfig c;
-  auto doc = config::Document::from_file(file);
-  auto root = doc.root();
-  auto scenario = root.section("scenario");
-  scenario.get("name", c.scenario_name);
-  scenario.get("seed", c.seed);
-  scenario.get("duration_s", c.duration_s);
-  scenario.get("step_s", c.step_s, config::Check::positive());
-  scenario.finish();
+  c.scenario_name = file.scenario().name;
+  c.seed = file.scenario().seed;
+  c.duration_s = file.scenario().duration_s;
+  c.step_s = file.scenario().step_s;
+  auto root = file.root();
   // The scenario's sensor names, against which decimation.sensors is checked (the runner did it too).
   std::vector<std::string> sensor_names;
   for (const auto& s : root.node("sensors")) {
@@ -21,10 +18,15 @@ NodeConfig read_node_config(const std::filesystem::path& file) {
   }
   c.estimator = read_estimator_config(root.section("estimator"), sensor_names);
   c.estimator.seed = c.seed;
-  c.terrain = terrain::read_terrain_config(root.section("terrain"));
+  c.terrain = terrain::read_terrain_config(root.section("terrain"), file.base_dir());
   root.node("ins");
-  root.finish();
+  file.finish();
   return c;
+}
+
+NodeConfig read_node_config(const std::filesystem::path& file) {
+  node::NodeFile f(file);
+  return read_node_config(f);
 }
 
 NodeDtm build_node_dtm(const NodeConfig& config) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "common/node/node_file.h"
 #include "common/terrain/grid.h"
 #include "common/terrain/map.h"
 #include "common/terrain/terrain_config.h"
@@ -24,7 +25,10 @@ struct NodeConfig {
   double step_s = 0.1;
 };
 
-/// Throws config::Error "FILE:LINE: key '...': ..." for unknown keys, wrong types and bad values.
+/// Throws config::Error "FILE:LINE: key '...': ..." for unknown keys, wrong types and bad values. Relative
+/// terrain paths are resolved like every node's (common/node/node_file.h).
+NodeConfig read_node_config(node::NodeFile& file);
+/// The same from a file name (the runner's evaluation reads config/nav_<name>.yaml of a run folder).
 NodeConfig read_node_config(const std::filesystem::path& file);
 
 /// The DTM the filter carries and its Map plug-in, made from the truth by the DTM simulator (or read
