@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
 #include "ins_bridge/external_nav.h"
 #include "ins_bridge/make_nav_model.h"
 
@@ -111,7 +109,7 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
   return out;
 }
 
-std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status) {
+nlohmann::ordered_json fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status) {
   nlohmann::ordered_json j;
   j["fixes_accepted"] = counts.accepted;
   j["fixes_rejected_gate"] = counts.rejected_gate;
@@ -125,7 +123,7 @@ std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_stat
   j["nis_dof_sum_accepted"] = counts.nis_dof_sum_accepted;
   nlohmann::ordered_json out;
   out["ins_bridge"] = j;
-  return out.dump(2) + "\n";
+  return out;
 }
 
 }  // namespace terrlab::ins

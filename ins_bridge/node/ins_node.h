@@ -20,7 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "common/dds/lockstep_participant.h"
+#include <nlohmann/json.hpp>
+
+#include "common/dds/step_context.h"
 #include "ins_bridge/ins_config.h"
 #include "ins_bridge/nav_model.h"
 #include "terrlab_msgs/nav_solution.h"
@@ -59,6 +61,6 @@ class InsNode {
 };
 
 /// config/<name>.metrics.json of the node: {"ins_bridge": {fixes_accepted, fixes_rejected_gate, ...}}.
-std::string fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status);
+nlohmann::ordered_json fix_metrics_json(const FixCounts& counts, std::uint32_t ignored_status);
 
 }  // namespace terrlab::ins

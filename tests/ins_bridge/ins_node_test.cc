@@ -9,6 +9,7 @@
 
 #include "common/core/rotations.h"
 #include "common/core/wgs84.h"
+#include "ins_bridge/node/ins_adapter.h"
 #include "ins_bridge/node/ins_node.h"
 #include "tests/ins_bridge/trajectory.h"
 
@@ -95,7 +96,7 @@ TEST(InsNode, PublishesEachStepsTicksAndFusesOnlyTheAidingEstimators) {
   // The bookkeeping: the pmf fix accepted, the DIVERGED one ignored (never offered), tercom's not aiding.
   EXPECT_EQ(node.fix_counts().accepted, 1u);
   EXPECT_EQ(node.fixes_ignored_status(), 1u);
-  const auto j = nlohmann::json::parse(fix_metrics_json(node.fix_counts(), node.fixes_ignored_status()));
+  const auto j = fix_metrics_json(node.fix_counts(), node.fixes_ignored_status());
   EXPECT_EQ(j["ins_bridge"]["fixes_accepted"], 1);
   EXPECT_EQ(j["ins_bridge"]["fixes_ignored_status"], 1);
   EXPECT_EQ(j["ins_bridge"]["fixes_rejected_gate"], 0);
@@ -147,6 +148,35 @@ TEST(InsNode, MessageMapping) {
   EXPECT_EQ(n.cov_NE_m2()[3], 9.0);
   EXPECT_EQ(n.v_N_mps().z(), 3.0);
   EXPECT_EQ(n.fixes_accepted(), 7u);
+}
+
+TEST(InsAdapter, ReadsItsFileResolvesTheLogBesideItAndWritesWhatTheNodeComputes) {
+  const auto dir = std::filesystem::temp_directory_path() / "ins_adapter_test";
+  std::filesystem::create_directories(dir / "logs");
+  {
+    std::ofstream f(dir / "logs" / "nav.csv");
+    f << "time_s,lat_deg,lon_deg,depth_m,roll_deg,pitch_deg,heading_deg,north_std_m,east_std_m,depth_std_m,"
+         "roll_std_deg,pitch_std_deg,heading_std_deg\n";
+    for (const char* t : {"0", "0.05", "0.1"}) f << t << ",1,2,3,0,0,10,1,2,0.1,0.1,0.1,0.1\n";
+  }
+  std::ofstream(dir / "ins_bridge.yaml") << "scenario: {name: t, seed: 3, duration_s: 1, step_s: 0.1}\n"
+                                            "ins: {model: external, external: {csv: logs/nav.csv}}\n";
+  node::NodeFile file(dir / "ins_bridge.yaml");
+  InsAdapter::Config config = InsAdapter::read_config(file);
+  EXPECT_NO_THROW(file.finish());
+  EXPECT_EQ(config.seed, 3u);
+  EXPECT_EQ(config.ins.external_csv, dir / "logs" / "nav.csv");  // relative to the file's folder
+  InsAdapter adapter(config, "ins_bridge");
+  InsAdapter::Outputs out;
+  adapter.step(step_of(0), InsAdapter::Inputs(), out);
+  EXPECT_EQ(out.get<msg::NavSolution>().size(), 1u);
+  out.clear();
+  adapter.step(step_of(1), InsAdapter::Inputs(), out);
+  ASSERT_EQ(out.get<msg::NavSolution>().size(), 2u);
+  EXPECT_EQ(out.get<msg::NavSolution>()[1].header().stamp_ns(), 100'000'000);
+  const auto metrics = adapter.finish();
+  EXPECT_EQ(metrics["ins_bridge"]["fixes_accepted"], 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
