@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "common/dds/endpoints.h"
 #include "common/terrain/local_frame.h"
 #include "terrlab_msgs/vehicle_truth.h"
@@ -69,9 +71,9 @@ TEST(VehicleRun, LawnmowerTruthTrackFollowsThePattern) {
   const std::string log = read_file(out / "logs" / "vehicle_sim.log");
   EXPECT_NE(log.find("cross-track error of the true track: rms"), std::string::npos) << log;
   EXPECT_NE(log.find("path finished"), std::string::npos) << log;
-  const std::string metrics = read_file(out / "config" / "vehicle_sim.metrics.json");
-  EXPECT_NE(metrics.find("\"cross_track\": {\"samples\": "), std::string::npos) << metrics;
-  EXPECT_NE(metrics.find("\"path_finished\": true"), std::string::npos) << metrics;
+  const auto metrics = nlohmann::json::parse(read_file(out / "config" / "vehicle_sim.metrics.json"));
+  EXPECT_GT(metrics["vehicle"]["cross_track"]["samples"].get<std::size_t>(), 0u) << metrics.dump(2);
+  EXPECT_EQ(metrics["vehicle"]["path_finished"], true) << metrics.dump(2);
 }
 
 TEST(VehicleRun, SteersOnNavSolutionFromAParticipantAndRerunsAreByteIdentical) {
