@@ -19,5 +19,5 @@ terrlab_test(ins_config_test SOURCES ins_config_test.cc DEPS terrlab_ins LABELS 
 terrlab_test(ins_node_test SOURCES ins_node_test.cc DEPS terrlab_ins_node terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_executable(ins_truth_publisher SOURCES ins_truth_publisher.cc DEPS terrlab_ins_test_trajectory terrlab_dds)
 terrlab_test(ins_bridge_run_test SOURCES ins_bridge_run_test.cc
-  DEPS terrlab_test_command terrlab_ins_node LABELS ins_bridge integration TIMEOUT 300)
+  DEPS terrlab_test_command terrlab_ins_node terrlab_dds LABELS ins_bridge integration TIMEOUT 300)
 add_dependencies(ins_bridge_run_test terrlab ins_bridge ins_truth_publisher)
