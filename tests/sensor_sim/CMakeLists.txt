@@ -11,7 +11,7 @@ terrlab_executable(sensor_test_truth SOURCES test_truth_main.cc DEPS terrlab_dds
 terrlab_executable(sensor_residuals_cli SOURCES residuals_cli_main.cc DEPS terrlab_sensor_command)
 terrlab_test(sensor_footprint_test SOURCES footprint_test.cc DEPS terrlab_sensor LABELS sensor_sim)
 # The node's adapter without DDS (sensor_sim/node/sensor_adapter.h).
-terrlab_test(sensor_adapter_test SOURCES sensor_adapter_test.cc DEPS terrlab_sensor_node LABELS sensor_sim node)
+terrlab_test(sensor_adapter_test SOURCES sensor_adapter_test.cc DEPS terrlab_sensor_node LABELS sensor_sim)
 if(TARGET terrlab_test_command)
   terrlab_test(sensor_sim_run_test SOURCES sensor_sim_run_test.cc
     DEPS terrlab_test_command terrlab_dds terrlab_mcap nlohmann_json::nlohmann_json LABELS sensor_sim TIMEOUT 300)

@@ -15,4 +15,4 @@ endif()
 terrlab_test(vehicle_trajectory_file_test SOURCES trajectory_file_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
 terrlab_test(vehicle_cross_track_test SOURCES cross_track_test.cc DEPS terrlab_vehicle LABELS vehicle_sim)
 # The node's adapter without DDS (vehicle_sim/node/vehicle_adapter.h): both modes.
-terrlab_test(vehicle_adapter_test SOURCES vehicle_adapter_test.cc DEPS terrlab_vehicle_node LABELS vehicle_sim node)
+terrlab_test(vehicle_adapter_test SOURCES vehicle_adapter_test.cc DEPS terrlab_vehicle_node LABELS vehicle_sim)
