@@ -43,7 +43,7 @@ Recording replay_view(const RecordedRun& run, const std::vector<eval::TruthSampl
   return r;
 }
 
-/// The navigation solution at t as the terrain_nav node interpolates it (node/main.cc nav_at).
+/// The navigation solution at t as the terrain_nav node interpolates it (terrain_nav/node/ping_fusion.cc, nav_at).
 std::optional<nav::Nav> nav_at(const std::vector<nav::Nav>& navs, std::int64_t t) {
   if (navs.empty() || t < navs.front().stamp_ns) return std::nullopt;
   const auto it = std::lower_bound(navs.begin(), navs.end(), t, [](const nav::Nav& n, std::int64_t x) { return n.stamp_ns < x; });

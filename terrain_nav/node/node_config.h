@@ -1,5 +1,5 @@
 #pragma once
-/// The terrain_nav node's --config file (see node/main.cc): one `estimator:` (a navigation entry), the
+/// The terrain_nav node's --config file (see node/nav_adapter.h): one `estimator:` (a navigation entry), the
 /// `terrain:` its DTM is built from, and the run-wide `scenario:` keys; `sensors:` and `ins:` are passed
 /// through unread. Read here once, so the node and the runner's evaluation (the PCRB replays the
 /// estimator's configuration from the run folder's config/nav_<name>.yaml) build the same DTM and filter.
