@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include <spdlog/spdlog.h>
 
@@ -21,11 +20,13 @@ fs::path executable_dir() {
   return ec ? fs::path() : exe.parent_path();
 }
 
-/// The cross-track figures carry 10 significant digits in the metrics (as they always have).
-double ten_digits(double x) {
+/// A cross-track figure as the node has always written it: 10 significant digits, a whole number without a
+/// decimal point (so the run's metrics.json, which reads this file, shows the same "0" and not "0.0").
+nlohmann::ordered_json ten_digits(double x) {
+  if (!std::isfinite(x)) return nullptr;
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", x);
-  return std::strtod(text, nullptr);
+  return nlohmann::ordered_json::parse(text);
 }
 
 }  // namespace
