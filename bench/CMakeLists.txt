@@ -1,4 +1,4 @@
-# Google Benchmark executables (not run by ctest); figures go into the README's performance table.
+# Google Benchmark executables (not run by ctest); figures go into docs/PERFORMANCE.md's performance table.
 add_subdirectory(terrain)
 add_subdirectory(dds)
 add_subdirectory(runner)

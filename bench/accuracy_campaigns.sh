@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's accuracy tables: every shipped scenario over SEEDS seeds (default 10) through
+# The accuracy tables of docs/PERFORMANCE.md: every shipped scenario over SEEDS seeds (default 10) through
 # `terrlab montecarlo`, judged by the referee (ensemble NEES over the seeds, RMS after the burn-in, PCRB).
 # Opt-in (40-55 min on 2 cores, measured): not part of ./terrlab test.
 #   bench/accuracy_campaigns.sh [OUT_DIR] [SEEDS]

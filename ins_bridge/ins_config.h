@@ -51,7 +51,7 @@ struct InsConfig {
   BiasModelOptions bias;
   TranslationOptions translation;
   std::filesystem::path external_csv;  ///< model: external replayed from a log (this, or external_participant)
-  std::string external_participant;    ///< model: external published by this participant (README "Connecting real equipment")
+  std::string external_participant;    ///< model: external published by this participant (docs/DDS_CONTRACT.md, "Connecting real equipment")
 };
 
 /// Reads `ins` (absent keys keep their defaults, recorded for the resolved scenario), checks ranges,

@@ -61,6 +61,6 @@ navigation:
   # error after the 300 s burn-in, mean over the seeds; PMF 3.56 m): 90 m / 7 m 3.85 m with no fix above
   # the 0.999 NEES quantile; 90 m / 10 m 4.39 m, 0 %; 90 m / 6 m 3.78 m, 0 %; 105 m / 7 m 3.61 m but 12.5 %
   # of one seed's fixes above it; 5 pings (the old setting, 1.7 beams a batch) 129 m RMS. Now without extra
-  # noise (the beam model): README, "Measurement models".
+  # noise (the beam model): docs/PERFORMANCE.md, "Measurement models".
   - {name: tercom, algorithm: tercom, sensors: [mbes], prior: {std_m: 50, from_nav: true},
      grid: {half_width_m: 200, cells: 101}, batch_distance_m: 90, decimation: {min_spacing_m: 7}}

@@ -1,6 +1,6 @@
 # The benchmark's 1-hour DVL-only closed loop: the default scenario's terrain, vehicle and INS for an hour
 # of lawnmower (8 legs of 600 m, 100 m apart), with the DVL as the only bathymetric sensor and one PMF 2D
-# aiding the INS. `./terrlab bench closed_loop` reports its real-time factor (README performance table).
+# aiding the INS. `./terrlab bench closed_loop` reports its real-time factor (docs/PERFORMANCE.md).
 name: dvl_1h
 seed: 1
 duration_s: 3600

@@ -2,7 +2,7 @@
 # resampled from them with 1 m node noise, DVL-aided strapdown INS starting 50 m off, lawnmower across the
 # canyon), flown at 30 m altitude with a 64-beam, 120 deg multibeam beside the DVL; PMF 2D (aiding) and PF
 # 2D use both sensors. The figure of merit beside Anonsen et al.'s 10-15 m with a 10 m DTM: the RMS after
-# burn-in over 10 seeds, against the PCRB (README, "Measurement models").
+# burn-in over 10 seeds, against the PCRB (docs/PERFORMANCE.md, "Measurement models").
 name: monterey_mbes
 seed: 1
 duration_s: 1200

@@ -84,7 +84,7 @@ struct SensorConfig {
   std::string name;
   SensorType type = SensorType::kAltimeter;
   SensorSource source = SensorSource::kSimulated;
-  std::string external_participant;  ///< source: external: who publishes it (README "Connecting real equipment")
+  std::string external_participant;  ///< source: external: who publishes it (docs/DDS_CONTRACT.md, "Connecting real equipment")
   double rate_hz = 1.0;
   OutputGeometry geometry = OutputGeometry::kRangeB;
   Eigen::Vector3d p_B_S_m = Eigen::Vector3d::Zero();

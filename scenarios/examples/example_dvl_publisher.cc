@@ -1,9 +1,9 @@
 /// example_dvl_publisher: how a vendor feeds a real DVL (or, with more beams, a multibeam) into a TerrLab run.
 ///
-/// It is a lockstep participant that terrlab does not start (README, "Connecting real equipment"): the
+/// It is a lockstep participant that terrlab does not start (docs/DDS_CONTRACT.md, "Connecting real equipment"): the
 /// scenario names it (`sensors: - {name: dvl, type: dvl, source: external, external: {participant: dvl_driver}}`),
 /// you start it with the run's --domain, and the coordinator waits for it like for its own processes. It
-/// follows the DDS contract of README.md: SensorInfo once (TRANSIENT_LOCAL, at step 0), then every ping as a
+/// follows the DDS contract of docs/DDS_CONTRACT.md: SensorInfo once (TRANSIENT_LOCAL, at step 0), then every ping as a
 /// BathyPing stamped with its own time in simulation ns, published in the step whose interval (t_prev, t]
 /// holds the stamp; the Writer fills header.source (= --name) and header.seq.
 ///

@@ -2,7 +2,7 @@
 /// The DDS Security governance and permissions documents of a TerrLab run (DDS Security 1.1, sections 9.4.1.2
 /// and 9.4.1.3, in the element order Fast DDS 2.9's parser expects). Pure text; `terrlab certs` signs them.
 ///
-/// Who may publish what follows the DDS contract (README "The DDS contract"): the coordinator `terrlab`
+/// Who may publish what follows the DDS contract (docs/DDS_CONTRACT.md): the coordinator `terrlab`
 /// publishes ClockStep and ScenarioConfig and, as the recorder, subscribes to every topic; every other
 /// participant publishes ClockAck and ParticipantStatus and subscribes to ClockStep and ScenarioConfig, plus
 ///   vehicle_sim  publishes VehicleTruth               subscribes NavSolution

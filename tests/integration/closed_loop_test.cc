@@ -148,7 +148,7 @@ TEST(ClosedLoop, TrnAidingBeatsOpenLoopFiveTimesAndKeepsTheTrackOnTheLines) {
   EXPECT_LE(ma["ins"]["nees_over_999_pct"].get<double>(), 1.0);
   EXPECT_EQ(ma["ins"]["fixes_rejected_invalid"].get<int>(), 0);
   // The INS takes the PMF's posterior as its position (feedback): its RMS after the burn-in within 1.2x
-  // the PMF's (issue 14; 0.97-1.02 over seeds 1-10, README "The closed loop").
+  // the PMF's (issue 14; 0.97-1.02 over seeds 1-10, docs/PERFORMANCE.md, "The closed loop").
   EXPECT_LE(ma["ins"]["rms_after_burn_in_m"].get<double>(), 1.2 * ma["estimators"]["pmf"]["rms_after_burn_in_m"].get<double>());
   EXPECT_EQ(ma["estimators"]["pmf"]["kind"], "feedback");
   EXPECT_GT(ma["ins"]["fixes_accepted"].get<int>(), 100) << "a posterior taken at every update";

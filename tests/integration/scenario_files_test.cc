@@ -64,7 +64,7 @@ TEST(Monterey, PmfAndPfReachAnonsensAccuracyAfterBurnInAndTheirReplayReproducesT
                 name, rms, number(e, "nees_mean"), number(e, "nees_over_999_pct"), e["convergence_time_s"].dump().c_str(),
                 e["fixes"].get<int>());
     // Accuracy at Anonsen et al.'s level. Their consistency is the referee's business (campaigns over seeds,
-    // README): today the PMF claims too little on Monterey (issue 15).
+    // docs/PERFORMANCE.md): today the PMF claims too little on Monterey (issue 15).
     EXPECT_LT(rms, 15.0) << name;
     EXPECT_GT(e["epochs_after_burn_in"].get<int>(), 100) << name;
   }

@@ -355,7 +355,7 @@ class SecureClosedLoop : public ::testing::Test {
   /// Runs the secured loop with an injector started with `injector_args` on its domain; returns the
   /// injector's log. The run must succeed, record nothing of the intruder, and give the reference results:
   /// the unsecured run's, which SecurityDoesNotChangeTheResults shows equal to the secured run's (one secured
-  /// run per test instead of two: secured discovery sometimes stalls on a loaded machine, see the README).
+  /// run per test instead of two: secured discovery sometimes stalls on a loaded machine, see docs/SECURITY.md).
   std::string attack(const std::string& tag, const std::vector<std::string>& injector_args, bool secured = true) {
     const auto ref = secured ? reference(false) : fs::path();
     auto domain = dds::DomainLock::claim();

@@ -1,4 +1,4 @@
-# Real equipment in the loop (README, "Connecting real equipment"): the DVL is not simulated; a process terrlab
+# Real equipment in the loop (docs/DDS_CONTRACT.md, "Connecting real equipment"): the DVL is not simulated; a process terrlab
 # does not start (here scenarios/examples/example_dvl_publisher, started by the test) joins the lockstep as
 # participant dvl_driver and publishes its SensorInfo and BathyPing. Flat seabed at 150 m, vehicle at 20 m
 # altitude, so the example's flat-seabed pings match the truth.
