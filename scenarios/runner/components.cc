@@ -1,5 +1,6 @@
 #include "scenarios/runner/components.h"
 
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -80,15 +81,31 @@ void read_component_sections(config::Section root, const fs::path& scenario_dir)
       vehicle::check_trajectory_files(*v.trajectory, duration_s);
     }
   }
-  if (root.has("ins")) ins::read_ins_config(root.section("ins"));
+  std::vector<std::string> aiding;
+  if (root.has("ins")) aiding = ins::read_ins_config(root.section("ins")).aiding;
   std::vector<std::string> sensor_names;
   if (root.has("sensors")) {
     for (const auto& s : sensor::read_sensors_config(root)) sensor_names.push_back(s.name);
   }
   std::set<std::string> names;
+  std::vector<std::string> feedback;  // estimators in ins.aiding whose posterior the INS takes (CLOSED_LOOP.md)
   for (auto entry : root.list("navigation")) {
     const auto est = nav::read_estimator_config(entry, sensor_names);
     if (!names.insert(est.name).second) entry.fail("name", "estimator '" + est.name + "' is defined twice");
+    const bool aids = std::find(aiding.begin(), aiding.end(), est.name) != aiding.end();
+    if (aids && est.algorithm != nav::Algorithm::kTercom && est.aiding_fix == nav::AidingFix::kFeedback) {
+      feedback.push_back(est.name);
+      if (!est.drift_from_nav) {
+        spdlog::warn("{}: estimator '{}' aids the INS with aiding.fix: feedback but predicts with its own drift "
+                     "model (drift.from_nav: false): the prior its pings update is then not the INS's",
+                     entry.where("drift"), est.name);
+      }
+    }
+  }
+  if (feedback.size() > 1) {
+    root.section("ins").fail("aiding", "estimators '" + feedback[0] + "' and '" + feedback[1] +
+                                           "' both use aiding.fix: feedback: each would replace the INS's position "
+                                           "by its own posterior; keep one, or give the others aiding.fix: information");
   }
   if (root.has("navigation") && !root.has("terrain")) root.fail("navigation", "needs a terrain: section (the DTM)");
   if (root.has("vehicle") && !root.has("terrain")) root.fail("vehicle", "needs a terrain: section (the seabed)");

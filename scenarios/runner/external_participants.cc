@@ -35,7 +35,7 @@ std::vector<ExternalParticipant> external_participants(const YAML::Node& resolve
 
 std::string external_hint(const ExternalParticipant& p, int domain) {
   return "external participant for " + p.stands_for + ", not started by terrlab: start your driver with --name " +
-         p.name + " --domain " + std::to_string(domain) + " (README, Connecting real equipment)";
+         p.name + " --domain " + std::to_string(domain) + " (docs/DDS_CONTRACT.md, Connecting real equipment)";
 }
 
 }  // namespace terrlab::runner

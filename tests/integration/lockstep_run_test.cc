@@ -148,6 +148,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"name: x\nparticipants: []\n", {"participants.3.name=b"}, "participants.3"},
         BadScenario{"name: x\nrun: {step_timeout_s: 0}\n", {}, "bad.yaml:2: key 'run.step_timeout_s': must be in"}));
 
+TEST(ScenarioErrorsMisc, TwoFeedbackEstimatorsCannotBothAidTheIns) {
+  // Each would replace the INS's position by its own posterior (docs/CLOSED_LOOP.md).
+  const auto dir = fresh_dir();
+  const auto r = run({bin("terrlab"), "run", std::string(TERRLAB_SOURCE_DIR) + "/scenarios/default.yaml", "--out",
+                      (dir / "out").string(), "--set", "ins.aiding=[pmf, pf]"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'ins.aiding': estimators 'pmf' and 'pf' both use aiding.fix: feedback"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "record.mcap")) << "refused before anything started";
+}
+
 TEST(ScenarioErrorsMisc, MissingFileAndMissingExecutable) {
   auto r = run({bin("terrlab"), "run", "/nonexistent/scenario.yaml"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
