@@ -9,7 +9,7 @@
 /// samples a step, so 8 bytes per IMU sample). The coordinator process (terrlab itself) is reported but not
 /// held to it: its recorder keeps an MCAP message index for the summary, 16 bytes a message, by design.
 ///
-/// Labelled `soak` and not part of the default ctest run (see docs/FUZZING.md): ctest -L soak.
+/// Labelled `soak`; part of the default ctest run (about 2.5 minutes, docs/FUZZING.md), alone: ctest -L soak.
 #include <gtest/gtest.h>
 
 #include <dirent.h>
