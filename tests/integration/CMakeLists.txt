@@ -26,6 +26,8 @@ terrlab_integration_test(montecarlo_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(closed_loop_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(pcrb_run_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(scenario_files_test nlohmann_json::nlohmann_json)
+# Every shipped scenario's recorded files against their digests (behaviour unchanged, issue 19).
+terrlab_integration_test(golden_outputs_test)
 # Secured discovery in Fast DDS 2.9 stalls now and then when the machine is loaded (issue 17 part 6, not
 # root-caused): the secured runs get the machine to themselves rather than a rerun of the suite.
 terrlab_test(security_test SOURCES security_test.cc DEPS terrlab_test_command terrlab_dds LABELS integration TIMEOUT 300
