@@ -82,13 +82,13 @@ class SensorDecimators {
   std::vector<Decimator> decimators_;
 };
 
+/// Where spatial decimation's memory of kept footprints starts for `meas`: TERCOM forgets its past with
+/// every batch (the stamp of the batch's first ping), the others remember everything (the lowest int64).
+std::int64_t decimation_memory_start_ns(const EstimatorConfig& config, const Meas& meas);
+
 /// The combined wild-point and decimation filter; returns the number of beams rejected as wild.
 /// `estimate`: the filter's current belief (its delta and covariance enter the residual's std).
 /// Every beam of `meas` is one group: one robust level, one Decimator.
-/// Where spatial decimation's memory of kept footprints starts for `meas`: TERCOM forgets its past with
-/// every batch (the batch's first ping), the others remember (the lowest stamp).
-std::int64_t decimation_memory_start_ns(const EstimatorConfig& config, const Meas& meas);
-
 std::size_t filter_wild_points_and_decimate(Meas& meas, const terrain::Map& map, const Estimate& estimate,
                                             const WildPointConfig& wild, Decimator* decimator);
 /// Per sensor (MeasBeam::sensor_slot, which must be a slot of `decimators`): each sensor's beams are

@@ -13,4 +13,15 @@ struct StepContext {
   std::chrono::nanoseconds step_length{0};
 };
 
+/// Step k of a run whose macro step is constant (t_k = k * length; step 0 has t_prev = t = 0), the steps
+/// a coordinator hands out: what an adapter's unit test drives it with.
+inline StepContext uniform_step(uint64_t k, std::chrono::nanoseconds length) {
+  StepContext c;
+  c.step = k;
+  c.t = length * static_cast<std::int64_t>(k);
+  c.t_prev = k == 0 ? c.t : c.t - length;
+  c.step_length = length;
+  return c;
+}
+
 }  // namespace terrlab::dds

@@ -55,15 +55,6 @@ double chi2_quantile(double z, double k) {
   return k * std::pow(1.0 - a + z * std::sqrt(a), 3);
 }
 
-/// A gentle S-turn at depth: heading swings ±40°, speed 1.5 m/s, 30 m above the seabed.
-testing::Motion s_turn(double t) {
-  testing::Motion m;
-  m.speed_mps = 1.5;
-  m.heading_rad = 0.5 + 0.7 * std::sin(2 * M_PI * t / 40.0);
-  m.pitch_rad = deg_to_rad(3.0) * std::sin(2 * M_PI * t / 30.0);
-  return m;
-}
-
 /// Options whose simulated IMU is exactly what the filter models (no turn-on bias, no scale factor).
 AidedInsOptions consistent_options() {
   AidedInsOptions o;
@@ -88,7 +79,7 @@ AidedInsOptions consistent_options() {
 
 TEST(AidedIns, NeesOverFiftyRunsIsInsideItsNinetyFivePercentInterval) {
   const int runs = 50;
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 60.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 60.0, 50.0, 2);
   const std::vector<double> eval_s = {10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
   std::vector<double> sum(eval_s.size(), 0.0);
   for (int r = 0; r < runs; ++r) {
@@ -140,7 +131,7 @@ AidedInsOptions trn_options() {
 }
 
 TEST(AidedIns, DelayedTrnFixReducesHorizontalCovarianceAndError) {
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 60.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 60.0, 50.0, 2);
   AidedIns ins(trn_options(), 7);
   std::size_t k = 0;
   for (; to_seconds(truth[k].t) < 40.0; ++k) ins.add_truth(truth[k]);
@@ -163,7 +154,7 @@ TEST(AidedIns, DelayedTrnFixReducesHorizontalCovarianceAndError) {
 }
 
 TEST(AidedIns, LateFixGivesTheSameStateAsAnOnTimeFix) {
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 30.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 30.0, 50.0, 2);
   AidedIns on_time(trn_options(), 3), late(trn_options(), 3);
   // A fix between two epochs (stamp 12.345 s), given to one INS when it gets there and to the other 5 s later.
   PositionFixSample f = fix_at(truth[617], 0.0, 0.0, 2.0);
@@ -189,7 +180,7 @@ TEST(AidedIns, LateFixGivesTheSameStateAsAnOnTimeFix) {
 }
 
 TEST(AidedIns, FixFarOutsideTheGateIsRejectedAndCounted) {
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 20.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 20.0, 50.0, 2);
   AidedIns ins(trn_options(), 5);
   for (const auto& t : truth) ins.add_truth(t);
   const NavState before = ins.state();
@@ -226,7 +217,7 @@ TEST(AidedIns, FixFarOutsideTheGateIsRejectedAndCounted) {
 TEST(AidedIns, DvlLosesBottomLockAboveItsRange) {
   AidedInsOptions o = trn_options();
   o.dvl.max_range_m = 100.0;
-  auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 20.0, 50.0, 2, 150.0);
+  auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 20.0, 50.0, 2, 150.0);
   for (std::size_t i = 0; i < truth.size() / 2; ++i) truth[i].altitude_m = 50.0;
   AidedIns ins(o, 1);
   for (const auto& t : truth) ins.add_truth(t);
@@ -235,7 +226,7 @@ TEST(AidedIns, DvlLosesBottomLockAboveItsRange) {
 }
 
 TEST(AidedIns, SameSeedSameOutputDifferentSeedDifferentOutput) {
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 10.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 10.0, 50.0, 2);
   AidedIns a(trn_options(), 11), b(trn_options(), 11), c(trn_options(), 12);
   for (const auto& t : truth) {
     a.add_truth(t);
@@ -248,7 +239,7 @@ TEST(AidedIns, SameSeedSameOutputDifferentSeedDifferentOutput) {
 }
 
 TEST(AidedIns, OutputStandardDeviationsComeFromTheCovariance) {
-  const auto truth = testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 5.0, 50.0, 2);
+  const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 5.0, 50.0, 2);
   AidedIns ins(trn_options(), 2);
   for (const auto& t : truth) ins.add_truth(t);
   const NavOutput o = ins.latest();
@@ -287,7 +278,7 @@ TEST(AidedIns, OneStepPredictionMatchesTheLaterSolution) {
 TEST(AidedIns, GnssAtTheSurfaceOnly) {
   // 60 s at the surface (GNSS 1 Hz, 3 m), then the same S-turn at 50 m: no GNSS below max_depth_m.
   auto motion = [](double t) {
-    testing::Motion m = s_turn(t);
+    testing::Motion m = testing::s_turn(t);
     m.pitch_rad = t < 60.0 ? 0.0 : (t < 80.0 ? -deg_to_rad(20.0) : 0.0);
     return m;
   };

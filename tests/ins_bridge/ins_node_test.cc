@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/dds/step_context.h"
 #include "common/core/rotations.h"
 #include "common/core/wgs84.h"
 #include "ins_bridge/node/ins_adapter.h"
@@ -47,14 +48,7 @@ msg::PositionFix fix_msg(const TruthSample& t, const std::string& estimator, dou
   return f;
 }
 
-dds::StepContext step_of(std::uint64_t k) {
-  dds::StepContext c;
-  c.step = k;
-  c.t = std::chrono::milliseconds(100 * k);
-  c.t_prev = k == 0 ? c.t : std::chrono::milliseconds(100 * (k - 1));
-  c.step_length = std::chrono::milliseconds(100);
-  return c;
-}
+dds::StepContext step_of(std::uint64_t k) { return dds::uniform_step(k, std::chrono::milliseconds(100)); }
 
 testing::Motion cruise(double) {
   testing::Motion m;

@@ -22,14 +22,6 @@
 namespace terrlab {
 namespace {
 
-ins::testing::Motion s_turn(double t) {
-  ins::testing::Motion m;
-  m.speed_mps = 1.5;
-  m.heading_rad = 0.5 + 0.7 * std::sin(2 * M_PI * t / 40.0);
-  m.pitch_rad = deg_to_rad(3.0) * std::sin(2 * M_PI * t / 30.0);
-  return m;
-}
-
 msg::Vector3 vec(const Eigen::Vector3d& v) {
   msg::Vector3 out;
   out.x(v.x());
@@ -54,7 +46,7 @@ int truth_publisher_main(int argc, char** argv) {
   try {
     const YAML::Node cfg = YAML::LoadFile(node.config_file.string());
     const double duration_s = cfg["scenario"]["duration_s"].as<double>();
-    const auto truth = ins::testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0,
+    const auto truth = ins::testing::make_trajectory(ins::testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0,
                                                      duration_s + 1.0, 100.0, 2);
     dds::Participant participant(node.participant);
     dds::LockstepParticipant lockstep(participant, {"test", std::chrono::milliseconds(10000),

@@ -50,17 +50,8 @@ InsConfig config_of(const std::string& yaml) {
   return c;
 }
 
-/// A gentle S-turn at 50 m depth, 1.5 m/s, sampled at 100 Hz (the strapdown IMU rate).
-testing::Motion s_turn(double t) {
-  testing::Motion m;
-  m.speed_mps = 1.5;
-  m.heading_rad = 0.5 + 0.7 * std::sin(2 * M_PI * t / 40.0);
-  m.pitch_rad = deg_to_rad(3.0) * std::sin(2 * M_PI * t / 30.0);
-  return m;
-}
-
 std::vector<TruthSample> track(double duration_s, double rate_hz = 100.0) {
-  return testing::make_trajectory(s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, duration_s, rate_hz, 2);
+  return testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, duration_s, rate_hz, 2);
 }
 
 const std::vector<TruthSample>& track40() {

@@ -59,6 +59,14 @@ std::vector<TruthSample> make_trajectory(const std::function<Motion(double t)>& 
   return out;
 }
 
+Motion s_turn(double t) {
+  Motion m;
+  m.speed_mps = 1.5;
+  m.heading_rad = 0.5 + 0.7 * std::sin(2 * std::numbers::pi * t / 40.0);
+  m.pitch_rad = deg_to_rad(3.0) * std::sin(2 * std::numbers::pi * t / 30.0);
+  return m;
+}
+
 Motion turns_and_dives(double t) {
   using std::numbers::pi;
   Motion m;

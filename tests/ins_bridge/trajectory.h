@@ -21,6 +21,8 @@ std::vector<TruthSample> make_trajectory(const std::function<Motion(double t)>& 
                                          double lon0_rad, double depth0_m, double duration_s, double rate_hz,
                                          int substeps = 4, double altitude_m = 30.0);
 
+/// A gentle S-turn at 1.5 m/s: heading 0.5 ± 0.7 rad (period 40 s), pitch ±3° (period 30 s).
+Motion s_turn(double t);
 /// Turns and dives: heading swings and full turns, pitch ±15°, roll in the turns, speed 1.5-2.5 m/s.
 Motion turns_and_dives(double t);
 /// A lawnmower at 1.5 m/s: east and west legs of leg_s seconds, joined by 180° turns at 3°/s that

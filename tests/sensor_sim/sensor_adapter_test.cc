@@ -3,6 +3,7 @@
 /// exact stamps and in (stamp, sensor) order; no metrics file.
 #include <gtest/gtest.h>
 
+#include "common/dds/step_context.h"
 #include "sensor_sim/node/sensor_adapter.h"
 #include "tests/sensor_sim/test_terrains.h"
 
@@ -19,14 +20,7 @@ SensorConfig simulated(const std::string& name, SensorType type, double rate_hz)
   return c;
 }
 
-dds::StepContext step_of(std::uint64_t k) {
-  dds::StepContext c;
-  c.step = k;
-  c.t = std::chrono::milliseconds(100 * k);
-  c.t_prev = k == 0 ? c.t : std::chrono::milliseconds(100 * (k - 1));
-  c.step_length = std::chrono::milliseconds(100);
-  return c;
-}
+dds::StepContext step_of(std::uint64_t k) { return dds::uniform_step(k, std::chrono::milliseconds(100)); }
 
 /// The vehicle 20 m above a flat seabed at the frame origin, heading north, at 100 Hz.
 msg::VehicleTruth truth_at(std::int64_t stamp_ns, const terrain::Grid& grid) {

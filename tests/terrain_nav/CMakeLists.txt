@@ -1,6 +1,8 @@
 # tests/terrain_nav: one GoogleTest executable per unit; nav_sim simulates pings from a truth Grid
 # (ray-traced against the truth, noise from RandomStream) so the tests need no sensor_sim.
 terrlab_library(terrlab_nav_test_sim SOURCES nav_sim.cc DEPS terrlab_nav terrlab_terrain)
+# nav_sim's runs as messages (the adapter test and nav_feeder).
+terrlab_library(terrlab_nav_sim_messages SOURCES sim_messages.cc DEPS terrlab_nav_test_sim terrlab_msgs)
 terrlab_test(terrain_nav_meas_test SOURCES meas_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_drift_convolution_test SOURCES drift_convolution_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_estimator_contract_test SOURCES estimator_contract_test.cc DEPS terrlab_nav_test_sim LABELS terrain_nav)
@@ -21,7 +23,7 @@ foreach(relief 8 9)
 endforeach()
 
 # The node end to end (needs the terrlab runner and the DDS runtime).
-terrlab_executable(nav_feeder SOURCES nav_feeder.cc DEPS terrlab_nav_test_sim terrlab_dds CLI11::CLI11 spdlog::spdlog)
+terrlab_executable(nav_feeder SOURCES nav_feeder.cc DEPS terrlab_nav_sim_messages terrlab_dds CLI11::CLI11 spdlog::spdlog)
 if(TARGET terrlab_test_command AND TARGET terrain_nav)
   terrlab_test(terrain_nav_node_test SOURCES node_test.cc DEPS terrlab_test_command LABELS terrain_nav integration TIMEOUT 300)
   add_dependencies(terrain_nav_node_test terrlab terrain_nav nav_feeder)
@@ -33,4 +35,4 @@ terrlab_test(terrain_nav_closed_loop_coupling_test SOURCES closed_loop_coupling_
 terrlab_test(terrain_nav_beam_model_test SOURCES beam_model_test.cc DEPS terrlab_nav_test_sim terrlab_sensor LABELS terrain_nav)
 # The node's step logic and adapter without DDS (terrain_nav/node/ping_fusion.h, nav_adapter.h).
 terrlab_test(terrain_nav_ping_fusion_test SOURCES ping_fusion_test.cc DEPS terrlab_nav_node terrlab_nav_test_sim LABELS terrain_nav)
-terrlab_test(terrain_nav_nav_adapter_test SOURCES nav_adapter_test.cc DEPS terrlab_nav_node terrlab_nav_test_sim LABELS terrain_nav)
+terrlab_test(terrain_nav_nav_adapter_test SOURCES nav_adapter_test.cc DEPS terrlab_nav_node terrlab_nav_sim_messages LABELS terrain_nav)

@@ -5,72 +5,18 @@
 
 #include <vector>
 
+#include "common/dds/step_context.h"
 #include "terrain_nav/node/nav_adapter.h"
 #include "tests/terrain_nav/nav_sim.h"
+#include "tests/terrain_nav/sim_messages.h"
 
 namespace terrlab::nav {
 namespace {
 
-msg::NavSolution nav_message(const Nav& n) {
-  msg::NavSolution m;
-  m.header().stamp_ns(n.stamp_ns);
-  m.lat_rad(n.lat_rad);
-  m.lon_rad(n.lon_rad);
-  m.depth_m(n.depth_m);
-  m.roll_rad(n.attitude.roll);
-  m.pitch_rad(n.attitude.pitch);
-  m.heading_rad(n.attitude.heading);
-  m.roll_std_rad(n.roll_std_rad);
-  m.pitch_std_rad(n.pitch_std_rad);
-  m.heading_std_rad(n.heading_std_rad);
-  m.depth_std_m(n.depth_std_m);
-  m.north_std_m(100.0);
-  m.east_std_m(100.0);
-  m.cov_NE_m2({1e4, 0.0, 0.0, 1e4});
-  return m;
-}
+using test::nav_message;
+using test::ping_message;
 
-msg::BathyPing ping_message(const Bat& b) {
-  msg::BathyPing p;
-  p.header().stamp_ns(b.stamp_ns);
-  p.sensor(b.sensor);
-  p.geometry(msg::BeamGeometry::RANGE_B);
-  for (const BatBeam& beam : b.beams) {
-    msg::Beam m;
-    m.triple({beam.triple.x(), beam.triple.y(), beam.triple.z()});
-    m.valid(beam.valid);
-    m.has_cov(false);
-    p.beams().push_back(m);
-  }
-  return p;
-}
-
-msg::SensorInfo info_message(const test::SensorSim& sensor) {
-  msg::SensorInfo info;
-  info.sensor("sim");
-  info.type(msg::SensorType::DVL);
-  info.beam_count(static_cast<uint32_t>(sensor.az_ze_rad.size()));
-  msg::Vector3 lever;
-  lever.x(sensor.model.p_B_S_m.x());
-  lever.y(sensor.model.p_B_S_m.y());
-  lever.z(sensor.model.p_B_S_m.z());
-  info.p_B_S_m(lever);
-  info.beam_width_rad(sensor.model.beam_width_rad);
-  info.range_std_pct(sensor.model.range_std_pct);
-  info.angle_std_pct(sensor.model.angle_std_pct);
-  info.rate_hz(1.0);
-  info.error_model("generic");
-  return info;
-}
-
-dds::StepContext step_of(std::uint64_t k) {
-  dds::StepContext c;
-  c.step = k;
-  c.t = std::chrono::seconds(k);
-  c.t_prev = k == 0 ? c.t : std::chrono::seconds(k - 1);
-  c.step_length = std::chrono::seconds(1);
-  return c;
-}
+dds::StepContext step_of(std::uint64_t k) { return dds::uniform_step(k, std::chrono::seconds(1)); }
 
 TEST(NavAdapter, MapsMessagesToFixesAndSnapshotsAndCountsThem) {
   const test::World world = test::make_world(test::Seabed::kRough, 3);
@@ -90,7 +36,7 @@ TEST(NavAdapter, MapsMessagesToFixesAndSnapshotsAndCountsThem) {
   NavAdapter adapter(config, "nav_pmf");
 
   NavAdapter::Outputs out;
-  const std::vector<msg::SensorInfo> infos = {info_message(sensor)};
+  const std::vector<msg::SensorInfo> infos = {test::sensor_info_message(sensor, msg::SensorType::DVL, 1.0)};
   // Step 0 sees nothing and writes nothing, whatever it is given.
   adapter.step(step_of(0), NavAdapter::Inputs({nav_message(samples[0].nav)}, {ping_message(samples[0].bat)}, infos), out);
   EXPECT_TRUE(out.get<msg::PositionFix>().empty());

@@ -20,6 +20,7 @@
 #include "terrlab_msgs/sensor_info.h"
 #include "terrlab_msgs/vehicle_truth.h"
 #include "tests/terrain_nav/nav_sim.h"
+#include "tests/terrain_nav/sim_messages.h"
 
 using namespace terrlab;
 
@@ -87,21 +88,9 @@ int main(int argc, char** argv) {
     std::size_t next = 0;
     lockstep.run([&](const terrlab::dds::StepContext& step) {
       if (step.step == 0) {
-        msg::SensorInfo info;
+        msg::SensorInfo info = nav::test::sensor_info_message(
+            sensor, sensor_kind == "dvl" ? msg::SensorType::DVL : msg::SensorType::MULTIBEAM, spec.rate_hz);
         info.header().source(node.participant.name);
-        info.sensor("sim");
-        info.type(sensor_kind == "dvl" ? msg::SensorType::DVL : msg::SensorType::MULTIBEAM);
-        info.beam_count(static_cast<uint32_t>(sensor.az_ze_rad.size()));
-        msg::Vector3 lever;
-        lever.x(sensor.model.p_B_S_m.x());
-        lever.y(sensor.model.p_B_S_m.y());
-        lever.z(sensor.model.p_B_S_m.z());
-        info.p_B_S_m(lever);
-        info.beam_width_rad(sensor.model.beam_width_rad);
-        info.range_std_pct(sensor.model.range_std_pct);
-        info.angle_std_pct(sensor.model.angle_std_pct);
-        info.rate_hz(spec.rate_hz);
-        info.error_model("generic");
         info_out.write(info);
         return;
       }
@@ -114,33 +103,9 @@ int main(int argc, char** argv) {
         t.depth_m(spec.depth_m);
         t.heading_rad(s.nav.attitude.heading);
         truth_out.write(t);
-        msg::NavSolution n;
-        n.header().stamp_ns(s.nav.stamp_ns);
-        n.lat_rad(s.nav.lat_rad);
-        n.lon_rad(s.nav.lon_rad);
-        n.depth_m(s.nav.depth_m);
-        n.roll_rad(s.nav.attitude.roll);
-        n.pitch_rad(s.nav.attitude.pitch);
-        n.heading_rad(s.nav.attitude.heading);
-        n.roll_std_rad(s.nav.roll_std_rad);
-        n.pitch_std_rad(s.nav.pitch_std_rad);
-        n.heading_std_rad(s.nav.heading_std_rad);
-        n.depth_std_m(s.nav.depth_std_m);
-        n.north_std_m(100.0);
-        n.east_std_m(100.0);
-        n.cov_NE_m2({1e4, 0.0, 0.0, 1e4});
+        msg::NavSolution n = nav::test::nav_message(s.nav);
         nav_out.write(n);
-        msg::BathyPing p;
-        p.header().stamp_ns(s.bat.stamp_ns);
-        p.sensor("sim");
-        p.geometry(msg::BeamGeometry::RANGE_B);
-        for (const nav::BatBeam& b : s.bat.beams) {
-          msg::Beam mb;
-          mb.triple({b.triple.x(), b.triple.y(), b.triple.z()});
-          mb.valid(b.valid);
-          mb.has_cov(false);
-          p.beams().push_back(mb);
-        }
+        msg::BathyPing p = nav::test::ping_message(s.bat);
         ping_out.write(p);
       }
     });

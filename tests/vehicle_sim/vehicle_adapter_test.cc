@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/dds/step_context.h"
 #include "common/core/rotations.h"
 #include "tests/vehicle_sim/test_vehicle.h"
 #include "vehicle_sim/node/vehicle_adapter.h"
@@ -18,14 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-dds::StepContext step_of(std::uint64_t k) {
-  dds::StepContext c;
-  c.step = k;
-  c.t = std::chrono::milliseconds(100 * k);
-  c.t_prev = k == 0 ? c.t : std::chrono::milliseconds(100 * (k - 1));
-  c.step_length = std::chrono::milliseconds(100);
-  return c;
-}
+dds::StepContext step_of(std::uint64_t k) { return dds::uniform_step(k, std::chrono::milliseconds(100)); }
 
 VehicleAdapter::Config dynamics_config(SteerOn steer_on) {
   VehicleAdapter::Config c;
