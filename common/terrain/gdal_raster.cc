@@ -91,15 +91,30 @@ std::pair<ZConvention, std::string> detect_z_convention(GDALDataset& dataset, GD
   return {ZConvention::kElevation, "no sign metadata: GDAL/GMT convention, elevation positive up"};
 }
 
+void read_rows(const std::string& path, GDALRasterBand& band, int width, int row_first, int rows, float* out) {
+  CPLErrorReset();
+  const CPLErr err = band.RasterIO(GF_Read, 0, row_first, width, rows, out, width, rows, GDT_Float32, 0, 0, nullptr);
+  if (err != CE_None) {
+    throw TerrainError(path + ": cannot read band " + std::to_string(band.GetBand()) + " rows " +
+                       std::to_string(row_first) + "-" + std::to_string(row_first + rows - 1) +
+                       " (truncated or corrupt file?): " + gdal_last_error());
+  }
+}
+
 /// Read a band as float, applying scale/offset and mapping nodata to NaN.
 std::vector<float> read_band(const std::string& path, GDALRasterBand& band, int width, int height) {
-  std::vector<float> values(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-  CPLErrorReset();
-  const CPLErr err = band.RasterIO(GF_Read, 0, 0, width, height, values.data(), width, height, GDT_Float32, 0, 0,
-                                   nullptr);
-  if (err != CE_None) {
-    throw TerrainError(path + ": cannot read band " + std::to_string(band.GetBand()) +
-                       " (truncated or corrupt file?): " + gdal_last_error());
+  // In strips of about 4 MB, the buffer growing with what was read: a header that claims more rows than the
+  // file holds (a truncated or corrupt grid) fails at its last real row, not after width x height floats were
+  // allocated for it (found by tests/fuzz/dtm_fuzzer). Growth by at most doubling keeps the peak at 1.5x the band.
+  const std::size_t total = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const int strip_rows = std::max(1, (1 << 20) / width);
+  std::vector<float> values;
+  for (int row = 0; row < height; row += strip_rows) {
+    const int rows = std::min(strip_rows, height - row);
+    const std::size_t needed = static_cast<std::size_t>(row + rows) * static_cast<std::size_t>(width);
+    if (values.capacity() < needed) values.reserve(std::min(total, std::max(needed, 2 * values.capacity())));
+    values.resize(needed);
+    read_rows(path, band, width, row, rows, values.data() + static_cast<std::size_t>(row) * width);
   }
   int has_nodata = 0;
   const double nodata = band.GetNoDataValue(&has_nodata);
@@ -142,6 +157,13 @@ Raster read_raster(const std::string& path, const RasterReadOptions& options) {
   if (r.width < 2 || r.height < 2) {
     throw TerrainError(path + ": raster is " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                        ", need at least 2x2 cells");
+  }
+  if (static_cast<double>(r.width) * static_cast<double>(r.height) > options.max_cells) {
+    std::ostringstream msg;
+    msg << path << ": raster claims " << r.width << " x " << r.height << " cells ("
+        << 4.0 * r.width * r.height / 1e9 << " GB a band as float32), more than the " << options.max_cells
+        << " cells read at most (corrupt header, or cut the DTM to the mission area first)";
+    throw TerrainError(msg.str());
   }
   const OGRSpatialReference* srs = dataset->GetSpatialRef();
   if (srs == nullptr || srs->IsEmpty()) {

@@ -17,13 +17,19 @@ struct RasterReadOptions {
   ZConvention z_convention = ZConvention::kAuto;
   /// Read a per-cell uncertainty band as node std when the file has one (BAG "uncertainty").
   bool read_uncertainty = true;
+  /// Largest band read, in cells (each band is held as float32: 4 bytes a cell, so 1.6 GB at the
+  /// default 4e8, a 20000 x 20000 DTM). A header that claims more is refused before anything is
+  /// allocated: a corrupt or hostile file must not take the machine's memory.
+  double max_cells = 4e8;
 };
 
 /// Read one raster file that GDAL understands (GeoTIFF, ESRI ASCII grid, netCDF/GMT grid, BAG, ...),
 /// applying the band's scale/offset and nodata value.
 ///
 /// Throws TerrainError naming the file when it cannot be opened, is not a raster, cannot be read
-/// (truncated), has no CRS, has a degenerate geotransform, or holds no valid cell.
+/// (truncated), has no CRS, has a degenerate geotransform, holds no valid cell, or claims more than
+/// options.max_cells cells. A file that claims more rows than it holds fails at its last real row, with
+/// only the rows read so far allocated.
 /// GDAL's own messages are captured into the exception, never printed.
 Raster read_raster(const std::string& path, const RasterReadOptions& options = {});
 

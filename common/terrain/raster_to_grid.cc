@@ -242,6 +242,13 @@ Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options) 
         << deast_m << " m";
     throw TerrainError(msg.str());
   }
+  if (static_cast<double>(rows) * static_cast<double>(cols) > options.max_nodes) {
+    std::ostringstream msg;
+    msg << raster.source << ": a grid of " << rows << " x " << cols << " nodes at " << dnorth_m << " x " << deast_m
+        << " m over the raster is more than the " << options.max_nodes
+        << " nodes laid at most (a coarser spacing, or a window over the mission area)";
+    throw TerrainError(msg.str());
+  }
   GridGeometry geometry;
   geometry.north0_m = north0_m + row_first * dnorth_m;
   geometry.east0_m = east0_m + col_first * deast_m;

@@ -35,6 +35,9 @@ struct GridFromRasterOptions {
   std::optional<NorthEastBounds> window;
   /// Node std when the raster has no per-cell uncertainty band.
   double node_std_m = 0.0;
+  /// Most nodes laid (after the window): a sheared or tiny-spaced lattice over a small raster is refused
+  /// before its nodes are allocated (about 30 bytes a node while resampling).
+  double max_nodes = 4e8;
 };
 
 /// Resample a raster (any CRS) onto a regular grid in a local N/E frame.
@@ -45,7 +48,8 @@ struct GridFromRasterOptions {
 /// exact every 16 nodes and interpolated in between to within 1e-4 cells, checked per block);
 /// a node touching a nodata cell stays nodata. A per-cell uncertainty band, if any, is
 /// resampled the same way into a per-node std.
-/// Throws TerrainError if the rectangle is empty or holds fewer than 2x2 nodes, or (without a
+/// Throws TerrainError if the rectangle is empty, holds fewer than 2x2 nodes or more than
+/// options.max_nodes, or (without a
 /// window) if no node has data; a window wholly in a hole gives an all-nodata grid.
 Grid raster_to_grid(const Raster& raster, const GridFromRasterOptions& options = {});
 

@@ -68,8 +68,14 @@ void fuzz_raster(const std::string& path, const uint8_t* data, std::size_t size)
   if (f == nullptr) return;
   VSIFCloseL(f);
   try {
-    const auto raster = terrlab::terrain::read_raster(path);
-    (void)terrlab::terrain::raster_to_grid(raster);
+    // 10^7 cells at most (40 MB a band): the limits are part of what is fuzzed, and a legitimately big
+    // raster is not work for one input under ASan's 2 GB RSS limit.
+    terrlab::terrain::RasterReadOptions read_options;
+    read_options.max_cells = 1e7;
+    const auto raster = terrlab::terrain::read_raster(path, read_options);
+    terrlab::terrain::GridFromRasterOptions grid_options;
+    grid_options.max_nodes = 1e7;
+    (void)terrlab::terrain::raster_to_grid(raster, grid_options);
   } catch (const terrlab::terrain::TerrainError&) {
   }
   VSIUnlink(path.c_str());

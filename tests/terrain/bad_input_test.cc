@@ -83,6 +83,41 @@ TEST(BadInput, LibraryNamesTheFileAndTheReason) {
   }
 }
 
+/// The header of an ESRI ASCII grid that claims cols x rows, followed by only `rows_written` rows of data.
+std::string short_ascii_grid(int cols, int rows, int rows_written) {
+  std::string s = "ncols " + std::to_string(cols) + "\nnrows " + std::to_string(rows) +
+                  "\nxllcorner 517395.0\nyllcorner 4653795.0\ncellsize 10.0\nNODATA_value -9999\n";
+  for (int r = 0; r < rows_written; ++r) {
+    for (int c = 0; c < cols; ++c) s += (c + 1 < cols ? "-20 " : "-20\n");
+  }
+  return s;
+}
+
+// A corrupt header must not take the machine's memory: 60000 x 54900 cells (13 GB as float32) from a file
+// of 100 bytes was allocated before the read failed (dtm_fuzzer, CI). It is refused by its size alone.
+TEST(BadInput, HeaderClaimingMoreCellsThanTheLimitIsRefusedByName) {
+  TempDir dir{"bad_input_huge"};
+  const std::string path = dir.write("huge.asc", short_ascii_grid(60000, 54900, 0) + "-20 -21 -22\n");
+  dir.write("huge.prj", utm31n_esri_prj());
+  expect_terrain_error(path, "60000 x 54900 cells");
+  RasterReadOptions small;
+  small.max_cells = 99;
+  const std::string ok = dir.write("ten_by_ten.asc", testing::ascii_grid(10, 10, -20.0));
+  dir.write("ten_by_ten.prj", utm31n_esri_prj());
+  EXPECT_THROW(read_raster(ok, small), TerrainError);
+  small.max_cells = 100;
+  EXPECT_NO_THROW(read_raster(ok, small));
+}
+
+// Under the limit, a file that holds fewer rows than it claims fails at the strip that runs past its end,
+// named.
+TEST(BadInput, TextGridWithFewerRowsThanItsHeaderFailsOnTheLastRow) {
+  TempDir dir{"bad_input_short"};
+  const std::string path = dir.write("short.asc", short_ascii_grid(20, 1000, 3));
+  dir.write("short.prj", utm31n_esri_prj());
+  expect_terrain_error(path, "rows 0-999");
+}
+
 struct CliResult {
   int exit_code = -1;
   std::string out;
