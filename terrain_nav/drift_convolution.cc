@@ -108,4 +108,49 @@ void convolve_fft(std::vector<double>& p, int rows, int cols, const Eigen::Matri
   }
 }
 
+void convolve_small(std::vector<double>& p, int rows, int cols, const Eigen::Matrix2d& Q) {
+  const double qnn = std::max(Q(0, 0), 0.0), qee = std::max(Q(1, 1), 0.0);
+  if (qnn + qee <= 0) return;
+  const int passes = std::max(1, static_cast<int>(std::ceil(qnn + qee)));
+  const double nn = qnn / passes, ee = qee / passes;
+  const double ne = std::clamp(0.5 * (Q(0, 1) + Q(1, 0)) / passes, -std::min(nn, ee), std::min(nn, ee));
+  const double corner = 0.5 * std::abs(ne), north = 0.5 * (nn - std::abs(ne)), east = 0.5 * (ee - std::abs(ne));
+  const double centre = 1.0 - 2.0 * (corner + north + east);
+  // w(di, dj) for di, dj in {-1, 0, 1}: the corners (1, 1) and (-1, -1) carry a positive correlation.
+  const double w[3][3] = {{ne > 0 ? corner : 0.0, north, ne < 0 ? corner : 0.0},
+                          {east, centre, east},
+                          {ne < 0 ? corner : 0.0, north, ne > 0 ? corner : 0.0}};
+  std::vector<double> in(p.size());
+  for (int pass = 0; pass < passes; ++pass) {
+    in.swap(p);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        double s = 0;
+        for (int di = -1; di <= 1; ++di) {
+          const int si = i - di;
+          if (si < 0 || si >= rows) continue;
+          for (int dj = -1; dj <= 1; ++dj) {
+            const int sj = j - dj;
+            if (sj < 0 || sj >= cols) continue;
+            s += w[di + 1][dj + 1] * in[static_cast<std::size_t>(si * cols + sj)];
+          }
+        }
+        p[static_cast<std::size_t>(i * cols + j)] = s;
+      }
+    }
+  }
+}
+
+void convolve_drift(std::vector<double>& p, int rows, int cols, const Eigen::Matrix2d& Qc, DriftConvolution how) {
+  const bool correlated = std::abs(Qc(0, 1)) > 1e-9 * std::sqrt(Qc(0, 0) * Qc(1, 1) + 1e-300);
+  const bool fft = how == DriftConvolution::kFft || (how == DriftConvolution::kAuto && correlated);
+  if (!fft) {
+    convolve_separable(p, rows, cols, std::sqrt(std::max(Qc(0, 0), 0.0)), std::sqrt(std::max(Qc(1, 1), 0.0)));
+  } else if (std::min(Qc(0, 0), Qc(1, 1)) >= 1.0) {
+    convolve_fft(p, rows, cols, Qc);
+  } else {
+    convolve_small(p, rows, cols, Qc);
+  }
+}
+
 }  // namespace terrlab::nav

@@ -41,6 +41,8 @@ Eigen::Matrix3d PcrbRecursion::bound() const {
   return 0.5 * (P + P.transpose());
 }
 
+int slope_bin(double slope) { return slope < 0.1 ? 0 : slope < 0.3 ? 1 : 2; }
+
 BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_true, const terrain::Map& map,
                                  const EstimatorConfig& config, const terrain::Map* gradient_map) {
   BeamInformation info;
@@ -50,7 +52,7 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
     pts[b] = {p_true.north_m + meas.beams[b].d_N_m.x(), p_true.east_m + meas.beams[b].d_N_m.y()};
   }
   terrain::MapSamples s;
-  map.query_batch(pts, terrain::MapFields::kStd | terrain::MapFields::kGradient, s);
+  map.query_batch(pts, terrain::MapFields::kDepth | terrain::MapFields::kStd | terrain::MapFields::kGradient, s);
   if (gradient_map != nullptr) {
     terrain::MapSamples g;
     gradient_map->query_batch(pts, terrain::MapFields::kGradient, g);
@@ -71,6 +73,7 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
   const double fold = integrate_common ? 0.0 : meas.common_var_m2;
   Eigen::Vector3d u = Eigen::Vector3d::Zero();  // sum of w h (relative profiles, common level)
   double w_sum = 0.0;
+  double e_over_var = 0.0, inv_var_sum = 0.0;  // the calibration's Woodbury sums
   for (std::size_t b = 0; b < nb; ++b) {
     if (s.status[b] != terrain::MapStatus::kOk) {
       ++info.off_map;
@@ -88,6 +91,24 @@ BeamInformation beam_information(const Meas& meas, const terrain::NorthEast& p_t
     u += w * h;
     w_sum += w;
     ++info.beams;
+    const double e = meas.bottom_depth_m(b) - s.depth_m[b];
+    const double level = integrate_common ? meas.common_var_m2 : 0.0;
+    e_over_var += e / var;
+    inv_var_sum += 1.0 / var;
+    info.nis += e * e / var;
+    info.residual_sum_m += e;
+    const int bin = slope_bin(std::hypot(h.x(), h.y()));
+    info.z2_sum[bin] += e * e / (var + level);
+    ++info.z2_beams[bin];
+  }
+  // e^T R^-1 e with R = D + c 1 1^T (Woodbury), as the likelihood integrates the common level; a relative
+  // profile fits its level to each update (one degree of freedom less).
+  info.nis_dof = static_cast<double>(info.beams);
+  if (config.profile != ProfileMode::kAbsolute && info.beams > 0) {
+    info.nis -= e_over_var * e_over_var / inv_var_sum;
+    info.nis_dof -= 1.0;
+  } else if (integrate_common && info.beams > 0) {
+    info.nis -= meas.common_var_m2 * e_over_var * e_over_var / (1.0 + meas.common_var_m2 * inv_var_sum);
   }
   if (config.profile != ProfileMode::kAbsolute && w_sum > 0.0) {
     // The level of a relative profile is a nuisance parameter of each update: its Schur complement.
@@ -165,6 +186,11 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
   e.stamp_ns = meas->stamp_ns;
   e.bound_NE_m2 = recursion_.bound().topLeftCorner<2, 2>();
   e.beams = info.beams;
+  e.nis_at_truth = info.nis;
+  e.nis_dof = info.nis_dof;
+  e.z2_sum = info.z2_sum;
+  e.z2_beams = info.z2_beams;
+  e.residual_sum_m = info.residual_sum_m;
   return e;
 }
 

@@ -23,6 +23,7 @@
 /// rejection is not applied (the bound assumes every beam is a good one). Relative profiles (paper §V.D)
 /// treat each update's level as an unknown nuisance: J_z is the Schur complement with that level removed
 /// (exact for relative_mean, used for relative_median too).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -58,11 +59,28 @@ class PcrbRecursion {
 
 /// Fisher information of one update's beams about (north, east, depth bias), at the true vehicle
 /// position p_true_NE (the Map's frame): footprints p_true + d_N of each beam.
+/// The slope bins of the calibration (the referee's: under 0.1, 0.1-0.3, above 0.3).
+inline constexpr int kSlopeBins = 3;
+int slope_bin(double slope);
+
 struct BeamInformation {
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   std::size_t beams = 0;          ///< beams that contributed
   std::size_t off_map = 0;        ///< footprints outside the DTM or on a hole: no information
   std::size_t no_gradient = 0;    ///< on the DTM but the Map gave no finite gradient: bound unknown
+  /// The measurement model's calibration at the truth: with the vehicle where it truly is, the residual
+  /// e_b = measured bottom depth - the filters' DTM at the footprint has the variance the filters claim
+  /// (R = diag(var_b) + c 1 1^T with the common level c, as the likelihood integrates it) if the model is
+  /// right, whatever the filter does: nis = e^T R^-1 e has mean `beams`. Above: the filters are told the
+  /// beams are better than they are; below: worse. It does not see errors that repeat from update to
+  /// update (DTM nodes read again); the NEES does.
+  double nis = 0.0;
+  /// Its degrees of freedom: `beams`, less one where the level is a nuisance of each update (relative profiles).
+  double nis_dof = 0.0;
+  /// Per slope bin (|gradient| at the footprint): sum of e_b^2 / (var_b + c) and the beams.
+  std::array<double, kSlopeBins> z2_sum{};
+  std::array<std::size_t, kSlopeBins> z2_beams{};
+  double residual_sum_m = 0.0;    ///< sum of e_b (the sign of a bias)
 };
 
 /// `config` gives extra_std_m, the pdf (Gaussian / Student-t), the profile mode and whether the depth
@@ -78,6 +96,12 @@ struct PcrbEpoch {
   std::int64_t stamp_ns = 0;
   Eigen::Matrix2d bound_NE_m2 = Eigen::Matrix2d::Zero();  ///< horizontal block of J^-1
   std::size_t beams = 0;                                  ///< beams that contributed at this update
+  /// The update's calibration at the truth (BeamInformation).
+  double nis_at_truth = 0.0;
+  double nis_dof = 0.0;
+  std::array<double, kSlopeBins> z2_sum{};
+  std::array<std::size_t, kSlopeBins> z2_beams{};
+  double residual_sum_m = 0.0;
 };
 
 /// The PCRB of one estimator along the true track: TerrainNavigator's processing (the same input

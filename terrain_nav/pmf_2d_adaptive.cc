@@ -16,7 +16,7 @@ void Pmf2dAdaptive::do_reset(const Prior& prior) {
 
 void Pmf2dAdaptive::adapt() {
   const Eigen::Vector2d m = f_.grid.mean();
-  const Eigen::Matrix2d P = f_.grid.covariance(m) - f_.grid.pending_Q;
+  const Eigen::Matrix2d P = f_.grid.covariance(m);
   const int n = config_.adaptive_cells;
   const double min_half = 0.5 * (n - 1) * config_.adaptive_min_cell_m;
   const double cur_hn = 0.5 * (n - 1) * f_.grid.cells.dnorth_m, cur_he = 0.5 * (n - 1) * f_.grid.cells.deast_m;
@@ -26,7 +26,7 @@ void Pmf2dAdaptive::adapt() {
     if (leaking) h = std::max(h, 1.5 * cur);
     return std::clamp(h, min_half, config_.half_width_m);
   };
-  const double hn = half(P(0, 0) + f_.grid.pending_Q(0, 0), cur_hn), he = half(P(1, 1) + f_.grid.pending_Q(1, 1), cur_he);
+  const double hn = half(P(0, 0), cur_hn), he = half(P(1, 1), cur_he);
   const Eigen::Vector2d c(f_.grid.cells.north0_m + cur_hn, f_.grid.cells.east0_m + cur_he);
   const bool resize = std::abs(hn / cur_hn - 1.0) > 0.25 || std::abs(he / cur_he - 1.0) > 0.25;
   const bool moved = std::abs(m.x() - c.x()) > 2 * f_.grid.cells.dnorth_m || std::abs(m.y() - c.y()) > 2 * f_.grid.cells.deast_m;

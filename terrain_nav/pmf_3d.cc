@@ -24,34 +24,23 @@ void Pmf3d::do_reset(const Prior& prior) {
     for (std::size_t c = 0; c < nc; ++c) s += mass_[static_cast<std::size_t>(k) * nc + c] = pk * g.mass[c];
   }
   for (double& v : mass_) v /= s;
-  pending_Q_.setZero();
 }
 
 void Pmf3d::do_predict(const Eigen::Matrix3d& Q) {
-  pending_Q_ += Q;
   const double dn = cells_.dnorth_m, de = cells_.deast_m;
-  const Eigen::Matrix2d Qc{{pending_Q_(0, 0) / (dn * dn), pending_Q_(0, 1) / (dn * de)},
-                           {pending_Q_(1, 0) / (dn * de), pending_Q_(1, 1) / (de * de)}};
-  const bool correlated = std::abs(Qc(0, 1)) > 1e-9 * std::sqrt(Qc(0, 0) * Qc(1, 1) + 1e-300);
-  const bool fft = config_.convolution == DriftConvolution::kFft || (config_.convolution == DriftConvolution::kAuto && correlated);
-  if (fft && std::min(Qc(0, 0), Qc(1, 1)) < 1.0) return;
+  const Eigen::Matrix2d Qc{{Q(0, 0) / (dn * dn), Q(0, 1) / (dn * de)}, {Q(1, 0) / (dn * de), Q(1, 1) / (de * de)}};
   const std::size_t nc = cells_.size();
   std::vector<double> layer(nc);
   for (int k = 0; k < nz_; ++k) {
     std::copy_n(mass_.begin() + static_cast<std::ptrdiff_t>(k * nc), nc, layer.begin());
-    if (fft) {
-      convolve_fft(layer, cells_.n_north, cells_.n_east, Qc);
-    } else {
-      convolve_separable(layer, cells_.n_north, cells_.n_east, std::sqrt(std::max(Qc(0, 0), 0.0)), std::sqrt(std::max(Qc(1, 1), 0.0)));
-    }
+    convolve_drift(layer, cells_.n_north, cells_.n_east, Qc, config_.convolution);
     std::copy(layer.begin(), layer.end(), mass_.begin() + static_cast<std::ptrdiff_t>(k * nc));
   }
   // Depth axis: each cell's column of layers.
-  convolve_axis(mass_, nz_, static_cast<int>(nc), static_cast<int>(nc), 1, std::sqrt(std::max(pending_Q_(2, 2), 0.0)) / dz_);
+  convolve_axis(mass_, nz_, static_cast<int>(nc), static_cast<int>(nc), 1, std::sqrt(std::max(Q(2, 2), 0.0)) / dz_);
   double s = 0;
   for (double v : mass_) s += v;
   for (double& v : mass_) v /= s;
-  pending_Q_.setZero();
 }
 
 UpdateReport Pmf3d::do_update(const Meas& meas, const terrain::Map& map) {
@@ -141,7 +130,6 @@ PointMassGrid Pmf3d::marginal() const {
   for (int k = 0; k < nz_; ++k) {
     for (std::size_t c = 0; c < nc; ++c) g.mass[c] += mass_[static_cast<std::size_t>(k) * nc + c];
   }
-  g.pending_Q = pending_Q_.topLeftCorner<2, 2>();
   return g;
 }
 
@@ -167,7 +155,7 @@ Estimate Pmf3d::do_estimate() const {
     for (std::size_t c = 0; c < nc; ++c) cross += mass_[static_cast<std::size_t>(k) * nc + c] * d * (g.position(c) - e.delta_NE_m);
   }
   e.depth_bias_m = mb;
-  e.depth_bias_std_m = std::sqrt(vb + dz_ * dz_ / 12.0 + pending_Q_(2, 2));
+  e.depth_bias_std_m = std::sqrt(vb + dz_ * dz_ / 12.0);
   e.depth_is_state = true;
   e.cov_NE_bias = cross;
   e.beams_used = beams_used_;

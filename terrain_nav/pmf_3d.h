@@ -35,7 +35,6 @@ class Pmf3d final : public Estimator {
   int nz_ = 0;
   double dz_ = 1.0;
   std::vector<double> mass_;  ///< [layer * cells + cell]
-  Eigen::Matrix3d pending_Q_ = Eigen::Matrix3d::Zero();
   GridLikelihood lik_;
   std::size_t beams_used_ = 0;
 };

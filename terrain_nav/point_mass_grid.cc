@@ -16,7 +16,6 @@ void PointMassGrid::layout(const Eigen::Vector2d& c, double hn, double he, int n
   const double dn = 2.0 * hn / (n - 1), de = 2.0 * he / (n - 1);
   cells = terrain::OffsetGrid{c.x() - hn, c.y() - he, dn, de, n, n};
   mass.assign(cells.size(), 0.0);
-  pending_Q.setZero();
 }
 
 Eigen::Vector2d PointMassGrid::position(std::size_t k) const {
@@ -65,21 +64,9 @@ bool PointMassGrid::multiply(const std::vector<double>& ll) {
 }
 
 void PointMassGrid::convolve(const Eigen::Matrix2d& Q, DriftConvolution how) {
-  pending_Q += Q;
-  const Eigen::Matrix2d Qc{{pending_Q(0, 0) / (cells.dnorth_m * cells.dnorth_m),
-                            pending_Q(0, 1) / (cells.dnorth_m * cells.deast_m)},
-                           {pending_Q(1, 0) / (cells.dnorth_m * cells.deast_m),
-                            pending_Q(1, 1) / (cells.deast_m * cells.deast_m)}};
-  const bool correlated = std::abs(Qc(0, 1)) > 1e-9 * std::sqrt(Qc(0, 0) * Qc(1, 1) + 1e-300);
-  const bool fft = how == DriftConvolution::kFft || (how == DriftConvolution::kAuto && correlated);
-  if (fft) {
-    if (std::min(Qc(0, 0), Qc(1, 1)) < 1.0) return;  // too small for a sampled kernel yet
-    convolve_fft(mass, cells.n_north, cells.n_east, Qc);
-  } else {
-    convolve_separable(mass, cells.n_north, cells.n_east, std::sqrt(std::max(Qc(0, 0), 0.0)),
-                       std::sqrt(std::max(Qc(1, 1), 0.0)));
-  }
-  pending_Q.setZero();
+  const Eigen::Matrix2d Qc{{Q(0, 0) / (cells.dnorth_m * cells.dnorth_m), Q(0, 1) / (cells.dnorth_m * cells.deast_m)},
+                           {Q(1, 0) / (cells.dnorth_m * cells.deast_m), Q(1, 1) / (cells.deast_m * cells.deast_m)}};
+  convolve_drift(mass, cells.n_north, cells.n_east, Qc, how);
   normalise();
 }
 
@@ -96,7 +83,7 @@ Eigen::Matrix2d PointMassGrid::covariance(const Eigen::Vector2d& about) const {
     const Eigen::Vector2d d = position(k) - about;
     P += mass[k] * d * d.transpose();
   }
-  return P + pending_Q;
+  return P;
 }
 
 std::size_t PointMassGrid::argmax() const {
@@ -159,10 +146,8 @@ void PointMassGrid::resample_to(const terrain::OffsetGrid& t) {
     const int j = std::clamp(static_cast<int>(std::lround((x.y() - t.east0_m) / t.deast_m)), 0, t.n_east - 1);
     out[static_cast<std::size_t>(i * t.n_east + j)] = 1.0;
   }
-  const Eigen::Matrix2d pq = pending_Q;
   cells = t;
   mass.swap(out);
-  pending_Q = pq;
   normalise();
 }
 

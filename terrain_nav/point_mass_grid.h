@@ -27,13 +27,12 @@ class PointMassGrid {
   /// mass *= exp(loglik); normalise. Returns false (mass untouched) if every product underflows.
   bool multiply(const std::vector<double>& loglik);
   void normalise();
-  /// Applies drift Q (m^2, north/east) by convolution; drift below 1 cell in the FFT path is
-  /// accumulated in pending_Q and applied once it is large enough.
+  /// Applies drift Q (m^2, north/east) by convolution, now, whatever its size (convolve_drift).
   void convolve(const Eigen::Matrix2d& Q_m2, DriftConvolution how);
 
   Eigen::Vector2d position(std::size_t k) const;
   Eigen::Vector2d mean() const;
-  /// Second moment about `about` (plus the not yet applied drift).
+  /// Second moment about `about`.
   Eigen::Matrix2d covariance(const Eigen::Vector2d& about) const;
   std::size_t argmax() const;
   /// Adds d to every cell position (the mass moves with its cells).
@@ -51,8 +50,6 @@ class PointMassGrid {
   Snapshot snapshot() const;
   /// Probability in the outermost ring of cells (how much may have leaked out).
   double edge_mass() const;
-
-  Eigen::Matrix2d pending_Q = Eigen::Matrix2d::Zero();
 };
 
 /// Estimate from a PMF grid: MMSE or ML, covariance about it.

@@ -1,6 +1,7 @@
 #include "scenarios/runner/pcrb_outputs.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <future>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include <boost/math/distributions/chi_squared.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
@@ -96,11 +98,12 @@ std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& na
 
 void write_csv(const fs::path& file, const std::vector<nav::PcrbEpoch>& epochs) {
   std::ofstream out(file);
-  out << "t_s,pcrb_nn_m2,pcrb_ne_m2,pcrb_ee_m2,pcrb_sigma_m,beams\n";
+  out << "t_s,pcrb_nn_m2,pcrb_ne_m2,pcrb_ee_m2,pcrb_sigma_m,beams,nis_at_truth,nis_dof\n";
   for (const auto& e : epochs) {
     const Eigen::Matrix2d& B = e.bound_NE_m2;
     out << fmt::format("{:.9f}", static_cast<double>(e.stamp_ns) * 1e-9) << ',' << num(B(0, 0)) << ',' << num(B(0, 1))
-        << ',' << num(B(1, 1)) << ',' << num(std::sqrt(std::max(0.0, B.trace()))) << ',' << e.beams << '\n';
+        << ',' << num(B(1, 1)) << ',' << num(std::sqrt(std::max(0.0, B.trace()))) << ',' << e.beams << ','
+        << num(e.nis_at_truth) << ',' << num(e.nis_dof) << '\n';
   }
   out.flush();
   if (!out) throw std::runtime_error("cannot write " + file.string());
@@ -111,6 +114,43 @@ ordered_json json_of(const std::optional<double>& v) {
 }
 
 }  // namespace
+
+ordered_json measurement_at_truth(const std::vector<nav::PcrbEpoch>& epochs) {
+  double nis = 0.0, dof = 0.0, residual = 0.0;
+  std::size_t beams = 0;
+  std::array<double, nav::kSlopeBins> z2{};
+  std::array<std::size_t, nav::kSlopeBins> z2_beams{};
+  for (const auto& e : epochs) {
+    nis += e.nis_at_truth;
+    dof += e.nis_dof;
+    residual += e.residual_sum_m;
+    beams += e.beams;
+    for (int k = 0; k < nav::kSlopeBins; ++k) {
+      z2[k] += e.z2_sum[k];
+      z2_beams[k] += e.z2_beams[k];
+    }
+  }
+  ordered_json out;
+  out["updates"] = epochs.size();
+  out["beams"] = beams;
+  out["nis_per_dof"] = json_of(dof > 0 ? std::optional<double>(nis / dof) : std::nullopt);
+  if (dof > 0) {
+    // The 95 % band of a chi-square with `dof` degrees of freedom, divided by dof (the referee's band).
+    const boost::math::chi_squared chi2(dof);
+    out["nis_per_dof_band_95"] = {boost::math::quantile(chi2, 0.025) / dof, boost::math::quantile(chi2, 0.975) / dof};
+  } else {
+    out["nis_per_dof_band_95"] = nullptr;
+  }
+  out["mean_residual_m"] = json_of(beams > 0 ? std::optional<double>(residual / beams) : std::nullopt);
+  const char* names[nav::kSlopeBins] = {"under_0.1", "0.1_to_0.3", "over_0.3"};
+  ordered_json bins;
+  for (int k = 0; k < nav::kSlopeBins; ++k) {
+    bins[names[k]] = {{"z2_mean", json_of(z2_beams[k] > 0 ? std::optional<double>(z2[k] / z2_beams[k]) : std::nullopt)},
+                      {"beams", z2_beams[k]}};
+  }
+  out["z2_by_slope"] = bins;
+  return out;
+}
 
 PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std::vector<eval::ErrorSample>& errors,
                            double burn_in_s) {
@@ -151,6 +191,7 @@ void add_pcrb(const fs::path& run_dir, const RecordedRun& run, const std::vector
   for (auto& [name, entry] : estimators.items()) {
     entry["pcrb_rms_m"] = nullptr;
     entry["efficiency"] = nullptr;
+    entry["measurement_at_truth"] = nullptr;
     fs::remove(run_dir / ("pcrb_" + name + ".csv"));  // a bound of an earlier evaluation must not outlive its figures
     Job& job = jobs[name];
     const fs::path config_file = run_dir / "config" / ("nav_" + name + ".yaml");
@@ -198,6 +239,7 @@ void add_pcrb(const fs::path& run_dir, const RecordedRun& run, const std::vector
     if (!job.problem.empty()) spdlog::warn("pcrb: estimator '{}': no bound: {}", name, job.problem);
     if (!epochs) continue;
     write_csv(run_dir / ("pcrb_" + name + ".csv"), *epochs);
+    entry["measurement_at_truth"] = measurement_at_truth(*epochs);
     const auto fix_errors = errors.find(name);
     if (fix_errors == errors.end()) continue;
     const PcrbSummary s = summarize_pcrb(*epochs, fix_errors->second, burn_in_s);

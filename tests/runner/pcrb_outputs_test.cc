@@ -54,3 +54,42 @@ TEST(PcrbSummary, FixesBeforeTheFirstBoundAreLeftOut) {
 
 }  // namespace
 }  // namespace terrlab::runner
+
+namespace terrlab::runner {
+namespace {
+
+// measurement_at_truth sums the updates' NIS over their degrees of freedom, gives the chi-square band of
+// that sum, the mean residual per beam and the slope bins; an estimator without dof has nulls.
+TEST(MeasurementAtTruth, SumsTheUpdatesAndBinsTheBeams) {
+  nav::PcrbEpoch a = epoch(kS, 1.0), b = epoch(2 * kS, 1.0);
+  a.beams = 3;
+  a.nis_at_truth = 6.0;
+  a.nis_dof = 3.0;
+  a.residual_sum_m = 0.3;
+  a.z2_sum = {1.0, 2.0, 0.0};
+  a.z2_beams = {1, 2, 0};
+  b.beams = 1;
+  b.nis_at_truth = 2.0;
+  b.nis_dof = 1.0;
+  b.residual_sum_m = -0.1;
+  b.z2_sum = {0.0, 0.0, 5.0};
+  b.z2_beams = {0, 0, 1};
+  const auto j = measurement_at_truth({a, b});
+  EXPECT_EQ(j["updates"].get<int>(), 2);
+  EXPECT_EQ(j["beams"].get<int>(), 4);
+  EXPECT_DOUBLE_EQ(j["nis_per_dof"].get<double>(), 2.0);
+  // chi-square(4): 0.484 and 11.14 at 2.5 % and 97.5 %, over 4.
+  EXPECT_NEAR(j["nis_per_dof_band_95"][0].get<double>(), 0.4844 / 4, 1e-3);
+  EXPECT_NEAR(j["nis_per_dof_band_95"][1].get<double>(), 11.143 / 4, 1e-3);
+  EXPECT_DOUBLE_EQ(j["mean_residual_m"].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(j["z2_by_slope"]["under_0.1"]["z2_mean"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["z2_by_slope"]["0.1_to_0.3"]["z2_mean"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["z2_by_slope"]["over_0.3"]["z2_mean"].get<double>(), 5.0);
+  EXPECT_EQ(j["z2_by_slope"]["over_0.3"]["beams"].get<int>(), 1);
+  const auto none = measurement_at_truth({});
+  EXPECT_TRUE(none["nis_per_dof"].is_null());
+  EXPECT_TRUE(none["z2_by_slope"]["under_0.1"]["z2_mean"].is_null());
+}
+
+}  // namespace
+}  // namespace terrlab::runner

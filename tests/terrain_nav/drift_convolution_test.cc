@@ -37,7 +37,7 @@ TEST(DriftConvolution, FftEqualsKalmanPredictionWithCorrelatedDrift) {
   EXPECT_NEAR((g.mean() - Eigen::Vector2d(10.0, -5.0)).norm(), 0.0, 1e-6);
 }
 
-TEST(DriftConvolution, SmallFftDriftIsAccumulatedUntilItSpansACell) {
+TEST(DriftConvolution, SmallCorrelatedDriftsAddUpToTheirSum) {
   PointMassGrid g;
   g.layout(Eigen::Vector2d::Zero(), 100.0, 101);
   g.set_gaussian(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 100.0);
@@ -45,6 +45,34 @@ TEST(DriftConvolution, SmallFftDriftIsAccumulatedUntilItSpansACell) {
   const Eigen::Matrix2d Q{{0.2, 0.05}, {0.05, 0.2}};
   for (int i = 0; i < 20; ++i) g.convolve(Q, DriftConvolution::kFft);
   EXPECT_LT((grid_cov(g) - (P0 + 20 * Q)).norm(), 1e-2 * (P0 + 20 * Q).norm());
+}
+
+// A drift under one cell is applied at once, on the mass itself: held back until it spanned a cell, the
+// updates in between multiplied their likelihood onto a prior too narrow (Monterey: PMF NEES 13 where the
+// model of each update was right). From all mass on one cell, the spread after one prediction is Q.
+TEST(DriftConvolution, SmallCorrelatedDriftWidensTheMassAtOnceWithItsCovariance) {
+  for (const Eigen::Matrix2d& Q : {Eigen::Matrix2d{{0.3, 0.1}, {0.1, 0.2}}, Eigen::Matrix2d{{0.3, -0.2}, {-0.2, 0.25}},
+                                   Eigen::Matrix2d{{2.5, 0.4}, {0.4, 0.6}}}) {
+    PointMassGrid g;
+    g.layout(Eigen::Vector2d::Zero(), 20.0, 41);  // 1 m cells
+    g.mass[g.mass.size() / 2] = 1.0;
+    g.convolve(Q, DriftConvolution::kAuto);
+    EXPECT_LT((grid_cov(g) - Q).norm(), 1e-12) << grid_cov(g) << "\nvs\n" << Q;
+    EXPECT_LT(g.mean().norm(), 1e-12);
+  }
+}
+
+// A correlation stronger than a 3 x 3 kernel holds per pass is clipped: the marginal variances stay exact.
+TEST(DriftConvolution, TooStrongASmallCorrelationKeepsTheMarginals) {
+  PointMassGrid g;
+  g.layout(Eigen::Vector2d::Zero(), 20.0, 41);
+  g.mass[g.mass.size() / 2] = 1.0;
+  const Eigen::Matrix2d Q{{0.8, 0.1}, {0.1, 0.02}};
+  g.convolve(Q, DriftConvolution::kAuto);
+  const Eigen::Matrix2d P = grid_cov(g);
+  EXPECT_NEAR(P(0, 0), 0.8, 1e-12);
+  EXPECT_NEAR(P(1, 1), 0.02, 1e-12);
+  EXPECT_NEAR(P(0, 1), 0.02, 1e-12);  // min(q_nn, q_ee) for the single pass
 }
 
 class GridPrediction : public ::testing::TestWithParam<Algorithm> {};

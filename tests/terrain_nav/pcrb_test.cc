@@ -3,6 +3,7 @@
 /// with drift: the scalar Riccati steady state along the slope and a random walk across it); on flat
 /// terrain it grows without bound (only the prior and the drift); it uses the estimator's beams
 /// (time decimation, batches) and says when it cannot be computed.
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -338,6 +339,73 @@ TEST(Pcrb, FootprintsOffTheMapGiveNoInformation) {
   EXPECT_EQ(e->beams, 0U);
   EXPECT_EQ(tracker.off_map_beams(), 4U);
   EXPECT_NEAR(e->bound_NE_m2(0, 0), kPriorStd * kPriorStd, 1e-9);
+}
+
+/// The pings of run() with each beam's depth read off `map` at its true footprint plus a Gaussian error of
+/// std `scale` times the one the estimator claims (beam_var): what a sensor whose errors the model knows
+/// (scale 1) or underrates (scale 2) reports.
+std::vector<Input> run_with_errors(const terrain::Map& map, const EstimatorConfig& c, int pings, double scale,
+                                   std::uint64_t seed) {
+  RandomStream rng(seed, "pcrb_test/calibration");
+  std::vector<Input> out = run(map, pings);
+  for (Input& in : out) {
+    for (BatBeam& b : in.bat.beams) {
+      const terrain::MapSample s = map.query(terrain::NorthEast{in.p_true.north_m + b.triple.x(), in.p_true.east_m + b.triple.y()},
+                                             terrain::MapFields::kDepth);
+      b.triple.z() = s.depth_m - in.nav.depth_m + scale * std::sqrt(beam_var(c)) * rng.normal();
+    }
+  }
+  return out;
+}
+
+struct Calibration {
+  double nis = 0, dof = 0;
+  std::array<double, kSlopeBins> z2{};
+  std::array<std::size_t, kSlopeBins> beams{};
+};
+
+Calibration calibrate(const EstimatorConfig& c, std::shared_ptr<const terrain::Map> map, double scale) {
+  PcrbTracker tracker(c, map);
+  Calibration out;
+  for (const Input& in : run_with_errors(*map, c, 500, scale, 7)) {
+    if (auto e = tracker.process(in.nav, in.bat, SensorModel{}, in.p_true)) {
+      out.nis += e->nis_at_truth;
+      out.dof += e->nis_dof;
+      for (int k = 0; k < kSlopeBins; ++k) {
+        out.z2[k] += e->z2_sum[k];
+        out.beams[k] += e->z2_beams[k];
+      }
+    }
+  }
+  return out;
+}
+
+// At the truth, beams whose errors have the variance the estimator claims give e^T R^-1 e of mean dof
+// (2000 beams: the mean NIS per dof is 1 +- 0.032); beams twice as noisy as claimed give 4.
+TEST(PcrbCalibration, BeamsWithTheClaimedVarianceGiveANisOfOnePerDegreeOfFreedom) {
+  const auto map = plane_map(0.05, -0.03);
+  const EstimatorConfig c = config(0.3);
+  const Calibration honest = calibrate(c, map, 1.0);
+  EXPECT_EQ(honest.dof, 2000.0);
+  EXPECT_NEAR(honest.nis / honest.dof, 1.0, 0.1);
+  const Calibration underrated = calibrate(c, map, 2.0);
+  EXPECT_NEAR(underrated.nis / underrated.dof, 4.0, 0.4);
+  // Slope 0.058: every beam in the bin under 0.1, with the same mean.
+  EXPECT_EQ(honest.beams[0], 2000U);
+  EXPECT_EQ(honest.beams[1] + honest.beams[2], 0U);
+  EXPECT_NEAR(honest.z2[0] / honest.beams[0], honest.nis / honest.dof, 1e-9);
+}
+
+// A relative profile fits each update's level: one degree of freedom less an update, and a depth error
+// common to the whole run is no error of the model.
+TEST(PcrbCalibration, RelativeProfilesSpendADegreeOfFreedomOnTheLevel) {
+  const auto map = plane_map(0.2, 0.1);
+  EstimatorConfig c = config(0.3);
+  c.profile = ProfileMode::kRelativeMean;
+  const Calibration rel = calibrate(c, map, 1.0);
+  EXPECT_EQ(rel.dof, 1500.0);
+  EXPECT_NEAR(rel.nis / rel.dof, 1.0, 0.1);
+  EXPECT_EQ(rel.beams[1], 2000U);  // slope 0.22
 }
 
 TEST(Pcrb, SameInputSameBits) {
