@@ -6,6 +6,7 @@ terrlab_library(terrlab_dds
     validate.cc
     endpoints.cc
     lockstep_participant.cc
+    lockstep_profile.cc
     coordinator.cc
     realtime_pacer.cc
     node_options.cc

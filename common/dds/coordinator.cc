@@ -166,9 +166,15 @@ void Coordinator::publish_step(uint64_t k, msg::ClockCommand command) {
   s.t_ns(s.header().stamp_ns());
   s.step_ns(options_.step_length.count());
   s.command(command);
-  clock_->write(s);
+  {
+    PhaseTimer::Scope timed(publish_time_);
+    clock_->write(s);
+  }
   last_step_ = s;
-  if (hooks_.step_sent) hooks_.step_sent(s);
+  if (hooks_.step_sent) {
+    PhaseTimer::Scope timed(hooks_time_);
+    hooks_.step_sent(s);
+  }
 }
 
 void Coordinator::run() {
@@ -186,6 +192,7 @@ void Coordinator::run_step(uint64_t k) {
   // long on a loaded machine; it gets the ready timeout, every later step the step timeout.
   const auto deadline = Clock::now() + (k == 0 ? options_.ready_timeout : options_.step_timeout);
   std::map<std::string, msg::ClockAck> acked;
+  const auto wait_start = Clock::now();
   while (acked.size() < expected_.size()) {
     for (auto& ack : acks_->take()) {
       if (ack.step() == k && expected_.count(ack.participant())) acked[ack.participant()] = std::move(ack);
@@ -208,11 +215,13 @@ void Coordinator::run_step(uint64_t k) {
       }
     }
   }
+  wait_time_.add(Clock::now() - wait_start);
   if (k % 64 == 0) check_health();
   for (const auto& [name, ack] : acked) {
     for (const auto& c : ack.written()) written_[{c.source(), c.topic()}] = c.count();
   }
   if (hooks_.step_done) {
+    PhaseTimer::Scope timed(hooks_time_);
     std::vector<msg::ClockAck> sorted;
     for (auto& [name, ack] : acked) sorted.push_back(std::move(ack));
     hooks_.step_done(last_step_, sorted);

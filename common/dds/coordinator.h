@@ -84,6 +84,10 @@ class Coordinator {
   const RealtimePacer* realtime_pacer() const { return pacer_.get(); }
   /// Every lockstep writer's sample count after the last completed step (from the acks and local writers).
   std::vector<msg::WriterCount> written_counts() const;
+  /// Wall time of the stepping: publishing ClockStep, waiting for the acks, the step_sent / step_done hooks.
+  std::map<std::string, const PhaseTimer*> phase_timers() const {
+    return {{"publish_clock", &publish_time_}, {"wait_acks", &wait_time_}, {"hooks", &hooks_time_}};
+  }
   /// Latest status of each participant.
   const std::map<std::string, msg::ParticipantStatus>& statuses() const { return statuses_; }
 
@@ -108,6 +112,7 @@ class Coordinator {
   uint64_t step_ = 0;
   msg::ClockStep last_step_;
   std::unique_ptr<RealtimePacer> pacer_;
+  PhaseTimer publish_time_, wait_time_, hooks_time_;
 };
 
 }  // namespace terrlab::dds

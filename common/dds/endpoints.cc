@@ -44,6 +44,7 @@ UntypedWriter::UntypedWriter(Participant& participant, const TopicInfo& topic)
 UntypedWriter::~UntypedWriter() { participant_.publisher().delete_datawriter(writer_); }
 
 void UntypedWriter::write_raw(const void* sample) {
+  PhaseTimer::Scope timed(write_time_);
   if (!writer_->write(const_cast<void*>(sample))) {
     throw DdsError("write of " + topic_.name + " by '" + participant_.name() + "' failed (history full or timeout)");
   }

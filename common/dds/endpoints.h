@@ -14,6 +14,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
+#include "common/dds/lockstep_profile.h"
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
 #include "terrlab_msgs/clock.h"
@@ -36,12 +37,15 @@ class UntypedWriter {
   eprosima::fastdds::dds::DataWriter& dds() { return *writer_; }
   /// Samples written so far per header.source (max seq + 1): what the lockstep counts announce.
   const std::map<std::string, uint32_t>& written() const { return written_; }
+  /// Wall time spent in write_raw (serialisation and delivery to every matched reader).
+  const PhaseTimer& write_time() const { return write_time_; }
 
  protected:
   Participant& participant_;
   const TopicInfo& topic_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::map<std::string, uint32_t> written_;
+  PhaseTimer write_time_;
 };
 
 template <class T>

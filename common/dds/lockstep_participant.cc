@@ -1,5 +1,7 @@
 #include "common/dds/lockstep_participant.h"
 
+#include <optional>
+
 #include <spdlog/spdlog.h>
 
 namespace terrlab::dds {
@@ -56,6 +58,20 @@ void LockstepParticipant::publish_status(int state, const std::string& message, 
   status_->write_raw(&s);
 }
 
+void LockstepParticipant::write_profile(double cpu_at_start) const {
+  const auto dir = profile_dir();
+  if (dir.empty()) return;
+  PhaseTimer writes;
+  for (const auto& out : outputs_) writes.add(out->write_time());
+  write_phase_profile(dir / (participant_.name() + ".json"),
+                      {{"wait_clock", &wait_clock_},
+                       {"gather_inputs", &gather_},
+                       {"step", &step_},
+                       {"step_writes", &writes},
+                       {"ack_write", &ack_->write_time()}},
+                      thread_cpu_seconds() - cpu_at_start);
+}
+
 bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_step) {
   using namespace std::chrono_literals;
   // While waiting for the first step, re-announce READY whenever a match count changes.
@@ -69,13 +85,19 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
   publish_status(static_cast<int>(msg::ParticipantState::READY), "", 0ns);
   bool started = false;
   auto last_clock = std::chrono::steady_clock::now();
+  double cpu_at_start = 0;
 
   for (;;) {
     if (options_.stop_requested && options_.stop_requested->load()) return false;
     // Take whatever is there even when the wait reports nothing: a wake-up can be missed (data arriving
     // between a take and the next wait), and the coordinator sends the next step only after our ack.
-    clock_->wait_for_data(started ? 100ms : 20ms);
-    auto steps = clock_->take();
+    std::vector<msg::ClockStep> steps;
+    {
+      std::optional<PhaseTimer::Scope> timed;
+      if (started) timed.emplace(wait_clock_);
+      clock_->wait_for_data(started ? 100ms : 20ms);
+      steps = clock_->take();
+    }
     if (steps.empty()) {
       if (!started) {
         auto now = match_signature();
@@ -95,6 +117,7 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
     for (const auto& step : steps) {
       const nanoseconds t(step.t_ns());
       if (step.command() == msg::ClockCommand::STOP) {
+        write_profile(cpu_at_start);
         publish_status(static_cast<int>(msg::ParticipantState::FINISHED), "", t);
         status_->wait_for_acks(1s);
         return true;
@@ -105,13 +128,18 @@ bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_
       ctx.step_length = nanoseconds(step.step_ns());
       ctx.t_prev = ctx.step == 0 ? t : t - ctx.step_length;
       const nanoseconds until = ctx.step == 0 ? nanoseconds(-1) : ctx.t_prev;
-      for (auto& in : inputs_) in->gather(until, step.written(), options_.ack_timeout);
+      {
+        PhaseTimer::Scope timed(gather_);
+        for (auto& in : inputs_) in->gather(until, step.written(), options_.ack_timeout);
+      }
       last_step_ = ctx.step;
       if (!started) {
         started = true;
+        cpu_at_start = thread_cpu_seconds();
         publish_status(static_cast<int>(msg::ParticipantState::RUNNING), "", t);
       }
       try {
+        PhaseTimer::Scope timed(step_);
         on_step(ctx);
       } catch (const std::exception& e) {
         publish_status(static_cast<int>(msg::ParticipantState::FAILED), e.what(), t);

@@ -129,6 +129,8 @@ class LockstepParticipant {
 
  private:
   void publish_status(int state, const std::string& message, std::chrono::nanoseconds stamp);
+  /// With TERRLAB_PROFILE_DIR set: <dir>/<name>.json with the phase timers (lockstep_profile.h).
+  void write_profile(double cpu_at_start) const;
 
   Participant& participant_;
   LockstepOptions options_;
@@ -139,6 +141,9 @@ class LockstepParticipant {
   std::unique_ptr<Writer<msg::ParticipantStatus>> status_;
   uint64_t last_step_ = 0;
   uint32_t status_seq_ = 0;
+  PhaseTimer wait_clock_;  ///< waiting for the next ClockStep (and taking it)
+  PhaseTimer gather_;      ///< waiting for announced inputs, taking and ordering them
+  PhaseTimer step_;        ///< on_step: the component's work and its writes
 };
 
 }  // namespace terrlab::dds

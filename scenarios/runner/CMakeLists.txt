@@ -7,6 +7,7 @@ terrlab_library(terrlab_runner
     progress.cc
     recorder.cc
     run_command.cc
+    run_profile.cc
     replay_command.cc
     recording_source.cc
     evaluation.cc

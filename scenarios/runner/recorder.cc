@@ -47,7 +47,11 @@ uint64_t Recorder::rejected() const {
 
 void Recorder::buffer(const dds::TopicInfo& topic, const void* sample) {
   const auto& h = topic.header(sample);
+  dds::PhaseTimer::Scope timed(serialize_time_);
   pending_.push_back(Pending{h.stamp_ns(), channel_of_.at(topic.name), h.source(), h.seq(), dds::serialize(topic, sample)});
+  auto& count = topic_counts_[topic.name];
+  ++count.samples;
+  count.bytes += pending_.back().payload.size();
 }
 
 void Recorder::record(const dds::TopicInfo& topic, const void* sample) {
@@ -62,14 +66,21 @@ void Recorder::flush_until(std::chrono::nanoseconds t, const std::vector<msg::Wr
   for (auto& reader : readers_) {
     std::string missing;
     for (;;) {
-      for (const auto& sample : reader->take_all()) buffer(reader->topic(), sample.get());
+      std::vector<std::shared_ptr<void>> taken;
+      {
+        dds::PhaseTimer::Scope timed(take_time_);
+        taken = reader->take_all();
+      }
+      for (const auto& sample : taken) buffer(reader->topic(), sample.get());
       if (reader->has_all(counts, &missing)) break;
       if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("recorder: only " + missing);
+      dds::PhaseTimer::Scope timed(wait_time_);
       reader->wait_for_data(std::chrono::milliseconds(5));
     }
   }
   // Everything produced up to this step: lockstep writers' samples below their announced counts (a sample may
   // be stamped before the step that wrote it), other writers' samples by stamp.
+  dds::PhaseTimer::Scope timed(write_time_);
   std::map<std::pair<std::string, std::string>, uint32_t> announced;
   for (const auto& c : counts) announced[{c.source(), c.topic()}] = c.count();
   auto split = std::stable_partition(pending_.begin(), pending_.end(), [&](const Pending& p) {

@@ -49,6 +49,17 @@ class Recorder {
   void close();
 
   uint64_t rejected() const;
+  /// Wall time in the recorder: taking samples from DDS (deserialising), serialising them again for the file,
+  /// waiting for announced samples, ordering and writing MCAP.
+  std::map<std::string, const dds::PhaseTimer*> phase_timers() const {
+    return {{"recorder_take", &take_time_}, {"recorder_serialize", &serialize_time_}, {"recorder_wait", &wait_time_},
+            {"recorder_write", &write_time_}};
+  }
+  /// Samples and CDR bytes recorded per topic.
+  struct TopicCount {
+    uint64_t samples = 0, bytes = 0;
+  };
+  const std::map<std::string, TopicCount>& topic_counts() const { return topic_counts_; }
 
  private:
   struct Pending {
@@ -67,6 +78,8 @@ class Recorder {
   std::map<uint16_t, std::string> topic_of_channel_;
   std::map<uint16_t, uint32_t> channel_sequence_;
   bool closed_ = false;
+  dds::PhaseTimer take_time_, serialize_time_, wait_time_, write_time_;
+  std::map<std::string, TopicCount> topic_counts_;
 };
 
 }  // namespace terrlab::runner

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -26,6 +28,7 @@
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/report_data.h"
 #include "scenarios/runner/run_outputs.h"
+#include "scenarios/runner/run_profile.h"
 #include "scenarios/runner/scenario.h"
 #include "terrlab_msgs/scenario_config.h"
 
@@ -67,6 +70,12 @@ msg::ParticipantConfig published_config(const ParticipantSpec& p, const std::str
   c.config_yaml(config_yaml);
   return c;
 }
+
+nlohmann::ordered_json phases_json(const std::map<std::string, const dds::PhaseTimer*>& timers) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, t] : timers) j[name] = {{"s", t->seconds()}, {"count", t->count()}};
+  return j;
+}
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -93,6 +102,45 @@ fs::path resolve_executable(const std::string& name, const fs::path& scenario_di
   }
   return exe.parent_path() / name;  // spawn() reports it missing
 }
+
+namespace {
+/// profile.json and profile.md from what the run collected (run_profile.h).
+void write_profile(const fs::path& out_dir, const std::string& scenario, double step_s, const RunProfiler& profiler,
+                   nlohmann::ordered_json profile, const double load[3]) {
+  const uint64_t steps = profiler.steps();
+  nlohmann::ordered_json run;
+  run["scenario"] = scenario;
+  run["steps"] = steps;
+  run["stepping_wall_s"] = profiler.wall_s();
+  run["steps_per_s"] = profiler.wall_s() > 0 ? static_cast<double>(steps) / profiler.wall_s() : 0.0;
+  run["rtf_stepping"] = profiler.wall_s() > 0 ? static_cast<double>(steps) * step_s / profiler.wall_s() : 0.0;
+  run["load_average"] = {load[0], load[1], load[2]};
+  nlohmann::ordered_json out;
+  out["run"] = run;
+  out["processes"] = profiler.processes_json();
+  for (auto& [topic, t] : profile["topics"].items()) {
+    if (!t.contains("samples")) {
+      t["samples"] = 0;
+      t["bytes"] = 0;
+    }
+    t["deliveries_per_step"] = steps ? t["samples"].get<double>() * t["readers"].get<double>() / static_cast<double>(steps) : 0.0;
+  }
+  out["topics"] = profile["topics"];
+  out["phases"] = profile["phases"];
+  // The participants' own timers, written at STOP.
+  for (const auto& entry : fs::directory_iterator(out_dir / "profile")) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (j.is_discarded()) continue;
+    out["phases"][entry.path().stem().string()] = j.at("phases");
+    out["phases"][entry.path().stem().string()]["main_thread_cpu_s"] = j.at("main_thread_cpu_s");
+  }
+  write_text(out_dir / "profile.json", out.dump(2) + "\n");
+  write_text(out_dir / "profile.md", profile_markdown(out));
+  spdlog::info("profile: {} and {}", (out_dir / "profile.json").string(), (out_dir / "profile.md").string());
+}
+}  // namespace
 
 int run_scenario(const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -161,6 +209,18 @@ int run_scenario(const RunOptions& options) {
   std::vector<msg::ParticipantConfig> published;
   std::optional<uint64_t> realtime_late;
   double realtime_worst_ms = 0;
+  // --profile: the participants write their phase timers into out_dir/profile (lockstep_profile.h).
+  const fs::path profile_dir = fs::absolute(out_dir / "profile");
+  if (options.profile) {
+    fs::create_directories(profile_dir);
+    setenv("TERRLAB_PROFILE_DIR", profile_dir.c_str(), 1);
+  } else {
+    unsetenv("TERRLAB_PROFILE_DIR");
+  }
+  std::optional<RunProfiler> profiler;
+  nlohmann::ordered_json profile;
+  double load_at_start[3] = {0, 0, 0};
+  if (getloadavg(load_at_start, 3) != 3) load_at_start[0] = load_at_start[1] = load_at_start[2] = 0;
   try {
     std::unique_ptr<dds::DiscoveryServer> discovery_server;
     if (sc.network.discovery.mode == dds::DiscoveryMode::Server && sc.network.start_server) {
@@ -263,7 +323,31 @@ int run_scenario(const RunOptions& options) {
     coordinator_ptr = &coordinator;
     try {
       coordinator.wait_ready();
+      Clock::time_point stepping_start;
+      if (options.profile) {
+        std::map<std::string, pid_t> pids{{"terrlab", getpid()}};
+        for (const auto& p : sc.participants) {
+          if (auto pid = children.pid_of(p.name)) pids[p.name] = *pid;
+        }
+        // Readers per topic, from the READY announcements (the recorder reads every topic it records).
+        std::map<std::string, int> readers;
+        for (const auto& [name, status] : coordinator.statuses()) {
+          for (const auto& m : status.reads()) ++readers[m.topic()];
+        }
+        for (const auto* r : recorder.readers()) ++readers[r->topic().name];
+        ++readers["ClockAck"];  // the coordinator
+        for (const auto& [topic, n] : readers) profile["topics"][topic] = {{"readers", n}};
+        profiler.emplace(pids);
+        profiler->start();
+        stepping_start = Clock::now();
+      }
       coordinator.run();
+      if (profiler) {
+        profiler->stop(coordinator.current_step() + 1, std::chrono::duration<double>(Clock::now() - stepping_start).count());
+        auto timers = coordinator.phase_timers();
+        timers.merge(recorder.phase_timers());
+        profile["phases"]["terrlab"] = phases_json(timers);
+      }
       coordinator.stop();
       if (const auto* pacer = coordinator.realtime_pacer()) {
         realtime_late = pacer->late_steps();
@@ -279,6 +363,14 @@ int run_scenario(const RunOptions& options) {
     progress.finish();
     recorder.close();
     rejected = recorder.rejected();
+    if (profiler) {
+      for (const auto& [topic, c] : recorder.topic_counts()) {
+        auto& t = profile["topics"][topic];
+        if (!t.contains("readers")) t["readers"] = 1;
+        t["samples"] = c.samples;
+        t["bytes"] = c.bytes;
+      }
+    }
   } catch (const std::exception& e) {
     failure = e.what();
     exit_code = kRunFailed;
@@ -291,6 +383,13 @@ int run_scenario(const RunOptions& options) {
     }
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (profiler && exit_code == kOk) {
+    try {
+      write_profile(out_dir, sc.name, sc.step_s, *profiler, profile, load_at_start);
+    } catch (const std::exception& e) {
+      spdlog::warn("profile: {}", e.what());
+    }
+  }
   const double sim_s = steps_done > 0 ? static_cast<double>(steps_done - 1) * sc.step_s : 0.0;
   RunInfo info;
   info.scenario = sc.name;

@@ -17,6 +17,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::optional<int> domain;
   dds::Transport transport = dds::Transport::Shm;
+  bool profile = false;   ///< --profile: profile.json and profile.md, a per-step cost breakdown (run_profile.h)
   bool realtime = false;  ///< --realtime: pace the lockstep against the wall clock (common/dds/realtime_pacer.h)
 };
 

@@ -15,7 +15,7 @@ function(terrlab_integration_test name)
   add_dependencies(${name} terrlab test_participant)
 endfunction()
 
-terrlab_integration_test(lockstep_run_test)
+terrlab_integration_test(lockstep_run_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(fault_test terrlab_mcap)
 terrlab_integration_test(netns_test)
 terrlab_integration_test(multihost_test terrlab_dds)

@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/integration/command.h"
 #include "tests/integration/mcap_check.h"
 
@@ -43,6 +45,35 @@ TEST(LockstepRun, TwoRunsGiveIdenticalBytes) {
   ASSERT_GT(ra.size(), 1000u);
   EXPECT_TRUE(ra == read_file(b / "record.mcap")) << "record.mcap differs between two runs of the same scenario";
   EXPECT_EQ(read_file(a / "scenario.yaml"), read_file(b / "scenario.yaml"));
+}
+
+// --profile: the per-step breakdown in the run folder, and the recording unchanged by it.
+TEST(LockstepRun, ProfileBreaksDownEveryProcessAndTopic) {
+  const auto plain = fresh_dir("plain");
+  const auto out = fresh_dir("profiled");
+  ASSERT_EQ(run_four(plain).exit_code, 0);
+  const auto r = run_four(out, {"--profile"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(read_file(out / "record.mcap") == read_file(plain / "record.mcap"));
+  EXPECT_FALSE(fs::exists(plain / "profile.json"));
+  const auto p = nlohmann::json::parse(read_file(out / "profile.json"));
+  EXPECT_EQ(p["run"]["steps"], 101);
+  for (const char* name : {"terrlab", "p1", "p2", "p3", "p4"}) {
+    ASSERT_TRUE(p["processes"].contains(name)) << p["processes"].dump(2);
+    EXPECT_GT(p["processes"][name]["cpu_s"].get<double>(), 0) << name;
+    EXPECT_GE(p["processes"][name]["other_threads"]["threads"].get<int>(), 1) << name;  // Fast DDS's threads
+  }
+  // p1 publishes 10 VehicleTruth a step, read by p2, p3, p4 and the recorder.
+  EXPECT_EQ(p["topics"]["VehicleTruth"]["samples"], 1010);
+  EXPECT_EQ(p["topics"]["VehicleTruth"]["readers"], 4);
+  EXPECT_GT(p["topics"]["VehicleTruth"]["bytes"].get<double>(), 1010 * 100);
+  EXPECT_EQ(p["topics"]["ClockAck"]["samples"], 4 * 101);
+  for (const char* name : {"p1", "p2", "p3", "p4"}) {
+    ASSERT_TRUE(p["phases"].contains(name)) << p["phases"].dump(2);
+    EXPECT_EQ(p["phases"][name]["step"]["count"], 101) << name;
+  }
+  EXPECT_TRUE(p["phases"]["terrlab"].contains("recorder_serialize"));
+  EXPECT_NE(read_file(out / "profile.md").find("| VehicleTruth | 10.00 |"), std::string::npos) << read_file(out / "profile.md");
 }
 
 TEST(LockstepRun, UdpOnlyGivesTheSamePayloadsAsDefaultTransports) {
