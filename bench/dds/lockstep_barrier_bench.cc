@@ -30,7 +30,7 @@ void run_barrier(benchmark::State& state, int participants, bool with_data, dds:
         args.push_back(i == 1 ? "VehicleTruth" : (i % 2 ? "BathyPing" : "NavSolution"));
       }
     }
-    children.spawn({name, std::string(TERRLAB_BINARY_DIR) + "/bin/test_participant", args, "/dev/null"});
+    children.spawn({name, std::string(TERRLAB_BINARY_DIR) + "/bin/test_participant", args, "/dev/null", {}});
     names.push_back(name);
   }
   dds::Participant participant({domain.id(), "terrlab", transport, dds::default_qos_file()});

@@ -73,10 +73,16 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--jobs", mc.jobs, "runs at a time")->check(CLI::Range(1, 64));
   mc_cmd->add_option("--first-seed", mc.first_seed, "seed of the first run");
   mc_cmd->add_option("--out", mc.out_dir, "campaign folder")->required();
+  std::string mc_pin = "auto";
+  mc_cmd->add_option("--pin", mc_pin, "auto: with --jobs >= 2 each run on a CPU of its own; off: let the kernel spread them")
+      ->check(CLI::IsMember({"auto", "off"}));
   mc_cmd->add_option("--set", mc.sets, "override a key in every run")->take_all();
   mc_cmd->add_option("--transport", mc.transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   mc_cmd->add_option("--divergence-m", mc.divergence_threshold_m, "final error above which a run counts as diverged");
-  mc_cmd->callback([&] { exit_code = run_montecarlo(mc); });
+  mc_cmd->callback([&] {
+    mc.pin = mc_pin == "auto";
+    exit_code = run_montecarlo(mc);
+  });
 
   std::filesystem::path campaign_dir;
   bool campaign_evaluate = false;

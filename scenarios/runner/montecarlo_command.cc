@@ -1,10 +1,14 @@
 #include "scenarios/runner/montecarlo_command.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <thread>
+
+#include <sched.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -106,8 +110,9 @@ void add_ensemble(const std::string& name, const std::vector<fs::path>& run_dirs
 
 }  // namespace
 
-std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
-                               const fs::path& out_dir) {
+namespace {
+ordered_json summarize_json(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
+                            const fs::path& out_dir, const ordered_json& throughput) {
   // Per navigator ("ins" or estimator name): the per-run values of every numeric metric.
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   std::map<std::string, int> diverged, runs_with;
@@ -155,6 +160,7 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
   out["divergence_threshold_m"] = divergence_threshold_m;
   out["burn_in_s"] = burn_in_s;
   out["rtf"] = spread(rtf);
+  if (!throughput.is_null()) out["throughput"] = throughput;
   ordered_json nav = ordered_json::object();
   for (const auto& [name, metrics] : values) {
     ordered_json j;
@@ -170,25 +176,66 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
   }
   out["navigators"] = nav;
   out["per_run"] = per_run;
-  return out.dump(2) + "\n";
+  return out;
+}
+
+/// The wall-clock figures of a campaign folder's campaign.json (kept when it is summarised anew), or null.
+ordered_json throughput_of(const fs::path& dir) {
+  std::ifstream in(dir / "campaign.json");
+  if (!in) return nullptr;
+  const auto j = ordered_json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.contains("throughput") ? j["throughput"] : ordered_json(nullptr);
+}
+
+void write_campaign(const fs::path& dir, const std::vector<fs::path>& metrics, double divergence_threshold_m,
+                    const ordered_json& throughput) {
+  const auto text = summarize_json(metrics, divergence_threshold_m, dir, throughput).dump(2) + "\n";
+  std::ofstream out(dir / "campaign.json");
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + (dir / "campaign.json").string());
+}
+
+}  // namespace
+
+std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
+                               const fs::path& out_dir) {
+  return summarize_json(metrics_files, divergence_threshold_m, out_dir, nullptr).dump(2) + "\n";
 }
 
 int run_montecarlo(const MonteCarloOptions& options) {
+  std::vector<uint64_t> seeds;
+  for (int i = 0; i < options.runs; ++i) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
+  const int total = static_cast<int>(seeds.size());
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
+  const auto wall_start = std::chrono::steady_clock::now();
   ProcessGroup children;
   const std::string exe = self_exe();  // resolved once: a rebuild during the campaign leaves /proc/self/exe "(deleted)"
   std::vector<fs::path> metrics;
   int next = 0, done = 0, failed = 0;
   std::map<std::string, uint64_t> seed_of;
-  while (done < options.runs) {
+  // Job slots; with pinning, slot s runs on the s-th CPU of those allowed (round robin).
+  std::vector<int> allowed;
+  {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+      for (int c = 0; c < CPU_SETSIZE; ++c) {
+        if (CPU_ISSET(c, &set)) allowed.push_back(c);
+      }
+    }
+  }
+  const bool pin = options.pin && options.jobs >= 2 && allowed.size() >= 2;
+  std::vector<bool> slot_busy(static_cast<std::size_t>(options.jobs), false);
+  std::map<std::string, std::size_t> slot_of;
+  while (done < total) {
     if (interrupted()) {
       children.shutdown(std::chrono::milliseconds(3000));
-      std::cerr << "terrlab montecarlo: interrupted after " << done << " of " << options.runs << " runs\n";
+      std::cerr << "terrlab montecarlo: interrupted after " << done << " of " << total << " runs\n";
       return kInterrupted;
     }
-    while (next < options.runs && static_cast<int>(children.running()) < options.jobs) {
-      const uint64_t seed = options.first_seed + static_cast<uint64_t>(next);
+    while (next < total && static_cast<int>(children.running()) < options.jobs) {
+      const uint64_t seed = seeds[static_cast<std::size_t>(next)];
       const fs::path dir = options.out_dir / ("run-" + std::to_string(seed));
       fs::create_directories(dir);
       std::vector<std::string> args = {"run", options.scenario.string(), "--seed", std::to_string(seed), "--out",
@@ -198,40 +245,56 @@ int run_montecarlo(const MonteCarloOptions& options) {
         args.push_back(s);
       }
       const std::string name = "run-" + std::to_string(seed);
+      const auto slot = static_cast<std::size_t>(std::find(slot_busy.begin(), slot_busy.end(), false) - slot_busy.begin());
+      std::vector<int> cpus;
+      if (pin) cpus = {allowed[slot % allowed.size()]};
       try {
-        children.spawn({name, exe, args, dir / "terrlab.log"});
+        children.spawn({name, exe, args, dir / "terrlab.log", cpus});
       } catch (const std::exception& e) {
         // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
         children.shutdown(std::chrono::milliseconds(3000));
         std::cerr << "terrlab montecarlo: cannot start " << name << ": " << e.what() << "; " << done << " of "
-                  << options.runs << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
+                  << total << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
         return kRunFailed;
       }
       seed_of[name] = seed;
+      slot_busy[slot] = true;
+      slot_of[name] = slot;
       ++next;
     }
     for (const auto& e : children.reap()) {
       ++done;
+      slot_busy[slot_of[e.name]] = false;
       const fs::path dir = options.out_dir / e.name;
       if (e.signaled || e.code != 0) {
         ++failed;
         spdlog::warn("montecarlo: {} {}; see {}", e.name, e.describe(), (dir / "terrlab.log").string());
       }
       if (fs::exists(dir / "metrics.json")) metrics.push_back(dir / "metrics.json");
-      spdlog::info("montecarlo: {} of {} runs done", done, options.runs);
+      spdlog::info("montecarlo: {} of {} runs done", done, total);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   std::sort(metrics.begin(), metrics.end(), [&](const fs::path& a, const fs::path& b) {
     return seed_of[a.parent_path().filename().string()] < seed_of[b.parent_path().filename().string()];
   });
-  {
-    std::ofstream out(options.out_dir / "campaign.json");
-    out << summarize_campaign(metrics, options.divergence_threshold_m, options.out_dir);
+  ordered_json throughput;
+  throughput["jobs"] = options.jobs;
+  throughput["pinned"] = pin;
+  throughput["wall_s"] = wall_s;
+  throughput["runs_per_hour"] = wall_s > 0 ? 3600.0 * total / wall_s : 0.0;
+  try {
+    write_campaign(options.out_dir, metrics, options.divergence_threshold_m, throughput);
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab montecarlo: " << e.what() << "\n";
+    return kRunFailed;
   }
+  spdlog::info("montecarlo: {} runs in {:.1f} s ({:.0f} runs/h, {} at a time)", total, wall_s,
+               throughput["runs_per_hour"].get<double>(), options.jobs);
   if (make_report(options.out_dir) != 0) return kRunFailed;
   if (failed > 0) {
-    std::cerr << "terrlab montecarlo: " << failed << " of " << options.runs << " runs failed; the summary covers the rest\n";
+    std::cerr << "terrlab montecarlo: " << failed << " of " << total << " runs failed; the summary covers the rest\n";
     return kRunFailed;
   }
   return kOk;
@@ -258,13 +321,11 @@ int summarize_campaign_dir(const fs::path& dir, bool reevaluate, double divergen
     if (reevaluate && evaluate_run(file.parent_path()) != 0) return kRunFailed;
     metrics.push_back(file);
   }
-  {
-    std::ofstream out(dir / "campaign.json");
-    out << summarize_campaign(metrics, divergence_threshold_m, dir);
-    if (!out) {
-      std::cerr << "terrlab campaign: cannot write " << (dir / "campaign.json").string() << "\n";
-      return kRunFailed;
-    }
+  try {
+    write_campaign(dir, metrics, divergence_threshold_m, throughput_of(dir));  // the campaign's wall-clock figures kept
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab campaign: " << e.what() << "\n";
+    return kRunFailed;
   }
   return make_report(dir) == 0 ? kOk : kRunFailed;
 }

@@ -2,7 +2,7 @@
 /// `terrlab montecarlo FILE --runs N [--jobs J] --out DIR`: N runs of one scenario with seeds
 /// first_seed .. first_seed + N - 1 (each its own DDS domain, J at a time), then a campaign summary:
 /// campaign.json (per INS and estimator: mean and spread of every per-run metric, the ensemble NEES test
-/// of ensemble_nees.h, divergence count) and campaign.html with plots.
+/// of ensemble_nees.h, divergence count, throughput in runs per hour) and campaign.html with plots.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +18,10 @@ struct MonteCarloOptions {
   std::vector<std::string> sets;
   std::string transport = "shm";
   double divergence_threshold_m = 50.0;   ///< a run whose final error exceeds this counts as diverged
+  /// With jobs >= 2, each run (its terrlab and every participant) on one CPU of its own, round robin over the
+  /// CPUs this process may use: a lockstep run is a chain of wake-ups, and two runs spread over both cores
+  /// preempt each other at every step (README, Monte Carlo throughput).
+  bool pin = true;
 };
 
 int run_montecarlo(const MonteCarloOptions& options);

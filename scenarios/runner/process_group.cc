@@ -1,6 +1,7 @@
 #include "scenarios/runner/process_group.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -40,6 +41,9 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
                                std::strerror(errno));
     }
   }
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  for (int c : spec.cpus) CPU_SET(c, &cpus);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
@@ -50,6 +54,7 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
     setpgid(0, 0);  // Ctrl-C reaches the launcher only; it shuts children down in order
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the launcher died before prctl took effect
+    if (!spec.cpus.empty()) (void)sched_setaffinity(0, sizeof(cpus), &cpus);
     if (log_fd >= 0) {
       dup2(log_fd, STDOUT_FILENO);
       dup2(log_fd, STDERR_FILENO);

@@ -17,6 +17,8 @@ struct ChildSpec {
   std::filesystem::path executable;
   std::vector<std::string> args;
   std::filesystem::path log_file;   ///< stdout and stderr; empty: inherit
+  /// When set, the child and everything it starts run on these CPUs only (sched_setaffinity).
+  std::vector<int> cpus;
 };
 
 /// How a child ended.

@@ -242,7 +242,7 @@ int run_scenario(const RunOptions& options) {
                      {"--name", p.name, "--domain", std::to_string(domain.id()), "--transport",
                       dds::to_string(options.transport), "--config", config_file.string(), "--qos",
                       dds::default_qos_file().string()},
-                     out_dir / "logs" / (p.name + ".log")};
+                     out_dir / "logs" / (p.name + ".log"), {}};
       if (sc.security.enabled) spec.args.insert(spec.args.end(), {"--security-dir", sc.security.dir.string()});
       for (const auto& a : sc.network.discovery.args()) spec.args.push_back(a);
       for (const auto& a : p.args) spec.args.push_back(a);

@@ -22,6 +22,10 @@ TEST(MonteCarlo, ThreeSeedsTwoAtATime) {
   EXPECT_EQ(c["navigators"]["ins"]["rms_horizontal_error_m"]["n"], 3);
   EXPECT_EQ(c["per_run"].size(), 3u);
   EXPECT_EQ(c["per_run"][0]["seed"], 5);
+  // The campaign's wall-clock figures: two runs at a time, each on a CPU of its own.
+  EXPECT_EQ(c["throughput"]["jobs"], 2);
+  EXPECT_EQ(c["throughput"]["pinned"], true);
+  EXPECT_GT(c["throughput"]["runs_per_hour"].get<double>(), 0);
   EXPECT_NE(read_file(out / "campaign.html").find("Monte Carlo campaign"), std::string::npos);
   // Different seeds, same scenario: each run's resolved scenario names its own seed.
   EXPECT_NE(read_file(out / "run-6" / "scenario.yaml").find("seed: 6"), std::string::npos);
