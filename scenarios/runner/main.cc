@@ -68,18 +68,33 @@ int main(int argc, char** argv) {
 
   MonteCarloOptions mc;
   auto* mc_cmd = app.add_subcommand("montecarlo", "run a scenario over many seeds and summarise the campaign");
-  mc_cmd->add_option("scenario", mc.scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  mc_cmd->add_option("scenario", mc.scenario, "scenario YAML file")->check(CLI::ExistingFile);
   mc_cmd->add_option("--runs", mc.runs, "number of runs (seeds first_seed ...)")->check(CLI::Range(1, 100000));
   mc_cmd->add_option("--jobs", mc.jobs, "runs at a time")->check(CLI::Range(1, 64));
   mc_cmd->add_option("--first-seed", mc.first_seed, "seed of the first run");
-  mc_cmd->add_option("--out", mc.out_dir, "campaign folder")->required();
+  mc_cmd->add_option("--out", mc.out_dir, "campaign folder (with --shard: this shard's folder)");
   std::string mc_pin = "auto";
   mc_cmd->add_option("--pin", mc_pin, "auto: with --jobs >= 2 each run on a CPU of its own; off: let the kernel spread them")
       ->check(CLI::IsMember({"auto", "off"}));
+  mc_cmd->add_option("--shard", mc.shard, "K/N: run only slice K of N of the seeds (then: montecarlo merge)");
   mc_cmd->add_option("--set", mc.sets, "override a key in every run")->take_all();
   mc_cmd->add_option("--transport", mc.transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
   mc_cmd->add_option("--divergence-m", mc.divergence_threshold_m, "final error above which a run counts as diverged");
+  std::vector<std::filesystem::path> merge_dirs;
+  std::filesystem::path merge_out;
+  double merge_divergence_m = 50.0;
+  auto* merge_cmd = mc_cmd->add_subcommand("merge", "build the campaign from the folders of its shards (montecarlo --shard K/N)");
+  merge_cmd->add_option("dirs", merge_dirs, "every shard's folder")->required()->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("--out", merge_out, "the campaign folder to make")->required();
+  merge_cmd->add_option("--divergence-m", merge_divergence_m, "final error above which a run counts as diverged");
+  merge_cmd->callback([&] { exit_code = merge_shards(merge_dirs, merge_out, merge_divergence_m); });
   mc_cmd->callback([&] {
+    if (merge_cmd->parsed()) return;
+    if (mc.scenario.empty() || mc.out_dir.empty()) {
+      std::cerr << "terrlab montecarlo: a scenario and --out are required (or: terrlab montecarlo merge DIR... --out DIR)\n";
+      exit_code = kBadInput;
+      return;
+    }
     mc.pin = mc_pin == "auto";
     exit_code = run_montecarlo(mc);
   });

@@ -195,6 +195,42 @@ void write_campaign(const fs::path& dir, const std::vector<fs::path>& metrics, d
   if (!out) throw std::runtime_error("cannot write " + (dir / "campaign.json").string());
 }
 
+struct Shard {
+  int index = 1, count = 1;
+};
+
+/// "K/N" with 1 <= K <= N; throws std::invalid_argument saying what is wrong.
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  std::size_t used_k = 0, used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    s.index = std::stoi(text.substr(0, slash), &used_k);
+    s.count = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard " + text + ": expected K/N, e.g. 2/8");
+  }
+  if (used_k != slash || used_n != text.size() - slash - 1 || s.count < 1 || s.index < 1 || s.index > s.count) {
+    throw std::invalid_argument("--shard " + text + ": expected K/N with 1 <= K <= N");
+  }
+  return s;
+}
+
+/// What identifies a campaign on every host (paths may differ): FNV-1a 64 of the scenario file's bytes and the
+/// --set overrides, with the number of runs and the first seed.
+std::string campaign_key(const MonteCarloOptions& o) {
+  std::ifstream in(o.scenario, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& set : o.sets) text += "\n--set " + set;
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}-runs{}-first{}", h, o.runs, o.first_seed);
+}
+
 }  // namespace
 
 std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
@@ -203,8 +239,18 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
 }
 
 int run_montecarlo(const MonteCarloOptions& options) {
+  Shard shard;
+  try {
+    if (!options.shard.empty()) shard = parse_shard(options.shard);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "terrlab montecarlo: " << e.what() << "\n";
+    return kBadInput;
+  }
+  // This shard's seeds: run indices i with i % N == K - 1 (every seed when unsharded).
   std::vector<uint64_t> seeds;
-  for (int i = 0; i < options.runs; ++i) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
+  for (int i = 0; i < options.runs; ++i) {
+    if (i % shard.count == shard.index - 1) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
+  }
   const int total = static_cast<int>(seeds.size());
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
@@ -284,17 +330,109 @@ int run_montecarlo(const MonteCarloOptions& options) {
   throughput["pinned"] = pin;
   throughput["wall_s"] = wall_s;
   throughput["runs_per_hour"] = wall_s > 0 ? 3600.0 * total / wall_s : 0.0;
-  try {
-    write_campaign(options.out_dir, metrics, options.divergence_threshold_m, throughput);
-  } catch (const std::exception& e) {
-    std::cerr << "terrlab montecarlo: " << e.what() << "\n";
-    return kRunFailed;
+  if (!options.shard.empty()) {
+    ordered_json j;
+    j["campaign"] = campaign_key(options);
+    j["scenario"] = fs::absolute(options.scenario).string();
+    j["sets"] = options.sets;
+    j["runs"] = options.runs;
+    j["first_seed"] = options.first_seed;
+    j["shard"] = {shard.index, shard.count};
+    j["seeds"] = seeds;
+    j["failed_runs"] = failed;
+    j["divergence_threshold_m"] = options.divergence_threshold_m;
+    j["throughput"] = throughput;
+    std::ofstream out(options.out_dir / "shard.json");
+    out << j.dump(2) << "\n";
+    spdlog::info("montecarlo: shard {}/{} done ({} runs, {:.0f} runs/h); when every shard is done: terrlab montecarlo merge "
+                 "SHARD_DIR... --out CAMPAIGN_DIR",
+                 shard.index, shard.count, total, throughput["runs_per_hour"].get<double>());
+  } else {
+    try {
+      write_campaign(options.out_dir, metrics, options.divergence_threshold_m, throughput);
+    } catch (const std::exception& e) {
+      std::cerr << "terrlab montecarlo: " << e.what() << "\n";
+      return kRunFailed;
+    }
+    spdlog::info("montecarlo: {} runs in {:.1f} s ({:.0f} runs/h, {} at a time)", total, wall_s,
+                 throughput["runs_per_hour"].get<double>(), options.jobs);
+    if (make_report(options.out_dir) != 0) return kRunFailed;
   }
-  spdlog::info("montecarlo: {} runs in {:.1f} s ({:.0f} runs/h, {} at a time)", total, wall_s,
-               throughput["runs_per_hour"].get<double>(), options.jobs);
-  if (make_report(options.out_dir) != 0) return kRunFailed;
   if (failed > 0) {
     std::cerr << "terrlab montecarlo: " << failed << " of " << total << " runs failed; the summary covers the rest\n";
+    return kRunFailed;
+  }
+  return kOk;
+}
+
+int merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path& out_dir, double divergence_threshold_m) {
+  auto bad = [](const std::string& what) {
+    std::cerr << "terrlab montecarlo merge: " << what << "\n";
+    return kBadInput;
+  };
+  std::map<int, fs::path> dir_of_shard;
+  std::map<uint64_t, fs::path> run_of_seed;
+  ordered_json first;
+  ordered_json shards = ordered_json::array();
+  int failed = 0;
+  for (const auto& dir : shard_dirs) {
+    std::ifstream in(dir / "shard.json");
+    if (!in) return bad(dir.string() + ": no shard.json (not made by terrlab montecarlo --shard, or not finished)");
+    const auto j = ordered_json::parse(in, nullptr, false);
+    if (j.is_discarded()) return bad((dir / "shard.json").string() + ": not JSON");
+    if (first.is_null()) first = j;
+    if (j.at("campaign") != first.at("campaign")) {
+      return bad(dir.string() + " is a shard of another campaign (" + j.at("campaign").get<std::string>() + ", not " +
+                 first.at("campaign").get<std::string>() + ": scenario file, --set, --runs or --first-seed differ)");
+    }
+    const int k = j.at("shard")[0].get<int>(), n = j.at("shard")[1].get<int>();
+    if (n != first.at("shard")[1].get<int>()) return bad(dir.string() + ": shard " + std::to_string(k) + "/" + std::to_string(n) + " of a split into another number of shards");
+    if (dir_of_shard.count(k)) return bad("shard " + std::to_string(k) + " given twice: " + dir_of_shard[k].string() + " and " + dir.string());
+    dir_of_shard[k] = dir;
+    failed += j.value("failed_runs", 0);
+    for (const auto& seed : j.at("seeds")) {
+      const fs::path run = dir / ("run-" + std::to_string(seed.get<uint64_t>()));
+      if (fs::exists(run / "metrics.json")) run_of_seed[seed.get<uint64_t>()] = fs::absolute(run);
+    }
+    ordered_json t = j.at("throughput");
+    t["shard"] = j.at("shard");
+    shards.push_back(t);
+  }
+  if (first.is_null()) return bad("no shard folders given");
+  const int n = first.at("shard")[1].get<int>();
+  std::string missing;
+  for (int k = 1; k <= n; ++k) {
+    if (!dir_of_shard.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (!missing.empty()) return bad("shards missing: " + missing);
+  for (const auto& dir : shard_dirs) {
+    if (fs::exists(out_dir) && fs::equivalent(dir, out_dir)) return bad("--out must not be one of the shard folders");
+  }
+  // The merged folder looks like an unsharded campaign: run-<seed> links to the shards' run folders.
+  fs::create_directories(out_dir);
+  std::vector<fs::path> metrics;
+  for (const auto& [seed, run] : run_of_seed) {
+    const fs::path link = out_dir / ("run-" + std::to_string(seed));
+    std::error_code ec;
+    if (fs::is_symlink(link, ec)) fs::remove(link);
+    if (!fs::exists(link)) fs::create_directory_symlink(run, link);
+    metrics.push_back(link / "metrics.json");
+  }
+  ordered_json throughput;
+  double runs_per_hour = 0;
+  for (const auto& t : shards) runs_per_hour += t.value("runs_per_hour", 0.0);
+  throughput["shards"] = shards;
+  throughput["runs_per_hour"] = runs_per_hour;  // the shards side by side
+  try {
+    write_campaign(out_dir, metrics, divergence_threshold_m, throughput);
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab montecarlo merge: " << e.what() << "\n";
+    return kRunFailed;
+  }
+  spdlog::info("montecarlo merge: {} shards, {} runs -> {}", n, metrics.size(), (out_dir / "campaign.json").string());
+  if (make_report(out_dir) != 0) return kRunFailed;
+  if (failed > 0) {
+    std::cerr << "terrlab montecarlo merge: " << failed << " runs of the shards failed; the summary covers the rest\n";
     return kRunFailed;
   }
   return kOk;

@@ -3,6 +3,12 @@
 /// first_seed .. first_seed + N - 1 (each its own DDS domain, J at a time), then a campaign summary:
 /// campaign.json (per INS and estimator: mean and spread of every per-run metric, the ensemble NEES test
 /// of ensemble_nees.h, divergence count, throughput in runs per hour) and campaign.html with plots.
+///
+/// Beyond one machine: `--shard K/N` runs only the seeds of slice K (run indices i with i % N == K - 1) and writes
+/// shard.json instead of the summary; `terrlab montecarlo merge DIR... --out OUT` checks that the slices belong
+/// to one campaign and cover it, links their run folders into OUT and summarises them: the same campaign.json,
+/// ensemble CSV files and campaign.html as the unsharded campaign (wall-clock figures aside). A Slurm job array
+/// or GNU parallel over ssh spreads the shards (scenarios/cluster/).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,13 +24,19 @@ struct MonteCarloOptions {
   std::vector<std::string> sets;
   std::string transport = "shm";
   double divergence_threshold_m = 50.0;   ///< a run whose final error exceeds this counts as diverged
+  std::string shard;                      ///< "K/N" (1 <= K <= N): run only slice K of N; empty: all
   /// With jobs >= 2, each run (its terrlab and every participant) on one CPU of its own, round robin over the
   /// CPUs this process may use: a lockstep run is a chain of wake-ups, and two runs spread over both cores
-  /// preempt each other at every step (README, Monte Carlo throughput).
+  /// preempt each other at every step (docs/MONTE_CARLO.md, throughput on one machine).
   bool pin = true;
 };
 
 int run_montecarlo(const MonteCarloOptions& options);
+
+/// `terrlab montecarlo merge DIR... --out OUT`: the campaign from the shards' folders (see above). Exit codes as
+/// run_montecarlo; bad input (a shard missing or twice, shards of different campaigns) names what is wrong.
+int merge_shards(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out_dir,
+                 double divergence_threshold_m);
 
 /// `terrlab campaign DIR [--evaluate]`: campaign.json and campaign.html anew from DIR's run-<seed>/ folders
 /// (after changing the evaluation: with reevaluate, each run's metrics and CSV files are recomputed from its
