@@ -40,3 +40,5 @@ add_dependencies(external_equipment_test example_dvl_publisher)
 terrlab_test(soak_test SOURCES soak_test.cc DEPS terrlab_test_command nlohmann_json::nlohmann_json LABELS soak TIMEOUT 2400)
 add_dependencies(soak_test terrlab)
 terrlab_integration_test(survey_test nlohmann_json::nlohmann_json GDAL::GDAL)
+# A campaign as a Slurm job array on a one-node cluster the test starts (skipped where Slurm cannot start).
+terrlab_integration_test(slurm_test nlohmann_json::nlohmann_json)
