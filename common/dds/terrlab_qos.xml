@@ -1,8 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- QoS of every TerrLab DDS entity. Code picks profiles by name; tune here, not in code.
-     Lockstep traffic is RELIABLE: a short heartbeat period and zero response delays keep
-     wait_for_acknowledgments() fast (with the 3 s default, histories fill and the barrier stalls;
-     see ../shared/docs/TOOLCHAIN.md). -->
+     Lockstep traffic is RELIABLE. Completeness does not depend on acknowledgements (the lockstep counts do
+     that, lockstep_participant.h): the heartbeat only lets a writer drop acknowledged samples from its
+     KEEP_ALL history and repairs lost UDP packets. With the 3 s default the 400-sample history filled and
+     the barrier stalled (../shared/docs/TOOLCHAIN.md); every 5 ms, each writer's heartbeat and each reader's
+     answer were two wake-ups more per writer and reader every 5 ms. Every 50 ms with a 20000-sample history:
+     the default loop 0.80x the wall time and 0.85x the CPU of 5 ms, same bytes (200 ms gained nothing more). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -44,6 +47,7 @@
     <data_writer profile_name="terrlab_stream_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>20000</max_samples><max_samples_per_instance>20000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability>
@@ -54,7 +58,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
         <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
         <initialHeartbeatDelay><sec>0</sec><nanosec>0</nanosec></initialHeartbeatDelay>
       </times>
