@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "override a key: --set a.b.0.c=VALUE (VALUE is YAML)")->take_all();
   run_cmd->add_option("--domain", run.domain, "DDS domain (default: a free one per run)")->check(CLI::Range(0, 232));
   run_cmd->add_option("--transport", run_transport, "shm (shared memory + UDP) or udp")->check(CLI::IsMember({"shm", "udp"}));
+  run_cmd->add_option("--cpu", run.cpus, "step on these CPUs (terrlab and every participant, moved there once all are ready)")
+      ->delimiter(',');
   run_cmd->add_flag("--profile", run.profile, "write profile.json and profile.md: CPU, context switches, samples and bytes per topic, time per phase, per step");
   run_cmd->add_flag("--realtime", run.realtime, "pace the steps against the wall clock (hardware in the loop); late steps are counted");
   run_cmd->callback([&] {

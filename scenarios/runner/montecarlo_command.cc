@@ -292,10 +292,12 @@ int run_montecarlo(const MonteCarloOptions& options) {
       }
       const std::string name = "run-" + std::to_string(seed);
       const auto slot = static_cast<std::size_t>(std::find(slot_busy.begin(), slot_busy.end(), false) - slot_busy.begin());
-      std::vector<int> cpus;
-      if (pin) cpus = {allowed[slot % allowed.size()]};
+      if (pin) {
+        args.push_back("--cpu");
+        args.push_back(std::to_string(allowed[slot % allowed.size()]));
+      }
       try {
-        children.spawn({name, exe, args, dir / "terrlab.log", cpus});
+        children.spawn({name, exe, args, dir / "terrlab.log", {}});
       } catch (const std::exception& e) {
         // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
         children.shutdown(std::chrono::milliseconds(3000));

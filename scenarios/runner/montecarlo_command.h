@@ -25,8 +25,9 @@ struct MonteCarloOptions {
   std::string transport = "shm";
   double divergence_threshold_m = 50.0;   ///< a run whose final error exceeds this counts as diverged
   std::string shard;                      ///< "K/N" (1 <= K <= N): run only slice K of N; empty: all
-  /// With jobs >= 2, each run (its terrlab and every participant) on one CPU of its own, round robin over the
-  /// CPUs this process may use: a lockstep run is a chain of wake-ups, and two runs spread over both cores
+  /// With jobs >= 2, each run (its terrlab and every participant) steps on one CPU of its own, round robin over
+  /// the CPUs this process may use (`terrlab run --cpu`: moved there once discovery is done, which needs every
+  /// core on a loaded machine): a lockstep run is a chain of wake-ups, and two runs spread over both cores
   /// preempt each other at every step (docs/MONTE_CARLO.md, throughput on one machine).
   bool pin = true;
 };

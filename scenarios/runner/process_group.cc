@@ -8,11 +8,26 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
 
 namespace terrlab::runner {
+
+bool pin_threads(pid_t pid, const std::vector<int>& cpus) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) CPU_SET(c, &set);
+  std::error_code ec;
+  bool ok = false;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    const auto tid = static_cast<pid_t>(std::strtol(entry.path().filename().c_str(), nullptr, 10));
+    ok = sched_setaffinity(tid, sizeof(set), &set) == 0 || ok;
+  }
+  return ok;
+}
 
 std::string ChildExit::describe() const {
   if (signaled) return "killed by signal " + std::to_string(code) + " (" + strsignal(code) + ")";

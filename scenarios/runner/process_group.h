@@ -30,6 +30,10 @@ struct ChildExit {
   std::string describe() const;  ///< "exited with status 3" / "killed by signal 9 (Killed)"
 };
 
+/// Moves every thread of process pid onto these CPUs (threads it starts later inherit it). False when pid is
+/// gone or the kernel refused.
+bool pin_threads(pid_t pid, const std::vector<int>& cpus);
+
 class ProcessGroup {
  public:
   ProcessGroup() = default;

@@ -323,6 +323,13 @@ int run_scenario(const RunOptions& options) {
     coordinator_ptr = &coordinator;
     try {
       coordinator.wait_ready();
+      if (!options.cpus.empty()) {
+        bool pinned = pin_threads(getpid(), options.cpus);
+        for (const auto& p : sc.participants) {
+          if (auto pid = children.pid_of(p.name)) pinned = pin_threads(*pid, options.cpus) && pinned;
+        }
+        if (!pinned) spdlog::warn("could not move every process of the run onto CPU {}", options.cpus.front());
+      }
       Clock::time_point stepping_start;
       if (options.profile) {
         std::map<std::string, pid_t> pids{{"terrlab", getpid()}};

@@ -17,6 +17,9 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::optional<int> domain;
   dds::Transport transport = dds::Transport::Shm;
+  /// When set, once every participant is ready (discovery done on every core), terrlab and its participants
+  /// move onto these CPUs for the stepping (`terrlab montecarlo` pins each run to a CPU of its own).
+  std::vector<int> cpus;
   bool profile = false;   ///< --profile: profile.json and profile.md, a per-step cost breakdown (run_profile.h)
   bool realtime = false;  ///< --realtime: pace the lockstep against the wall clock (common/dds/realtime_pacer.h)
 };
