@@ -1,10 +1,14 @@
 #include "scenarios/runner/montecarlo_command.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <thread>
+
+#include <sched.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -106,8 +110,9 @@ void add_ensemble(const std::string& name, const std::vector<fs::path>& run_dirs
 
 }  // namespace
 
-std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
-                               const fs::path& out_dir) {
+namespace {
+ordered_json summarize_json(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
+                            const fs::path& out_dir, const ordered_json& throughput) {
   // Per navigator ("ins" or estimator name): the per-run values of every numeric metric.
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   std::map<std::string, int> diverged, runs_with;
@@ -155,6 +160,7 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
   out["divergence_threshold_m"] = divergence_threshold_m;
   out["burn_in_s"] = burn_in_s;
   out["rtf"] = spread(rtf);
+  if (!throughput.is_null()) out["throughput"] = throughput;
   ordered_json nav = ordered_json::object();
   for (const auto& [name, metrics] : values) {
     ordered_json j;
@@ -170,25 +176,112 @@ std::string summarize_campaign(const std::vector<fs::path>& metrics_files, doubl
   }
   out["navigators"] = nav;
   out["per_run"] = per_run;
-  return out.dump(2) + "\n";
+  return out;
+}
+
+/// The wall-clock figures of a campaign folder's campaign.json (kept when it is summarised anew), or null.
+ordered_json throughput_of(const fs::path& dir) {
+  std::ifstream in(dir / "campaign.json");
+  if (!in) return nullptr;
+  const auto j = ordered_json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.contains("throughput") ? j["throughput"] : ordered_json(nullptr);
+}
+
+void write_campaign(const fs::path& dir, const std::vector<fs::path>& metrics, double divergence_threshold_m,
+                    const ordered_json& throughput) {
+  const auto text = summarize_json(metrics, divergence_threshold_m, dir, throughput).dump(2) + "\n";
+  std::ofstream out(dir / "campaign.json");
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + (dir / "campaign.json").string());
+}
+
+struct Shard {
+  int index = 1, count = 1;
+};
+
+/// "K/N" with 1 <= K <= N; throws std::invalid_argument saying what is wrong.
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  std::size_t used_k = 0, used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    s.index = std::stoi(text.substr(0, slash), &used_k);
+    s.count = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard " + text + ": expected K/N, e.g. 2/8");
+  }
+  if (used_k != slash || used_n != text.size() - slash - 1 || s.count < 1 || s.index < 1 || s.index > s.count) {
+    throw std::invalid_argument("--shard " + text + ": expected K/N with 1 <= K <= N");
+  }
+  return s;
+}
+
+/// What identifies a campaign on every host (paths may differ): FNV-1a 64 of the scenario file's bytes and the
+/// --set overrides, with the number of runs and the first seed.
+std::string campaign_key(const MonteCarloOptions& o) {
+  std::ifstream in(o.scenario, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& set : o.sets) text += "\n--set " + set;
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}-runs{}-first{}", h, o.runs, o.first_seed);
+}
+
+}  // namespace
+
+std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
+                               const fs::path& out_dir) {
+  return summarize_json(metrics_files, divergence_threshold_m, out_dir, nullptr).dump(2) + "\n";
 }
 
 int run_montecarlo(const MonteCarloOptions& options) {
+  Shard shard;
+  try {
+    if (!options.shard.empty()) shard = parse_shard(options.shard);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "terrlab montecarlo: " << e.what() << "\n";
+    return kBadInput;
+  }
+  // This shard's seeds: run indices i with i % N == K - 1 (every seed when unsharded).
+  std::vector<uint64_t> seeds;
+  for (int i = 0; i < options.runs; ++i) {
+    if (i % shard.count == shard.index - 1) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
+  }
+  const int total = static_cast<int>(seeds.size());
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
+  const auto wall_start = std::chrono::steady_clock::now();
   ProcessGroup children;
   const std::string exe = self_exe();  // resolved once: a rebuild during the campaign leaves /proc/self/exe "(deleted)"
   std::vector<fs::path> metrics;
   int next = 0, done = 0, failed = 0;
   std::map<std::string, uint64_t> seed_of;
-  while (done < options.runs) {
+  // Job slots; with pinning, slot s runs on the s-th CPU of those allowed (round robin).
+  std::vector<int> allowed;
+  {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+      for (int c = 0; c < CPU_SETSIZE; ++c) {
+        if (CPU_ISSET(c, &set)) allowed.push_back(c);
+      }
+    }
+  }
+  const bool pin = options.pin && options.jobs >= 2 && allowed.size() >= 2;
+  std::vector<bool> slot_busy(static_cast<std::size_t>(options.jobs), false);
+  std::map<std::string, std::size_t> slot_of;
+  while (done < total) {
     if (interrupted()) {
       children.shutdown(std::chrono::milliseconds(3000));
-      std::cerr << "terrlab montecarlo: interrupted after " << done << " of " << options.runs << " runs\n";
+      std::cerr << "terrlab montecarlo: interrupted after " << done << " of " << total << " runs\n";
       return kInterrupted;
     }
-    while (next < options.runs && static_cast<int>(children.running()) < options.jobs) {
-      const uint64_t seed = options.first_seed + static_cast<uint64_t>(next);
+    while (next < total && static_cast<int>(children.running()) < options.jobs) {
+      const uint64_t seed = seeds[static_cast<std::size_t>(next)];
       const fs::path dir = options.out_dir / ("run-" + std::to_string(seed));
       fs::create_directories(dir);
       std::vector<std::string> args = {"run", options.scenario.string(), "--seed", std::to_string(seed), "--out",
@@ -198,40 +291,150 @@ int run_montecarlo(const MonteCarloOptions& options) {
         args.push_back(s);
       }
       const std::string name = "run-" + std::to_string(seed);
+      const auto slot = static_cast<std::size_t>(std::find(slot_busy.begin(), slot_busy.end(), false) - slot_busy.begin());
+      if (pin) {
+        args.push_back("--cpu");
+        args.push_back(std::to_string(allowed[slot % allowed.size()]));
+      }
       try {
-        children.spawn({name, exe, args, dir / "terrlab.log"});
+        children.spawn({name, exe, args, dir / "terrlab.log", {}});
       } catch (const std::exception& e) {
         // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
         children.shutdown(std::chrono::milliseconds(3000));
         std::cerr << "terrlab montecarlo: cannot start " << name << ": " << e.what() << "; " << done << " of "
-                  << options.runs << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
+                  << total << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
         return kRunFailed;
       }
       seed_of[name] = seed;
+      slot_busy[slot] = true;
+      slot_of[name] = slot;
       ++next;
     }
     for (const auto& e : children.reap()) {
       ++done;
+      slot_busy[slot_of[e.name]] = false;
       const fs::path dir = options.out_dir / e.name;
       if (e.signaled || e.code != 0) {
         ++failed;
         spdlog::warn("montecarlo: {} {}; see {}", e.name, e.describe(), (dir / "terrlab.log").string());
       }
       if (fs::exists(dir / "metrics.json")) metrics.push_back(dir / "metrics.json");
-      spdlog::info("montecarlo: {} of {} runs done", done, options.runs);
+      spdlog::info("montecarlo: {} of {} runs done", done, total);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   std::sort(metrics.begin(), metrics.end(), [&](const fs::path& a, const fs::path& b) {
     return seed_of[a.parent_path().filename().string()] < seed_of[b.parent_path().filename().string()];
   });
-  {
-    std::ofstream out(options.out_dir / "campaign.json");
-    out << summarize_campaign(metrics, options.divergence_threshold_m, options.out_dir);
+  ordered_json throughput;
+  throughput["jobs"] = options.jobs;
+  throughput["pinned"] = pin;
+  throughput["wall_s"] = wall_s;
+  throughput["runs_per_hour"] = wall_s > 0 ? 3600.0 * total / wall_s : 0.0;
+  if (!options.shard.empty()) {
+    ordered_json j;
+    j["campaign"] = campaign_key(options);
+    j["scenario"] = fs::absolute(options.scenario).string();
+    j["sets"] = options.sets;
+    j["runs"] = options.runs;
+    j["first_seed"] = options.first_seed;
+    j["shard"] = {shard.index, shard.count};
+    j["seeds"] = seeds;
+    j["failed_runs"] = failed;
+    j["divergence_threshold_m"] = options.divergence_threshold_m;
+    j["throughput"] = throughput;
+    std::ofstream out(options.out_dir / "shard.json");
+    out << j.dump(2) << "\n";
+    spdlog::info("montecarlo: shard {}/{} done ({} runs, {:.0f} runs/h); when every shard is done: terrlab montecarlo merge "
+                 "SHARD_DIR... --out CAMPAIGN_DIR",
+                 shard.index, shard.count, total, throughput["runs_per_hour"].get<double>());
+  } else {
+    try {
+      write_campaign(options.out_dir, metrics, options.divergence_threshold_m, throughput);
+    } catch (const std::exception& e) {
+      std::cerr << "terrlab montecarlo: " << e.what() << "\n";
+      return kRunFailed;
+    }
+    spdlog::info("montecarlo: {} runs in {:.1f} s ({:.0f} runs/h, {} at a time)", total, wall_s,
+                 throughput["runs_per_hour"].get<double>(), options.jobs);
+    if (make_report(options.out_dir) != 0) return kRunFailed;
   }
-  if (make_report(options.out_dir) != 0) return kRunFailed;
   if (failed > 0) {
-    std::cerr << "terrlab montecarlo: " << failed << " of " << options.runs << " runs failed; the summary covers the rest\n";
+    std::cerr << "terrlab montecarlo: " << failed << " of " << total << " runs failed; the summary covers the rest\n";
+    return kRunFailed;
+  }
+  return kOk;
+}
+
+int merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path& out_dir, double divergence_threshold_m) {
+  auto bad = [](const std::string& what) {
+    std::cerr << "terrlab montecarlo merge: " << what << "\n";
+    return kBadInput;
+  };
+  std::map<int, fs::path> dir_of_shard;
+  std::map<uint64_t, fs::path> run_of_seed;
+  ordered_json first;
+  ordered_json shards = ordered_json::array();
+  int failed = 0;
+  for (const auto& dir : shard_dirs) {
+    std::ifstream in(dir / "shard.json");
+    if (!in) return bad(dir.string() + ": no shard.json (not made by terrlab montecarlo --shard, or not finished)");
+    const auto j = ordered_json::parse(in, nullptr, false);
+    if (j.is_discarded()) return bad((dir / "shard.json").string() + ": not JSON");
+    if (first.is_null()) first = j;
+    if (j.at("campaign") != first.at("campaign")) {
+      return bad(dir.string() + " is a shard of another campaign (" + j.at("campaign").get<std::string>() + ", not " +
+                 first.at("campaign").get<std::string>() + ": scenario file, --set, --runs or --first-seed differ)");
+    }
+    const int k = j.at("shard")[0].get<int>(), n = j.at("shard")[1].get<int>();
+    if (n != first.at("shard")[1].get<int>()) return bad(dir.string() + ": shard " + std::to_string(k) + "/" + std::to_string(n) + " of a split into another number of shards");
+    if (dir_of_shard.count(k)) return bad("shard " + std::to_string(k) + " given twice: " + dir_of_shard[k].string() + " and " + dir.string());
+    dir_of_shard[k] = dir;
+    failed += j.value("failed_runs", 0);
+    for (const auto& seed : j.at("seeds")) {
+      const fs::path run = dir / ("run-" + std::to_string(seed.get<uint64_t>()));
+      if (fs::exists(run / "metrics.json")) run_of_seed[seed.get<uint64_t>()] = fs::absolute(run);
+    }
+    ordered_json t = j.at("throughput");
+    t["shard"] = j.at("shard");
+    shards.push_back(t);
+  }
+  if (first.is_null()) return bad("no shard folders given");
+  const int n = first.at("shard")[1].get<int>();
+  std::string missing;
+  for (int k = 1; k <= n; ++k) {
+    if (!dir_of_shard.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (!missing.empty()) return bad("shards missing: " + missing);
+  for (const auto& dir : shard_dirs) {
+    if (fs::exists(out_dir) && fs::equivalent(dir, out_dir)) return bad("--out must not be one of the shard folders");
+  }
+  // The merged folder looks like an unsharded campaign: run-<seed> links to the shards' run folders.
+  fs::create_directories(out_dir);
+  std::vector<fs::path> metrics;
+  for (const auto& [seed, run] : run_of_seed) {
+    const fs::path link = out_dir / ("run-" + std::to_string(seed));
+    std::error_code ec;
+    if (fs::is_symlink(link, ec)) fs::remove(link);
+    if (!fs::exists(link)) fs::create_directory_symlink(run, link);
+    metrics.push_back(link / "metrics.json");
+  }
+  ordered_json throughput;
+  double runs_per_hour = 0;
+  for (const auto& t : shards) runs_per_hour += t.value("runs_per_hour", 0.0);
+  throughput["shards"] = shards;
+  throughput["runs_per_hour"] = runs_per_hour;  // the shards side by side
+  try {
+    write_campaign(out_dir, metrics, divergence_threshold_m, throughput);
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab montecarlo merge: " << e.what() << "\n";
+    return kRunFailed;
+  }
+  spdlog::info("montecarlo merge: {} shards, {} runs -> {}", n, metrics.size(), (out_dir / "campaign.json").string());
+  if (make_report(out_dir) != 0) return kRunFailed;
+  if (failed > 0) {
+    std::cerr << "terrlab montecarlo merge: " << failed << " runs of the shards failed; the summary covers the rest\n";
     return kRunFailed;
   }
   return kOk;
@@ -258,13 +461,11 @@ int summarize_campaign_dir(const fs::path& dir, bool reevaluate, double divergen
     if (reevaluate && evaluate_run(file.parent_path()) != 0) return kRunFailed;
     metrics.push_back(file);
   }
-  {
-    std::ofstream out(dir / "campaign.json");
-    out << summarize_campaign(metrics, divergence_threshold_m, dir);
-    if (!out) {
-      std::cerr << "terrlab campaign: cannot write " << (dir / "campaign.json").string() << "\n";
-      return kRunFailed;
-    }
+  try {
+    write_campaign(dir, metrics, divergence_threshold_m, throughput_of(dir));  // the campaign's wall-clock figures kept
+  } catch (const std::exception& e) {
+    std::cerr << "terrlab campaign: " << e.what() << "\n";
+    return kRunFailed;
   }
   return make_report(dir) == 0 ? kOk : kRunFailed;
 }

@@ -1,17 +1,33 @@
 #include "scenarios/runner/process_group.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
 
 namespace terrlab::runner {
+
+bool pin_threads(pid_t pid, const std::vector<int>& cpus) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) CPU_SET(c, &set);
+  std::error_code ec;
+  bool ok = false;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    const auto tid = static_cast<pid_t>(std::strtol(entry.path().filename().c_str(), nullptr, 10));
+    ok = sched_setaffinity(tid, sizeof(set), &set) == 0 || ok;
+  }
+  return ok;
+}
 
 std::string ChildExit::describe() const {
   if (signaled) return "killed by signal " + std::to_string(code) + " (" + strsignal(code) + ")";
@@ -40,6 +56,9 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
                                std::strerror(errno));
     }
   }
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  for (int c : spec.cpus) CPU_SET(c, &cpus);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
@@ -50,6 +69,7 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
     setpgid(0, 0);  // Ctrl-C reaches the launcher only; it shuts children down in order
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the launcher died before prctl took effect
+    if (!spec.cpus.empty()) (void)sched_setaffinity(0, sizeof(cpus), &cpus);
     if (log_fd >= 0) {
       dup2(log_fd, STDOUT_FILENO);
       dup2(log_fd, STDERR_FILENO);

@@ -17,6 +17,8 @@ struct ChildSpec {
   std::filesystem::path executable;
   std::vector<std::string> args;
   std::filesystem::path log_file;   ///< stdout and stderr; empty: inherit
+  /// When set, the child and everything it starts run on these CPUs only (sched_setaffinity).
+  std::vector<int> cpus;
 };
 
 /// How a child ended.
@@ -27,6 +29,10 @@ struct ChildExit {
   int code = 0;  ///< exit status, or the signal number when signaled
   std::string describe() const;  ///< "exited with status 3" / "killed by signal 9 (Killed)"
 };
+
+/// Moves every thread of process pid onto these CPUs (threads it starts later inherit it). False when pid is
+/// gone or the kernel refused.
+bool pin_threads(pid_t pid, const std::vector<int>& cpus);
 
 class ProcessGroup {
  public:
