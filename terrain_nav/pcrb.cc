@@ -171,6 +171,9 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
     intake_.decimators().thin(*meas, p_nav, priority, decimation_memory_start_ns(config_, *meas));
   }
   if (meas->beams.empty()) return std::nullopt;
+  // The calibration judges each beam's own variance, before the inflation for DTM nodes shared with other
+  // beams: that one weights correlated beams and claims nothing about one beam's error.
+  const BeamInformation own = beam_information(*meas, p_true_NE, *map_, config_, gradient_map_.get());
   // As TerrainNavigator: the DTM nodes beams share.
   if (counts_shared_nodes(config_)) beam_model_.account_for_shared_nodes(*meas, *map_, at_truth, config_.shared_nodes_memory_s);
   recursion_.predict(intake_.take_drift());
@@ -186,11 +189,11 @@ std::optional<PcrbEpoch> PcrbTracker::process(const Nav& nav, const Bat& bat, co
   e.stamp_ns = meas->stamp_ns;
   e.bound_NE_m2 = recursion_.bound().topLeftCorner<2, 2>();
   e.beams = info.beams;
-  e.nis_at_truth = info.nis;
-  e.nis_dof = info.nis_dof;
-  e.z2_sum = info.z2_sum;
-  e.z2_beams = info.z2_beams;
-  e.residual_sum_m = info.residual_sum_m;
+  e.nis_at_truth = own.nis;
+  e.nis_dof = own.nis_dof;
+  e.z2_sum = own.z2_sum;
+  e.z2_beams = own.z2_beams;
+  e.residual_sum_m = own.residual_sum_m;
   return e;
 }
 

@@ -73,7 +73,8 @@ struct BeamInformation {
   /// (R = diag(var_b) + c 1 1^T with the common level c, as the likelihood integrates it) if the model is
   /// right, whatever the filter does: nis = e^T R^-1 e has mean `beams`. Above: the filters are told the
   /// beams are better than they are; below: worse. It does not see errors that repeat from update to
-  /// update (DTM nodes read again); the NEES does.
+  /// update (DTM nodes read again); the NEES does. PcrbTracker takes it before the shared-node inflation
+  /// (beam_model.h part 5): each beam's own variance is judged, not the weighting of correlated beams.
   double nis = 0.0;
   /// Its degrees of freedom: `beams`, less one where the level is a nuisance of each update (relative profiles).
   double nis_dof = 0.0;
