@@ -33,7 +33,15 @@ TEST(PcrbRun, DefaultRunHasAFiniteBoundForThePmf) {
   }
   ASSERT_TRUE(fs::exists(out / "pcrb_pmf.csv"));
   const std::string csv = read_file(out / "pcrb_pmf.csv");
-  EXPECT_EQ(csv.rfind("t_s,pcrb_nn_m2,pcrb_ne_m2,pcrb_ee_m2,pcrb_sigma_m,beams\n", 0), 0U);
+  EXPECT_EQ(csv.rfind("t_s,pcrb_nn_m2,pcrb_ne_m2,pcrb_ee_m2,pcrb_sigma_m,beams,nis_at_truth,nis_dof\n", 0), 0U);
+  // The measurement model at the truth: on the default loop each beam's claimed variance is within a few
+  // tens of per cent of what its residuals show (0.96-1.18 over 10 seeds); a model off by a factor of two
+  // in variance fails.
+  const auto& cal = pmf["measurement_at_truth"];
+  ASSERT_TRUE(cal["nis_per_dof"].is_number()) << pmf.dump(2);
+  EXPECT_GT(cal["nis_per_dof"].get<double>(), 0.7) << cal.dump();
+  EXPECT_LT(cal["nis_per_dof"].get<double>(), 1.5) << cal.dump();
+  EXPECT_GT(cal["beams"].get<int>(), 50) << cal.dump();
 
   r = run({bin("terrlab"), "evaluate", out.string()}, std::chrono::seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
