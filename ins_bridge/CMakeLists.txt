@@ -13,6 +13,7 @@ terrlab_library(terrlab_ins
     imu_errors.cc
     imu_simulator.cc
     ins_config.cc
+    ins_keys.cc
     make_nav_model.cc
     translation_model.cc
     so3.cc

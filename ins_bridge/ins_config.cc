@@ -5,49 +5,48 @@
 
 #include "common/core/rotations.h"
 #include "ins_bridge/imu_errors.h"
+#include "ins_bridge/ins_keys.h"
 
 namespace terrlab::ins {
 namespace {
 
-using config::Check;
-
 /// An angle key in degrees into a value in radians.
-void get_deg(config::Section& s, std::string_view key, double& rad, const Check& check) {
+void get_deg(config::Section& s, std::string_view key, double& rad) {
   double deg = rad_to_deg(rad);
-  s.get(key, deg, check);
+  s.get(key, deg);
   rad = deg_to_rad(deg);
 }
 
 void read_imu(config::Section imu, InsConfig& cfg) {
-  imu.get("grade", cfg.imu_grade, Check::choices(imu_grade_names()));
+  imu.get("grade", cfg.imu_grade);
   ImuErrorParams p = imu_grade(cfg.imu_grade);
-  imu.get("rate_hz", cfg.strapdown.imu_rate_hz, Check::range(1, 2000));
+  imu.get("rate_hz", cfg.strapdown.imu_rate_hz);
   /// Explicit parameters in data-sheet units override the grade (ranges of imu_errors.h validate()).
   double v = deg_per_h_from_rps(p.gyro_bias_rps);
-  imu.get("gyro_bias_deg_per_h", v, Check::range(0, 36000));
+  imu.get("gyro_bias_deg_per_h", v);
   p.gyro_bias_rps = rps_from_deg_per_h(v);
   v = deg_per_h_from_rps(p.gyro_bias_instability_rps);
-  imu.get("gyro_bias_instability_deg_per_h", v, Check::range(0, 36000));
+  imu.get("gyro_bias_instability_deg_per_h", v);
   p.gyro_bias_instability_rps = rps_from_deg_per_h(v);
-  imu.get("gyro_bias_tau_s", p.gyro_bias_tau_s, Check::range(1, 1e7));
+  imu.get("gyro_bias_tau_s", p.gyro_bias_tau_s);
   v = p.arw_rad_per_sqrt_s / rad_per_sqrt_s_from_deg_per_sqrt_h(1.0);
-  imu.get("arw_deg_per_sqrt_h", v, Check::range(0, 100));
+  imu.get("arw_deg_per_sqrt_h", v);
   p.arw_rad_per_sqrt_s = rad_per_sqrt_s_from_deg_per_sqrt_h(v);
   v = p.gyro_scale_factor * 1e6;
-  imu.get("gyro_scale_factor_ppm", v, Check::range(0, 100000));
+  imu.get("gyro_scale_factor_ppm", v);
   p.gyro_scale_factor = fraction_from_ppm(v);
   v = p.accel_bias_mps2 / mps2_from_mg(1.0);
-  imu.get("accel_bias_mg", v, Check::range(0, 1000));
+  imu.get("accel_bias_mg", v);
   p.accel_bias_mps2 = mps2_from_mg(v);
   v = p.accel_bias_instability_mps2 / mps2_from_mg(1.0);
-  imu.get("accel_bias_instability_mg", v, Check::range(0, 1000));
+  imu.get("accel_bias_instability_mg", v);
   p.accel_bias_instability_mps2 = mps2_from_mg(v);
-  imu.get("accel_bias_tau_s", p.accel_bias_tau_s, Check::range(1, 1e7));
+  imu.get("accel_bias_tau_s", p.accel_bias_tau_s);
   v = p.vrw_mps_per_sqrt_s * 60.0;
-  imu.get("vrw_mps_per_sqrt_h", v, Check::range(0, 10));
+  imu.get("vrw_mps_per_sqrt_h", v);
   p.vrw_mps_per_sqrt_s = mps_per_sqrt_s_from_mps_per_sqrt_h(v);
   v = p.accel_scale_factor * 1e6;
-  imu.get("accel_scale_factor_ppm", v, Check::range(0, 100000));
+  imu.get("accel_scale_factor_ppm", v);
   p.accel_scale_factor = fraction_from_ppm(v);
   try {
     validate(p);
@@ -60,10 +59,11 @@ void read_imu(config::Section imu, InsConfig& cfg) {
 
 }  // namespace
 
-InsConfig read_ins_config(config::Section ins) {
+InsConfig read_ins_config(config::Section section) {
+  config::Section ins = section.with_keys(ins_keys());
   InsConfig cfg;
   std::string model = "strapdown";
-  ins.get("model", model, Check::choices({"bias", "strapdown", "external", "translation"}));
+  ins.get("model", model);
   cfg.model = model == "bias"          ? InsModelKind::kBias
               : model == "external"    ? InsModelKind::kExternal
               : model == "translation" ? InsModelKind::kTranslation
@@ -72,81 +72,81 @@ InsConfig read_ins_config(config::Section ins) {
   if (cfg.model == InsModelKind::kTranslation && !cfg.aiding.empty()) {
     ins.fail("aiding", "model: translation fuses no fixes (it is the truth moved by a constant offset); use aiding: []");
   }
-  ins.get("rate_hz", cfg.rate_hz, Check::range(10, 100));
+  ins.get("rate_hz", cfg.rate_hz);
   double gate = cfg.strapdown.gate_probability;
-  ins.get("gate_probability", gate, Check{0.5, 1.0 - 1e-12, false, false, {}});
+  ins.get("gate_probability", gate);
   cfg.strapdown.gate_probability = cfg.bias.gate_probability = gate;
   double history = cfg.strapdown.history_s;
-  ins.get("history_s", history, Check::range(0.1, 600));
+  ins.get("history_s", history);
   cfg.strapdown.history_s = cfg.bias.history_s = history;
 
   read_imu(ins.section("imu"), cfg);
 
   auto initial = ins.section("initial");
   InitialUncertainty& u = cfg.strapdown.initial;
-  initial.get("horizontal_std_m", u.horizontal_std_m, Check::range(0, 1e5));
-  initial.get("depth_std_m", u.depth_std_m, Check::range(0, 1e4));
-  initial.get("velocity_std_mps", u.velocity_std_mps, Check::range(0, 100));
-  get_deg(initial, "roll_pitch_std_deg", u.roll_pitch_std_rad, Check::range(0, 30));
-  get_deg(initial, "heading_std_deg", u.heading_std_rad, Check::range(0, 180));
+  initial.get("horizontal_std_m", u.horizontal_std_m);
+  initial.get("depth_std_m", u.depth_std_m);
+  initial.get("velocity_std_mps", u.velocity_std_mps);
+  get_deg(initial, "roll_pitch_std_deg", u.roll_pitch_std_rad);
+  get_deg(initial, "heading_std_deg", u.heading_std_rad);
   initial.finish();
 
   auto dvl = ins.section("dvl");
   DvlConfig& d = cfg.strapdown.dvl;
   dvl.get("enabled", d.enabled);
-  dvl.get("rate_hz", d.rate_hz, Check::range(0.01, 100));
-  dvl.get("noise_std_mps", d.noise_std_mps, Check{0.0, 10.0, true, false, {}});
-  dvl.get("scale_factor_std", d.scale_factor, Check::range(0, 0.1));
-  dvl.get("min_range_m", d.min_range_m, Check::range(0, 1e4));
-  dvl.get("max_range_m", d.max_range_m, Check::range(0, 1e4));
+  dvl.get("rate_hz", d.rate_hz);
+  dvl.get("noise_std_mps", d.noise_std_mps);
+  dvl.get("scale_factor_std", d.scale_factor);
+  dvl.get("min_range_m", d.min_range_m);
+  dvl.get("max_range_m", d.max_range_m);
   if (d.max_range_m < d.min_range_m) dvl.fail("max_range_m", "must be >= min_range_m");
   dvl.finish();
 
   auto depth = ins.section("depth");
   PressureDepthConfig& p = cfg.strapdown.depth;
   depth.get("enabled", p.enabled);
-  depth.get("rate_hz", p.rate_hz, Check::range(0.01, 100));
+  depth.get("rate_hz", p.rate_hz);
   std::string formula = to_string(p.formula);
-  depth.get("formula", formula, Check::choices({"unesco1983", "saunders1981"}));
+  depth.get("formula", formula);
   p.formula = *parse_depth_formula(formula);
-  depth.get("noise_std_dbar", p.noise_std_dbar, Check{0.0, 100.0, true, false, {}});
+  depth.get("noise_std_dbar", p.noise_std_dbar);
   depth.finish();
 
   auto heading = ins.section("heading");
   HeadingReferenceConfig& h = cfg.strapdown.heading;
   heading.get("enabled", h.enabled);
-  heading.get("rate_hz", h.rate_hz, Check::range(0.01, 100));
-  get_deg(heading, "noise_std_deg", h.noise_std_rad, Check{0.0, 90.0, true, false, {}});
+  heading.get("rate_hz", h.rate_hz);
+  get_deg(heading, "noise_std_deg", h.noise_std_rad);
   heading.finish();
 
   auto gnss = ins.section("gnss");
   GnssConfig& g = cfg.strapdown.gnss;
   gnss.get("enabled", g.enabled);
-  gnss.get("rate_hz", g.rate_hz, Check::range(0.01, 100));
-  gnss.get("noise_std_m", g.noise_std_m, Check{0.0, 1000.0, true, false, {}});
-  gnss.get("max_depth_m", g.max_depth_m, Check::range(0, 100));
+  gnss.get("rate_hz", g.rate_hz);
+  gnss.get("noise_std_m", g.noise_std_m);
+  gnss.get("max_depth_m", g.max_depth_m);
   gnss.finish();
 
   auto bias = ins.section("bias");
   BiasModelOptions& b = cfg.bias;
-  get_deg(bias, "heading_bias_deg", b.heading_bias_rad, Check::range(-180, 180));
-  bias.get("surge_scale", b.surge_scale, Check::range(-0.5, 0.5));
-  bias.get("depth_bias_m", b.depth_bias_m, Check::range(-1000, 1000));
-  bias.get("random_walk_m_per_sqrt_s", b.random_walk_m_per_sqrt_s, Check::range(0, 100));
-  get_deg(bias, "heading_std_deg", b.heading_std_rad, Check::range(0, 180));
-  bias.get("surge_scale_std", b.surge_scale_std, Check::range(0, 0.5));
-  bias.get("depth_std_m", b.depth_std_m, Check::range(0, 1000));
-  bias.get("initial_std_m", b.initial_std_m, Check::range(0, 1e5));
+  get_deg(bias, "heading_bias_deg", b.heading_bias_rad);
+  bias.get("surge_scale", b.surge_scale);
+  bias.get("depth_bias_m", b.depth_bias_m);
+  bias.get("random_walk_m_per_sqrt_s", b.random_walk_m_per_sqrt_s);
+  get_deg(bias, "heading_std_deg", b.heading_std_rad);
+  bias.get("surge_scale_std", b.surge_scale_std);
+  bias.get("depth_std_m", b.depth_std_m);
+  bias.get("initial_std_m", b.initial_std_m);
   bias.finish();
 
   auto translation = ins.section("translation");
   TranslationOptions& tr = cfg.translation;
-  translation.get("north_m", tr.north_m, Check::range(-1e5, 1e5));
-  translation.get("east_m", tr.east_m, Check::range(-1e5, 1e5));
-  translation.get("down_m", tr.down_m, Check::range(-1e4, 1e4));
-  translation.get("horizontal_std_m", tr.horizontal_std_m, Check::range(0, 1e5));
-  translation.get("depth_std_m", tr.depth_std_m, Check::range(0, 1e4));
-  get_deg(translation, "attitude_std_deg", tr.attitude_std_rad, Check::range(0, 180));
+  translation.get("north_m", tr.north_m);
+  translation.get("east_m", tr.east_m);
+  translation.get("down_m", tr.down_m);
+  translation.get("horizontal_std_m", tr.horizontal_std_m);
+  translation.get("depth_std_m", tr.depth_std_m);
+  get_deg(translation, "attitude_std_deg", tr.attitude_std_rad);
   tr.history_s = history;
   translation.finish();
 

@@ -3,6 +3,7 @@
 terrlab_library(terrlab_sensor
   SOURCES
     sensor_config.cc
+    sensor_keys.cc
     beam_pattern.cc
     terrain_tracer.cc
     sound_velocity_profile.cc

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/core/rotations.h"
+#include "sensor_sim/sensor_keys.h"
 
 namespace terrlab::sensor {
 namespace {
@@ -13,41 +14,41 @@ namespace {
 using config::Check;
 using config::Section;
 
-Eigen::Vector3d read_vector3(Section& s, const char* key, const Eigen::Vector3d& fallback, const Check& check) {
+Eigen::Vector3d read_vector3(Section& s, const char* key, const Eigen::Vector3d& fallback) {
   std::vector<double> v{fallback.x(), fallback.y(), fallback.z()};
-  s.get(key, v, check);
+  s.get(key, v);
   if (v.size() != 3) s.fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
   return {v[0], v[1], v[2]};
 }
 
-double read_deg(Section& s, const char* key, double default_rad, const Check& check_deg) {
+double read_deg(Section& s, const char* key, double default_rad) {
   double deg = rad_to_deg(default_rad);
-  s.get(key, deg, check_deg);
+  s.get(key, deg);
   return deg_to_rad(deg);
 }
 
 void read_error(Section e, SensorConfig& c) {
   ErrorConfig& x = c.error;
   std::string model = "generic";
-  e.get("model", model, Check::choices({"generic", "hare1995"}));
+  e.get("model", model);
   x.model = model == "hare1995" ? ErrorModelKind::kHare1995 : ErrorModelKind::kGeneric;
   if (x.model == ErrorModelKind::kHare1995 && c.type != SensorType::kMultibeam) {
     e.fail("model", "hare1995 is a multibeam model; sensor '" + c.name + "' is a " + to_string(c.type));
   }
-  e.get("range_std_pct", x.range_std_pct, Check::range(0.0, 100.0));
-  e.get("angle_std_pct", x.angle_std_pct, Check::range(0.0, 100.0));
-  e.get("incidence_gain", x.incidence_gain, Check::range(0.0, 100.0));
-  e.get("outlier_rate", x.outlier_rate, Check::range(0.0, 1.0));
-  e.get("no_detection_prob", x.no_detection_prob, Check::range(0.0, 1.0));
-  e.get("range_resolution_m", x.range_resolution_m, Check::range(0.0, 10.0));
-  x.phase_switch_rad = read_deg(e, "phase_switch_deg", x.phase_switch_rad, Check::range(0.0, 80.0));
-  e.get("pulse_length_s", x.pulse_length_s, Check::range(0.0, 0.1));
+  e.get("range_std_pct", x.range_std_pct);
+  e.get("angle_std_pct", x.angle_std_pct);
+  e.get("incidence_gain", x.incidence_gain);
+  e.get("outlier_rate", x.outlier_rate);
+  e.get("no_detection_prob", x.no_detection_prob);
+  e.get("range_resolution_m", x.range_resolution_m);
+  x.phase_switch_rad = read_deg(e, "phase_switch_deg", x.phase_switch_rad);
+  e.get("pulse_length_s", x.pulse_length_s);
   e.finish();
 }
 
 void read_svp(Section s, SvpConfig& svp) {
-  s.require("depth_m", svp.depth_m, Check::range(0.0, 12000.0));
-  s.require("speed_mps", svp.speed_mps, Check::range(1300.0, 1700.0));
+  s.require("depth_m", svp.depth_m);
+  s.require("speed_mps", svp.speed_mps);
   if (svp.depth_m.size() != svp.speed_mps.size()) {
     s.fail("speed_mps", "needs one speed per depth: " + std::to_string(svp.depth_m.size()) + " depths, " +
                             std::to_string(svp.speed_mps.size()) + " speeds");
@@ -90,19 +91,20 @@ double default_beam_width_rad(SensorType type) {
 std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_length_m) {
   std::vector<SensorConfig> out;
   std::set<std::string> names;
-  for (Section s : root.list("sensors")) {
+  for (Section entry : root.list("sensors")) {
+    Section s = entry.with_keys(sensor_keys());
     SensorConfig c;
     s.require("name", c.name);
     if (c.name.empty()) s.fail("name", "must not be empty");
     if (!names.insert(c.name).second) s.fail("name", "sensor '" + c.name + "' is defined twice");
     std::string type;
-    s.require("type", type, Check::choices({"altimeter", "sbe", "dvl", "multibeam"}));
+    s.require("type", type);
     c.type = type == "altimeter" ? SensorType::kAltimeter
              : type == "sbe"     ? SensorType::kSingleBeam
              : type == "dvl"     ? SensorType::kDvl
                                  : SensorType::kMultibeam;
     std::string source = "simulated";
-    s.get("source", source, Check::choices({"simulated", "replay", "external"}));
+    s.get("source", source);
     c.source = source == "replay" ? SensorSource::kReplay : source == "external" ? SensorSource::kExternal : SensorSource::kSimulated;
     if (c.source == SensorSource::kExternal) {
       // Real equipment: a process terrlab does not start publishes this sensor's SensorInfo and BathyPing.
@@ -116,41 +118,41 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
     } else if (s.has("external")) {
       s.fail("external", "is only for source: external");
     }
-    s.get("rate_hz", c.rate_hz, Check{0.0, 1000.0, true, false, {}});
+    s.get("rate_hz", c.rate_hz);
     std::string geometry = "range_b";
-    s.get("geometry", geometry, Check::choices({"range_b", "vector_bm"}));
+    s.get("geometry", geometry);
     c.geometry = geometry == "vector_bm" ? OutputGeometry::kVectorBm : OutputGeometry::kRangeB;
 
-    c.p_B_S_m = read_vector3(s, "lever_arm_m", c.p_B_S_m, {});
+    c.p_B_S_m = read_vector3(s, "lever_arm_m", c.p_B_S_m);
     if (!c.p_B_S_m.allFinite() || c.p_B_S_m.norm() > vehicle_length_m) {
       s.fail("lever_arm_m", "puts the sensor " + std::to_string(c.p_B_S_m.norm()) +
                                 " m from the vehicle reference point, outside a vehicle of length " +
                                 std::to_string(vehicle_length_m) + " m");
     }
-    const Eigen::Vector3d rpy_deg = read_vector3(s, "misalignment_deg", Eigen::Vector3d::Zero(), Check::range(-180.0, 180.0));
+    const Eigen::Vector3d rpy_deg = read_vector3(s, "misalignment_deg", Eigen::Vector3d::Zero());
     c.rpy_B_S_rad = rpy_deg * kDegToRad;
 
-    s.get("max_range_m", c.max_range_m, Check{0.0, 12000.0, true, false, {}});
-    c.beam_width_rad = read_deg(s, "beam_width_deg", default_beam_width_rad(c.type), Check{0.0, 60.0, false, true, {}});
-    s.get("rays_per_beam", c.rays_per_beam, Check::range(1, 1024));
+    s.get("max_range_m", c.max_range_m);
+    c.beam_width_rad = read_deg(s, "beam_width_deg", default_beam_width_rad(c.type));
+    s.get("rays_per_beam", c.rays_per_beam);
     if (c.beam_width_rad == 0.0 && c.rays_per_beam > 1) {
       s.fail("rays_per_beam", "is " + std::to_string(c.rays_per_beam) + " but beam_width_deg is 0: a zero-width beam has one ray");
     }
     std::string detection = "closest";
-    s.get("detection", detection, Check::choices({"closest", "centre_of_gravity"}));
+    s.get("detection", detection);
     c.detection = detection == "centre_of_gravity" ? Detection::kCentreOfGravity : Detection::kClosest;
 
     if (c.type == SensorType::kDvl) {
-      c.dvl_beam_angle_rad = read_deg(s, "beam_angle_deg", c.dvl_beam_angle_rad, Check{0.0, 60.0, true, false, {}});
-      c.dvl_rotation_rad = read_deg(s, "rotation_deg", c.dvl_rotation_rad, Check::range(-360.0, 360.0));
+      c.dvl_beam_angle_rad = read_deg(s, "beam_angle_deg", c.dvl_beam_angle_rad);
+      c.dvl_rotation_rad = read_deg(s, "rotation_deg", c.dvl_rotation_rad);
       c.beam_count = 4;
     } else if (c.type == SensorType::kMultibeam) {
       c.beam_count = 256;
-      s.get("beam_count", c.beam_count, Check::range(1, 4096));
-      c.swath_rad = read_deg(s, "swath_deg", c.swath_rad, Check{0.0, 170.0, false, false, {}});
+      s.get("beam_count", c.beam_count);
+      c.swath_rad = read_deg(s, "swath_deg", c.swath_rad);
       if (c.beam_count > 1 && c.swath_rad == 0.0) s.fail("swath_deg", "must be > 0 with more than one beam");
       std::string spacing = "equiangular";
-      s.get("spacing", spacing, Check::choices({"equiangular", "equidistant"}));
+      s.get("spacing", spacing);
       c.spacing = spacing == "equidistant" ? BeamSpacing::kEquidistant : BeamSpacing::kEquiangular;
     } else {
       c.beam_count = 1;
@@ -159,7 +161,7 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
         kDegToRad * 89.0) {
       s.fail("beam_width_deg", "beam cones reach the horizontal (half width plus beam angle >= 89 deg)");
     }
-    s.get("sound_speed_mps", c.sound_speed_mps, Check::range(1300.0, 1700.0));
+    s.get("sound_speed_mps", c.sound_speed_mps);
     if (s.has("svp")) read_svp(s.section("svp"), c.svp);
     read_error(s.section("error"), c);
     s.finish();

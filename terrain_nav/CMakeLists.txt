@@ -5,6 +5,7 @@ terrlab_library(terrlab_nav
     meas.cc
     beam_model.cc
     estimator_config.cc
+    estimator_keys.cc
     estimator.cc
     make_estimator.cc
     pmf_likelihood.cc

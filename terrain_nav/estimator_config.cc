@@ -4,52 +4,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "terrain_nav/estimator_keys.h"
+#include "terrain_nav/estimator_names.h"
+
 namespace terrlab::nav {
 namespace {
 
-template <class E>
-struct Names {
-  E value;
-  const char* name;
-};
-
-constexpr Names<Algorithm> kAlgorithms[] = {{Algorithm::kPmf2d, "pmf2d"}, {Algorithm::kPmf2dAdaptive, "pmf2d_adaptive"},
-                                            {Algorithm::kPmf3d, "pmf3d"}, {Algorithm::kTercom, "tercom"},
-                                            {Algorithm::kPf2d, "pf2d"},   {Algorithm::kPf3d, "pf3d"}};
-constexpr Names<ProfileMode> kProfiles[] = {{ProfileMode::kAbsolute, "absolute"},
-                                            {ProfileMode::kRelativeMean, "relative_mean"},
-                                            {ProfileMode::kRelativeMedian, "relative_median"}};
-constexpr Names<MeasurementModel> kMeasurementModels[] = {{MeasurementModel::kSensor, "sensor"}, {MeasurementModel::kAxis, "axis"}};
-constexpr Names<MeasurementPdf> kPdfs[] = {{MeasurementPdf::kGaussian, "gaussian"}, {MeasurementPdf::kStudentT, "student_t"}};
-constexpr Names<PointEstimate> kEstimates[] = {{PointEstimate::kMmse, "mmse"}, {PointEstimate::kMl, "ml"}};
-constexpr Names<DriftConvolution> kConvolutions[] = {
-    {DriftConvolution::kAuto, "auto"}, {DriftConvolution::kSeparable, "separable"}, {DriftConvolution::kFft, "fft"}};
-constexpr Names<MapLookup> kLookups[] = {{MapLookup::kAuto, "auto"}, {MapLookup::kExact, "exact"}, {MapLookup::kLattice, "lattice"}};
-constexpr Names<TercomMetric> kMetrics[] = {{TercomMetric::kMad, "mad"}, {TercomMetric::kMsd, "msd"}};
-constexpr Names<AidingFix> kAidingFixes[] = {
-    {AidingFix::kInformation, "information"}, {AidingFix::kFeedback, "feedback"}, {AidingFix::kPosterior, "posterior"}};
-constexpr Names<TercomCovariance> kTercomCovs[] = {{TercomCovariance::kPdf, "pdf"}, {TercomCovariance::kMlTheory, "ml_theory"}};
+using namespace names;  // the enum name lists (estimator_names.h)
 
 template <class E, std::size_t N>
 void get_enum(config::Section& s, std::string_view key, E& value, const Names<E> (&names)[N]) {
-  std::vector<std::string> allowed;
   std::string text;
   for (const auto& n : names) {
-    allowed.emplace_back(n.name);
     if (n.value == value) text = n.name;
   }
-  s.get(key, text, config::Check::choices(allowed));
+  s.get(key, text);  // the table's choices are these names (estimator_keys.cc)
   for (const auto& n : names) {
     if (text == n.name) value = n.value;
   }
-}
-
-template <class E, std::size_t N>
-const char* name_of(E v, const Names<E> (&names)[N]) {
-  for (const auto& n : names) {
-    if (n.value == v) return n.name;
-  }
-  return "?";
 }
 
 }  // namespace
@@ -93,41 +65,42 @@ void EstimatorConfig::validate() const {
   if (!(tercom_gate_k > 0) || !(tercom_min_half_width_m > 0)) fail("tercom.gate_k and tercom.min_half_width_m must be positive");
 }
 
-EstimatorConfig read_estimator_config(config::Section entry, const std::vector<std::string>& scenario_sensors) {
+EstimatorConfig read_estimator_config(config::Section section, const std::vector<std::string>& scenario_sensors) {
+  config::Section entry = section.with_keys(estimator_keys());
   EstimatorConfig c;
   entry.require("name", c.name);
   get_enum(entry, "algorithm", c.algorithm, kAlgorithms);
   entry.get("sensors", c.sensors);
   config::Section prior = entry.section("prior");
-  prior.get("std_m", c.prior_std_m, config::Check::positive());
-  prior.get("depth_std_m", c.prior_depth_std_m, config::Check::positive());
+  prior.get("std_m", c.prior_std_m);
+  prior.get("depth_std_m", c.prior_depth_std_m);
   prior.get("from_nav", c.prior_from_nav);
   config::Section grid = entry.section("grid");
-  grid.get("half_width_m", c.half_width_m, config::Check::positive());
-  grid.get("cells", c.cells, config::Check::range(3, 2001));
-  grid.get("depth_half_width_m", c.depth_half_width_m, config::Check::positive());
-  grid.get("depth_cells", c.depth_cells, config::Check::range(3, 401));
+  grid.get("half_width_m", c.half_width_m);
+  grid.get("cells", c.cells);
+  grid.get("depth_half_width_m", c.depth_half_width_m);
+  grid.get("depth_cells", c.depth_cells);
   get_enum(entry, "profile", c.profile, kProfiles);
   config::Section meas = entry.section("measurement");
   get_enum(meas, "model", c.measurement_model, kMeasurementModels);
-  meas.get("shared_nodes_memory_s", c.shared_nodes_memory_s, config::Check::non_negative());
+  meas.get("shared_nodes_memory_s", c.shared_nodes_memory_s);
   get_enum(meas, "pdf", c.pdf, kPdfs);
-  meas.get("student_nu", c.student_nu, config::Check::positive());
-  meas.get("extra_std_m", c.extra_std_m, config::Check::non_negative());
+  meas.get("student_nu", c.student_nu);
+  meas.get("extra_std_m", c.extra_std_m);
   get_enum(entry, "estimate", c.estimate, kEstimates);
   config::Section drift = entry.section("drift");
-  drift.get("std_m_per_sqrt_s", c.drift_std_m_per_sqrt_s, config::Check::non_negative());
-  drift.get("pct_of_distance", c.drift_pct_of_distance, config::Check::non_negative());
+  drift.get("std_m_per_sqrt_s", c.drift_std_m_per_sqrt_s);
+  drift.get("pct_of_distance", c.drift_pct_of_distance);
   drift.get("from_nav", c.drift_from_nav);
   get_enum(drift, "convolution", c.convolution, kConvolutions);
   get_enum(entry, "map_lookup", c.map_lookup, kLookups);
-  entry.get("lattice_max_spacing_m", c.lattice_max_spacing_m, config::Check::positive());
-  entry.get("batch_pings", c.batch_pings, config::Check::range(1, 100000));
-  entry.get("batch_distance_m", c.batch_distance_m, config::Check::non_negative());
+  entry.get("lattice_max_spacing_m", c.lattice_max_spacing_m);
+  entry.get("batch_pings", c.batch_pings);
+  entry.get("batch_distance_m", c.batch_distance_m);
   config::Section dec = entry.section("decimation");
-  dec.get("min_interval_s", c.decimation.min_interval_s, config::Check::non_negative());
-  dec.get("min_spacing_m", c.decimation.min_spacing_m, config::Check::non_negative());
-  dec.get("memory_s", c.decimation.memory_s, config::Check::non_negative());
+  dec.get("min_interval_s", c.decimation.min_interval_s);
+  dec.get("min_spacing_m", c.decimation.min_spacing_m);
+  dec.get("memory_s", c.decimation.memory_s);
   config::Section per_sensor = dec.section("sensors");
   for (const std::string& sensor : per_sensor.keys()) {
     const std::vector<std::string>& known = c.sensors.empty() ? scenario_sensors : c.sensors;
@@ -140,41 +113,41 @@ EstimatorConfig read_estimator_config(config::Section entry, const std::vector<s
     }
     DecimationConfig d = c.decimation;
     config::Section s = per_sensor.section(sensor);
-    s.get("min_interval_s", d.min_interval_s, config::Check::non_negative());
-    s.get("min_spacing_m", d.min_spacing_m, config::Check::non_negative());
-    s.get("memory_s", d.memory_s, config::Check::non_negative());
+    s.get("min_interval_s", d.min_interval_s);
+    s.get("min_spacing_m", d.min_spacing_m);
+    s.get("memory_s", d.memory_s);
     s.finish();
     c.sensor_decimation.emplace(sensor, d);
   }
   config::Section wp = entry.section("wild_point");
   wp.get("enabled", c.wild_point.enabled);
-  wp.get("k_sigma", c.wild_point.k_sigma, config::Check::positive());
+  wp.get("k_sigma", c.wild_point.k_sigma);
   config::Section ad = entry.section("adaptive");
-  ad.get("cells", c.adaptive_cells, config::Check::range(3, 2001));
-  ad.get("sigma_span", c.adaptive_sigma_span, config::Check::positive());
-  ad.get("min_cell_m", c.adaptive_min_cell_m, config::Check::positive());
+  ad.get("cells", c.adaptive_cells);
+  ad.get("sigma_span", c.adaptive_sigma_span);
+  ad.get("min_cell_m", c.adaptive_min_cell_m);
   config::Section pf = entry.section("particles");
-  pf.get("count", c.particles, config::Check::range(1, 10000000));
-  pf.get("resample_ess", c.resample_ess, config::Check::range(0, 1));
-  pf.get("noise_floor_m", c.noise_floor_m, config::Check::non_negative());
-  pf.get("roughening_k", c.roughening_k, config::Check::non_negative());
+  pf.get("count", c.particles);
+  pf.get("resample_ess", c.resample_ess);
+  pf.get("noise_floor_m", c.noise_floor_m);
+  pf.get("roughening_k", c.roughening_k);
   config::Section tc = entry.section("tercom");
   get_enum(tc, "metric", c.tercom_metric, kMetrics);
   get_enum(tc, "covariance", c.tercom_covariance, kTercomCovs);
-  tc.get("gate_k", c.tercom_gate_k, config::Check::positive());
-  tc.get("min_half_width_m", c.tercom_min_half_width_m, config::Check::positive());
+  tc.get("gate_k", c.tercom_gate_k);
+  tc.get("min_half_width_m", c.tercom_min_half_width_m);
   config::Section st = entry.section("status");
-  st.get("converged_std_m", c.converged_std_m, config::Check::positive());
-  st.get("diverged_chi2", c.diverged_chi2, config::Check::positive());
-  entry.get("snapshot_interval_s", c.snapshot_interval_s, config::Check::positive());
+  st.get("converged_std_m", c.converged_std_m);
+  st.get("diverged_chi2", c.diverged_chi2);
+  entry.get("snapshot_interval_s", c.snapshot_interval_s);
   config::Section aid = entry.section("aiding");
   get_enum(aid, "fix", c.aiding_fix, kAidingFixes);
-  aid.get("min_gain", c.aiding_min_gain, config::Check::non_negative());
-  aid.get("max_mass_outside_mode", c.max_mass_outside_mode, config::Check::range(0, 1));
+  aid.get("min_gain", c.aiding_min_gain);
+  aid.get("max_mass_outside_mode", c.max_mass_outside_mode);
   config::Section health = entry.section("health");
   health.get("reinitialise", c.health_reinitialise);
-  health.get("window_updates", c.health_window_updates, config::Check::range(1, 100000));
-  health.get("probability", c.health_probability, config::Check::range(0.5, 0.999999999));
+  health.get("window_updates", c.health_window_updates);
+  health.get("probability", c.health_probability);
   for (auto* s : {&prior, &grid, &meas, &drift, &per_sensor, &dec, &wp, &ad, &pf, &tc, &st, &aid, &health}) s->finish();
   entry.finish();
   const bool windowed = c.algorithm != Algorithm::kPf2d && c.algorithm != Algorithm::kPf3d;

@@ -12,6 +12,7 @@ terrlab_library(terrlab_vehicle
     los_guidance.cc
     cross_track.cc
     vehicle_config.cc
+    vehicle_keys.cc
     vehicle_simulator.cc
     trajectory_file.cc
     land_crossing.cc

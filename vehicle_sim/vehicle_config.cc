@@ -5,11 +5,11 @@
 #include <regex>
 
 #include "common/core/rotations.h"
+#include "vehicle_sim/vehicle_keys.h"
 
 namespace terrlab::vehicle {
 namespace {
 
-using config::Check;
 using config::Section;
 
 /// The folder of the YAML file a "file:line" location names ("" for --set or unnamed documents).
@@ -21,8 +21,8 @@ std::filesystem::path folder_of(const std::string& where) {
 }
 
 void read_point(Section s, double& north, double& east) {
-  s.require("north_m", north, Check::range(-1e5, 1e5));
-  s.require("east_m", east, Check::range(-1e5, 1e5));
+  s.require("north_m", north);
+  s.require("east_m", east);
   s.finish();
 }
 
@@ -30,7 +30,8 @@ void read_point(Section s, double& north, double& east) {
 
 std::int64_t VehicleConfig::period_ns() const { return std::llround(1e9 / rate_hz); }
 
-VehicleConfig read_vehicle_config(Section v) {
+VehicleConfig read_vehicle_config(Section section) {
+  Section v = section.with_keys(vehicle_keys());
   VehicleConfig c;
   v.get("model", c.model);
   static const std::regex kName("[A-Za-z0-9_.-]+");
@@ -53,40 +54,40 @@ VehicleConfig read_vehicle_config(Section v) {
     if (geo && local) s.fail(s.has("lat_deg") ? "lat_deg" : "lon_deg", "give lat_deg/lon_deg or north_m/east_m, not both");
     if (geo) {
       double lat = 0, lon = 0;
-      s.require("lat_deg", lat, Check::range(-89, 89));
-      s.require("lon_deg", lon, Check::range(-180, 180));
+      s.require("lat_deg", lat);
+      s.require("lon_deg", lon);
       st.lat_deg = lat;
       st.lon_deg = lon;
     } else {
       double n = 0, e = 0;
-      s.get("north_m", n, Check::range(-1e5, 1e5));
-      s.get("east_m", e, Check::range(-1e5, 1e5));
+      s.get("north_m", n);
+      s.get("east_m", e);
       st.north_m = n;
       st.east_m = e;
     }
-    s.get("depth_m", st.depth_m, Check::range(0, 11000));
-    s.get("heading_deg", st.heading_deg, Check::range(-360, 360));
-    s.get("speed_mps", st.speed_mps, Check::range(0, 5));
+    s.get("depth_m", st.depth_m);
+    s.get("heading_deg", st.heading_deg);
+    s.get("speed_mps", st.speed_mps);
     s.finish();
   }
   {
     auto s = v.section("guidance");
     GuidanceConfig& g = c.guidance;
     std::string steer = "nav";
-    s.get("steer_on", steer, Check::choices({"nav", "truth"}));
+    s.get("steer_on", steer);
     g.steer_on = steer == "truth" ? SteerOn::kTruth : SteerOn::kNav;
     if (s.has("depth_m") && s.has("altitude_m")) s.fail("altitude_m", "give depth_m or altitude_m, not both");
     if (s.has("depth_m")) {
       double d = 0;
-      s.get("depth_m", d, Check::range(0, 11000));
+      s.get("depth_m", d);
       g.depth_m = d;
     }
     if (s.has("altitude_m")) {
       double a = 0;
-      s.get("altitude_m", a, Check::range(1, 1000));
+      s.get("altitude_m", a);
       g.altitude_m = a;
     }
-    s.get("speed_mps", g.speed_mps, Check::range(0.2, 5));
+    s.get("speed_mps", g.speed_mps);
     for (auto w : s.list("waypoints")) {
       Waypoint p;
       read_point(w, p.north_m, p.east_m);
@@ -96,35 +97,35 @@ VehicleConfig read_vehicle_config(Section v) {
       if (!g.waypoints.empty()) s.fail("lawnmower", "give waypoints or lawnmower, not both");
       auto l = s.section("lawnmower");
       LawnmowerConfig lm;
-      l.get("north_m", lm.north_m, Check::range(-1e5, 1e5));
-      l.get("east_m", lm.east_m, Check::range(-1e5, 1e5));
-      l.get("heading_deg", lm.heading_deg, Check::range(-360, 360));
-      l.get("leg_length_m", lm.leg_length_m, Check::range(1, 1e5));
-      l.get("spacing_m", lm.spacing_m, Check::range(1, 1e4));
-      l.get("legs", lm.legs, Check::range(1, 10000));
+      l.get("north_m", lm.north_m);
+      l.get("east_m", lm.east_m);
+      l.get("heading_deg", lm.heading_deg);
+      l.get("leg_length_m", lm.leg_length_m);
+      l.get("spacing_m", lm.spacing_m);
+      l.get("legs", lm.legs);
       std::string turn = "starboard";
-      l.get("turn", turn, Check::choices({"starboard", "port"}));
+      l.get("turn", turn);
       lm.to_starboard = turn == "starboard";
       l.finish();
       g.lawnmower = lm;
     }
-    s.get("lookahead_m", g.lookahead_m, Check::range(1, 1000));
-    s.get("acceptance_radius_m", g.acceptance_radius_m, Check::range(0.5, 1000));
-    s.get("integral_gain", g.integral_gain, Check::range(0, 10));
-    s.get("altimeter_noise_std_m", g.altimeter_noise_std_m, Check::range(0, 100));
-    s.get("altitude_filter_s", g.altitude_filter_s, Check::range(0, 600));
+    s.get("lookahead_m", g.lookahead_m);
+    s.get("acceptance_radius_m", g.acceptance_radius_m);
+    s.get("integral_gain", g.integral_gain);
+    s.get("altimeter_noise_std_m", g.altimeter_noise_std_m);
+    s.get("altitude_filter_s", g.altitude_filter_s);
     s.finish();
   }
   {
     auto s = v.section("current");
-    s.get("north_mps", c.current.north_mps, Check::range(-5, 5));
-    s.get("east_mps", c.current.east_mps, Check::range(-5, 5));
+    s.get("north_mps", c.current.north_mps);
+    s.get("east_mps", c.current.east_mps);
     double last = -1;
     for (auto n : s.list("profile")) {
       CurrentNode node;
-      n.require("depth_m", node.depth_m, Check::range(0, 11000));
-      n.require("north_mps", node.north_mps, Check::range(-5, 5));
-      n.require("east_mps", node.east_mps, Check::range(-5, 5));
+      n.require("depth_m", node.depth_m);
+      n.require("north_mps", node.north_mps);
+      n.require("east_mps", node.east_mps);
       if (node.depth_m <= last) n.fail("depth_m", "profile depths must increase");
       last = node.depth_m;
       n.finish();
@@ -137,7 +138,7 @@ VehicleConfig read_vehicle_config(Section v) {
   }
   {
     auto s = v.section("dynamics");
-    s.get("rate_hz", c.rate_hz, Check::range(1, 10000));
+    s.get("rate_hz", c.rate_hz);
     const double period = 1e9 / c.rate_hz;
     if (std::abs(period - std::round(period)) > 1e-6) {
       s.fail("rate_hz", "must give a whole number of nanoseconds a step (1e9 / rate_hz), got " + std::to_string(c.rate_hz));
@@ -158,10 +159,10 @@ VehicleConfig read_vehicle_config(Section v) {
     }
     if (s.has("start_time_s")) {
       double t = 0;
-      s.get("start_time_s", t, Check::range(-1e12, 1e12));
+      s.get("start_time_s", t);
       f.start_time_s = t;
     }
-    s.get("max_gap_s", f.max_gap_s, Check::positive());
+    s.get("max_gap_s", f.max_gap_s);
     s.finish();
     if (!c.guidance.waypoints.empty() || c.guidance.lawnmower) {
       v.fail("trajectory", "the trajectory file gives the true motion: waypoints and lawnmower do not apply");

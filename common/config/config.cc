@@ -1,5 +1,7 @@
 #include "common/config/config.h"
 
+#include "common/config/key_table.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -8,10 +10,20 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 
 namespace terrlab::config {
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
 namespace detail {
 
 /// One --set: the path it assigned (or a map key it created on the way) and the assignment text.
@@ -55,15 +67,6 @@ std::string join(const std::vector<std::string>& parts, std::size_t count) {
     out += parts[i];
   }
   return out;
-}
-
-/// Shortest text that reads back as the same double ("0.1", "1e+21", ".inf").
-std::string format_number(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
 }
 
 /// How a node looks in a message: 'text' for scalars, otherwise its kind.
@@ -422,20 +425,30 @@ Check Check::choices(std::vector<std::string> allowed) {
   return c;
 }
 
+namespace {
+/// "[0, 1]", "> 0", "<= 5"; "" without bounds.
+std::string bounds_text(const Check& c) {
+  if (c.min && c.max) {
+    return std::string(c.min_exclusive ? "(" : "[") + format_number(*c.min) + ", " + format_number(*c.max) +
+           (c.max_exclusive ? ")" : "]");
+  }
+  if (c.min) return (c.min_exclusive ? "> " : ">= ") + format_number(*c.min);
+  if (c.max) return (c.max_exclusive ? "< " : "<= ") + format_number(*c.max);
+  return "";
+}
+}  // namespace
+
 std::optional<std::string> Check::problem(double value, std::string_view text) const {
   const bool below = min && (min_exclusive ? !(value > *min) : !(value >= *min));
   const bool above = max && (max_exclusive ? !(value < *max) : !(value <= *max));
   if (!below && !above) return std::nullopt;
-  std::string bounds;
-  if (min && max) {
-    bounds = std::string("in ") + (min_exclusive ? "(" : "[") + format_number(*min) + ", " +
-             format_number(*max) + (max_exclusive ? ")" : "]");
-  } else if (min) {
-    bounds = (min_exclusive ? "> " : ">= ") + format_number(*min);
-  } else {
-    bounds = (max_exclusive ? "< " : "<= ") + format_number(*max);
-  }
-  return "must be " + bounds + ", got " + std::string(text);
+  return "must be " + std::string(min && max ? "in " : "") + bounds_text(*this) + ", got " + std::string(text);
+}
+
+std::string Check::text() const {
+  std::string out = bounds_text(*this);
+  for (const std::string& s : one_of) out += (out.empty() ? "" : "|") + s;
+  return out;
 }
 
 std::optional<std::string> Check::problem(std::string_view value) const {
@@ -618,7 +631,8 @@ void Section::record(std::string_view key, const YAML::Node& value) const {
   put(state_->resolved, child(key), value);
 }
 
-void Section::read(std::string_view key, bool& value, const Check& check, bool required) {
+void Section::read(std::string_view key, bool& value, const Check& given, bool required) {
+  const Check& check = check_for(key, KeyType::kBool, given);
   no_bounds(check, key);
   no_choices(check, key);
   if (auto n = take(key, required)) {
@@ -670,32 +684,37 @@ void read_list(const State& st, const Path& path, const YAML::Node& n, std::vect
 }
 }  // namespace
 
-void Section::read(std::string_view key, int& value, const Check& check, bool required) {
+void Section::read(std::string_view key, int& value, const Check& given, bool required) {
+  const Check& check = check_for(key, KeyType::kInt, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
   record(key, encode_integer(value));
 }
 
-void Section::read(std::string_view key, std::int64_t& value, const Check& check, bool required) {
+void Section::read(std::string_view key, std::int64_t& value, const Check& given, bool required) {
+  const Check& check = check_for(key, KeyType::kInt64, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
   record(key, encode_integer(value));
 }
 
-void Section::read(std::string_view key, std::uint64_t& value, const Check& check,
+void Section::read(std::string_view key, std::uint64_t& value, const Check& given,
                    bool required) {
+  const Check& check = check_for(key, KeyType::kUint64, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
   record(key, encode_integer(value));
 }
 
-void Section::read(std::string_view key, double& value, const Check& check, bool required) {
+void Section::read(std::string_view key, double& value, const Check& given, bool required) {
+  const Check& check = check_for(key, KeyType::kNumber, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
   record(key, encode(value));
 }
 
-void Section::read(std::string_view key, std::string& value, const Check& check, bool required) {
+void Section::read(std::string_view key, std::string& value, const Check& given, bool required) {
+  const Check& check = check_for(key, KeyType::kString, given);
   no_bounds(check, key);
   if (auto n = take(key, required)) {
     std::string v;
@@ -706,38 +725,98 @@ void Section::read(std::string_view key, std::string& value, const Check& check,
   record(key, encode(value));
 }
 
-void Section::read(std::string_view key, std::vector<double>& value, const Check& check,
+void Section::read(std::string_view key, std::vector<double>& value, const Check& given,
                    bool required) {
+  const Check& check = check_for(key, KeyType::kNumbers, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
   record(key, encode_list(value));
 }
 
-void Section::read(std::string_view key, std::vector<std::string>& value, const Check& check,
+void Section::read(std::string_view key, std::vector<std::string>& value, const Check& given,
                    bool required) {
+  const Check& check = check_for(key, KeyType::kStrings, given);
   no_bounds(check, key);
   if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
   record(key, encode_list(value));
 }
 
-void Section::read(std::string_view key, std::vector<int>& value, const Check& check,
+void Section::read(std::string_view key, std::vector<int>& value, const Check& given,
                    bool required) {
+  const Check& check = check_for(key, KeyType::kInts, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
   record(key, encode_list(value));
 }
 
+Section Section::with_keys(const KeyTable& table) const {
+  if (keys_ == &table && pattern_.empty()) return *this;
+  if (keys_ != nullptr) {
+    throw std::logic_error("config: section '" + path() + "' is read with the keys of '" + table.name() +
+                           "' but '" + keys_->name() + "' declares it as '" + pattern_ +
+                           "' without linking that table");
+  }
+  Section s = *this;
+  s.keys_ = &table;
+  s.pattern_.clear();
+  s.names_ = false;
+  return s;
+}
+
+const Key* Section::declared(std::string_view key, std::initializer_list<KeyType> types) const {
+  if (keys_ == nullptr) return nullptr;
+  const std::string full = pattern_.empty() ? std::string(key) : pattern_ + "." + std::string(key);
+  const Key* decl = keys_->find(full);
+  auto where = [&] { return "config: key '" + full + "' (at '" + path() + "') of '" + keys_->name() + "'"; };
+  if (decl == nullptr) throw std::logic_error(where() + " is read but not declared");
+  if (std::find(types.begin(), types.end(), decl->type()) == types.end()) {
+    throw std::logic_error(where() + " is declared as " + decl->type_text() + " but read as " +
+                           to_string(*types.begin()));
+  }
+  return decl;
+}
+
+const Check& Section::check_for(std::string_view key, KeyType type, const Check& given) const {
+  if (names_) throw std::logic_error("config: '" + path() + "' holds names, each a map: no value '" + std::string(key) + "'");
+  const Key* decl = declared(key, {type});
+  if (decl == nullptr) return given;
+  if (given.min || given.max || !given.one_of.empty()) {
+    throw std::logic_error("config: key '" + std::string(key) + "' of '" + keys_->name() +
+                           "': its check belongs in the key table");
+  }
+  return decl->value_check();
+}
+
+void Section::bind_child(Section& child, const Key* decl, std::string_view key, bool element) const {
+  if (keys_ == nullptr) return;
+  if (decl != nullptr && decl->linked() != nullptr) {
+    child.keys_ = decl->linked();
+    child.pattern_.clear();
+    return;
+  }
+  child.keys_ = keys_;
+  const std::string name = names_ ? std::string("<name>") : std::string(key);
+  child.pattern_ = (pattern_.empty() ? name : pattern_ + "." + name) + (element ? "[]" : "");
+  child.names_ = decl != nullptr && decl->type() == KeyType::kNames;
+}
+
 Section Section::section(std::string_view key) {
+  // The entries of a names map are maps by declaration; other sub-sections are declared maps or names.
+  const Key* decl = names_ ? nullptr : declared(key, {KeyType::kMap, KeyType::kNames});
   auto n = take(key, false);
   if (n && !n->IsMap() && !n->IsNull()) fail(key, "expected a map, got " + describe(*n));
   const Path p = child(key);
   ensure(state_->resolved, p, YAML::NodeType::Map);
   YAML::Node node = n && n->IsMap() ? *n : YAML::Node();
   if (state_->opened_paths.insert(join(p)).second) state_->opened.emplace_back(p, node);
-  return Section(state_, p, node);
+  Section child(state_, p, node);
+  bind_child(child, decl, key, false);
+  return child;
 }
 
 std::vector<Section> Section::list(std::string_view key) {
+  if (names_) throw std::logic_error("config: '" + path() + "' holds names, each a map: no list '" + std::string(key) + "'");
+  const Key* decl = declared(key, {KeyType::kList});
   auto n = take(key, false);
   const Path p = child(key);
   if (n && !n->IsSequence() && !n->IsNull()) {
@@ -754,12 +833,16 @@ std::vector<Section> Section::list(std::string_view key) {
     if (!e.IsMap()) fail_at(*state_, ep, "expected a map, got " + describe(e));
     ensure(state_->resolved, ep, YAML::NodeType::Map);
     if (state_->opened_paths.insert(join(ep)).second) state_->opened.emplace_back(ep, e);
-    out.push_back(Section(state_, ep, e));
+    Section element(state_, ep, e);
+    bind_child(element, decl, key, true);
+    out.push_back(std::move(element));
   }
   return out;
 }
 
 YAML::Node Section::node(std::string_view key) {
+  if (names_) throw std::logic_error("config: '" + path() + "' holds names, each a map: no value '" + std::string(key) + "'");
+  declared(key, {KeyType::kYaml});
   auto n = take(key, false);
   if (!n) return YAML::Node();
   YAML::Node copy = YAML::Clone(*n);

@@ -15,10 +15,17 @@
 ///   root.finish();
 ///   write(doc.resolved());                               // the scenario with defaults filled in
 ///
+/// A reader binds its section to the table of keys it accepts (key_table.h): then it reads a key only when
+/// the table declares it, with the declared type and check:
+///
+///   config::Section s = section.with_keys(sensor_keys());
+///   s.get("rate_hz", cfg.rate_hz);                       // Check from the table
+///
 /// Not thread-safe: a Document and its Sections belong to one thread.
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -54,7 +61,16 @@ struct Check {
   std::optional<std::string> problem(double value, std::string_view text) const;
   /// The problem with a string value ("must be one of {a, b}, got 'c'"), or nothing.
   std::optional<std::string> problem(std::string_view value) const;
+  /// The check as `terrlab scenario keys` shows it: "[0, 1]", "> 0", "a|b|c"; "" when there is none.
+  std::string text() const;
 };
+
+/// Shortest text that reads back as the same double ("0.1", "1e+21", ".inf"), as resolved() writes numbers.
+std::string format_number(double value);
+
+class KeyTable;
+class Key;
+enum class KeyType;
 
 class Section;
 
@@ -114,8 +130,14 @@ class Document {
 /// same path) share the document's state, including which keys were asked for.
 class Section {
  public:
+  /// This section read with the keys `table` declares (paths relative to this section). Its sub-sections
+  /// and list elements inherit the table, or take the one a key links (Key::keys). Already bound to `table`
+  /// here: returns it as is; bound to another table: std::logic_error (the parent must link `table`).
+  Section with_keys(const KeyTable& table) const;
+
   /// Optional key: absent keeps `value` (the default); either way the value is recorded in
-  /// resolved(). Throws Error on a wrong type or a failed check.
+  /// resolved(). Throws Error on a wrong type or a failed check. In a bound section the check is the
+  /// declared one (pass none) and an undeclared key, or one declared with another type, is std::logic_error.
   template <class T>
   void get(std::string_view key, T& value, const Check& check = {}) {
     static_assert(detail::kSupported<T>, "config::Section: unsupported value type");
@@ -168,12 +190,22 @@ class Section {
 
   /// Marks `key` as asked for and returns its value node when present and not null.
   std::optional<YAML::Node> take(std::string_view key, bool required);
+  /// The declaration of `key` in the bound table (nullptr when unbound); std::logic_error when bound and the
+  /// table does not declare `key` as one of `types`.
+  const Key* declared(std::string_view key, std::initializer_list<KeyType> types) const;
+  /// The check to apply to a value key: `given` when unbound, else the declared one (`given` must be empty).
+  const Check& check_for(std::string_view key, KeyType type, const Check& given) const;
+  /// The table and pattern of a child section or list element opened through `decl` at `key`.
+  void bind_child(Section& child, const Key* decl, std::string_view key, bool element) const;
   detail::Path child(std::string_view key) const;
   void record(std::string_view key, const YAML::Node& value) const;
 
   std::shared_ptr<detail::State> state_;
   detail::Path path_;
   YAML::Node node_;  ///< the mapping, or a null node when absent
+  const KeyTable* keys_ = nullptr;  ///< the declared keys, when bound
+  std::string pattern_;             ///< this section's path in keys_ ("" at its root, "guidance.waypoints[]")
+  bool names_ = false;              ///< a kNames section: its keys are names, each a mapping
 };
 
 }  // namespace terrlab::config

@@ -22,6 +22,7 @@ terrlab_library(terrlab_terrain
     sounding_grid.cc
     nodata_fill.cc
     terrain_config.cc
+    terrain_keys.cc
   DEPS
     Eigen3::Eigen
     terrlab::geographiclib

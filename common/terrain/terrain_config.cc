@@ -16,15 +16,13 @@
 #include "common/terrain/nodata_fill.h"
 #include "common/terrain/raster_to_grid.h"
 #include "common/terrain/terrain_error.h"
+#include "common/terrain/terrain_keys.h"
 
 namespace terrlab::terrain {
 namespace {
 
 namespace fs = std::filesystem;
-using config::Check;
 using config::Section;
-
-constexpr double kMaxSizeM = 10000.0;
 
 /// The folder of the file `where` ("dir/file.yaml:12") names, or the current directory for a
 /// --set value or a name that is not an existing file.
@@ -114,20 +112,20 @@ NorthEastBounds read_region(Section parent) {
 
 SyntheticSeabedSpec read_synthetic(Section sec) {
   SyntheticSeabedSpec s;
-  sec.get("size_north_m", s.size_north_m, Check{0.0, kMaxSizeM, true, false, {}});
-  sec.get("size_east_m", s.size_east_m, Check{0.0, kMaxSizeM, true, false, {}});
-  sec.get("spacing_m", s.spacing_m, Check::positive());
+  sec.get("size_north_m", s.size_north_m);
+  sec.get("size_east_m", s.size_east_m);
+  sec.get("spacing_m", s.spacing_m);
   if (s.spacing_m > std::min(s.size_north_m, s.size_east_m) / 2.0) {
     sec.fail("spacing_m", "must give at least 3x3 nodes over the size");
   }
-  sec.get("base_depth_m", s.base_depth_m, Check::non_negative());
-  sec.get("slope_north", s.slope_north, Check::range(-1.0, 1.0));
-  sec.get("slope_east", s.slope_east, Check::range(-1.0, 1.0));
+  sec.get("base_depth_m", s.base_depth_m);
+  sec.get("slope_north", s.slope_north);
+  sec.get("slope_east", s.slope_east);
   {
     Section f = sec.section("fractal");
-    f.get("amplitude_m", s.fractal.amplitude_m, Check::non_negative());
-    f.get("roughness", s.fractal.roughness, Check{0.0, 1.0, false, true, {}});
-    f.get("wavelength_m", s.fractal.wavelength_m, Check::positive());
+    f.get("amplitude_m", s.fractal.amplitude_m);
+    f.get("roughness", s.fractal.roughness);
+    f.get("wavelength_m", s.fractal.wavelength_m);
     f.finish();
   }
   for (Section e : sec.list("seamounts")) {
@@ -135,7 +133,7 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
     e.get("north_m", m.north_m);
     e.get("east_m", m.east_m);
     e.get("height_m", m.height_m);
-    e.get("radius_m", m.radius_m, Check::positive());
+    e.get("radius_m", m.radius_m);
     e.finish();
     s.seamounts.push_back(m);
   }
@@ -146,37 +144,37 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
     c.start = read_point(e.section("start"));
     c.end = read_point(e.section("end"));
     e.get("depth_m", c.depth_m);
-    e.get("width_m", c.width_m, Check::positive());
+    e.get("width_m", c.width_m);
     e.finish();
     s.canyons.push_back(c);
   }
   for (Section e : sec.list("ridge_fields")) {
     RidgeField r;
     r.region = read_region(e);
-    e.get("count", r.count, Check::range(0, 10000));
+    e.get("count", r.count);
     e.get("height_m", r.height_m);
-    e.get("width_m", r.width_m, Check::positive());
+    e.get("width_m", r.width_m);
     e.finish();
     s.ridge_fields.push_back(r);
   }
   for (Section e : sec.list("plains")) {
     FlatPlain p;
     p.region = read_region(e);
-    e.get("depth_m", p.depth_m, Check::non_negative());
-    e.get("taper_m", p.taper_m, Check::non_negative());
+    e.get("depth_m", p.depth_m);
+    e.get("taper_m", p.taper_m);
     e.finish();
     s.plains.push_back(p);
   }
   for (Section e : sec.list("parallel_ridges")) {
     ParallelRidges p;
     p.region = read_region(e);
-    e.get("depth_m", p.depth_m, Check::non_negative());
-    e.get("amplitude_m", p.amplitude_m, Check::non_negative());
-    e.get("wavelength_m", p.wavelength_m, Check::positive());
+    e.get("depth_m", p.depth_m);
+    e.get("amplitude_m", p.amplitude_m);
+    e.get("wavelength_m", p.wavelength_m);
     double azimuth_deg = 0.0;
-    e.get("azimuth_deg", azimuth_deg, Check::range(-360.0, 360.0));
+    e.get("azimuth_deg", azimuth_deg);
     p.azimuth_rad = deg_to_rad(azimuth_deg);
-    e.get("taper_m", p.taper_m, Check::non_negative());
+    e.get("taper_m", p.taper_m);
     e.finish();
     s.parallel_ridges.push_back(p);
   }
@@ -189,19 +187,20 @@ void read_origin(Section parent, TruthConfig& t) {
   Section o = parent.section("origin");
   double lat = 0.0;
   double lon = 0.0;
-  o.require("lat_deg", lat, Check::range(-89.0, 89.0));
-  o.require("lon_deg", lon, Check::range(-180.0, 180.0));
+  o.require("lat_deg", lat);
+  o.require("lon_deg", lon);
   o.finish();
   t.origin_lat_deg = lat;
   t.origin_lon_deg = lon;
 }
 
-TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
+TerrainConfig read(Section section, const std::optional<fs::path>& base_dir) {
+  Section terrain = section.with_keys(terrain_keys());
   TerrainConfig c;
   {
     Section t = terrain.section("truth");
     std::string source = "synthetic";
-    t.get("source", source, Check::choices({"synthetic", "file"}));
+    t.get("source", source);
     c.truth.source = source == "file" ? TruthSource::kFile : TruthSource::kSynthetic;
     read_origin(t, c.truth);
     c.truth.nodata_where = t.where("nodata");
@@ -219,16 +218,16 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
       c.truth.paths = read_paths(t, base_dir);
       if (t.has("spacing_m")) {
         double spacing = 0.0;
-        t.get("spacing_m", spacing, Check::positive());
+        t.get("spacing_m", spacing);
         c.truth.spacing_m = spacing;
       }
       std::string nodata = "error";
-      t.get("nodata", nodata, Check::choices({"error", "land", "fill"}));
+      t.get("nodata", nodata);
       c.truth.nodata = nodata == "land" ? NodataPolicy::kLand : nodata == "fill" ? NodataPolicy::kFill : NodataPolicy::kError;
       // Read (and so written into the resolved scenario) only with land, so the participants' copies
       // of the section stay valid.
       if (c.truth.nodata == NodataPolicy::kLand) {
-        t.get("land_elevation_m", c.truth.land_elevation_m, Check::range(0.0, 9000.0));
+        t.get("land_elevation_m", c.truth.land_elevation_m);
       } else if (t.has("land_elevation_m")) {
         t.fail("land_elevation_m", "only with nodata: land");
       }
@@ -244,7 +243,7 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
   {
     Section d = terrain.section("dtm");
     std::string from = "truth";
-    d.get("from", from, Check::choices({"truth", "file"}));
+    d.get("from", from);
     c.dtm.from = from == "file" ? DtmSource::kFile : DtmSource::kTruth;
     c.dtm.where = d.where(c.dtm.from == DtmSource::kFile ? "path" : "");
     if (c.dtm.from == DtmSource::kFile) {
@@ -254,18 +253,18 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
     }
     if (d.has("spacing_m") || c.dtm.from == DtmSource::kTruth) {
       double spacing = DtmConfig::kDefaultSpacingM;
-      d.get("spacing_m", spacing, Check::positive());
+      d.get("spacing_m", spacing);
       c.dtm.spacing_m = spacing;
     }
-    d.get("node_std_m", c.dtm.node_std_m, Check::non_negative());
-    d.get("node_correlation", c.dtm.node_correlation, Check{0.0, 1.0, false, true, {}});
+    d.get("node_std_m", c.dtm.node_std_m);
+    d.get("node_correlation", c.dtm.node_correlation);
     std::string interpolation = "bilinear";
-    d.get("interpolation", interpolation, Check::choices({"nearest", "bilinear", "bicubic"}));
+    d.get("interpolation", interpolation);
     c.dtm.interpolation = parse_interpolation(interpolation);
     if (d.has("grid")) {
       if (c.dtm.from != DtmSource::kFile) d.fail("grid", "only with from: file");
       std::string grid = "native";
-      d.get("grid", grid, Check::choices({"native", "resampled"}));
+      d.get("grid", grid);
       if (grid == "native" && d.has("spacing_m")) {
         d.fail("grid", "native uses the file's own cells; remove spacing_m, or set grid: resampled");
       }
@@ -277,7 +276,7 @@ TerrainConfig read(Section terrain, const std::optional<fs::path>& base_dir) {
       c.dtm.background_where = d.where("background");
       Section b = d.section("background");
       c.dtm.background_paths = read_paths(b, base_dir);
-      b.get("node_std_m", c.dtm.background_node_std_m, Check::non_negative());
+      b.get("node_std_m", c.dtm.background_node_std_m);
       b.finish();
     }
     d.finish();

@@ -3,6 +3,8 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: chi-square quantile
 terrlab_library(terrlab_runner
   SOURCES
     scenario.cc
+    scenario_keys.cc
+    keys_command.cc
     process_group.cc
     progress.cc
     recorder.cc
@@ -24,7 +26,7 @@ terrlab_library(terrlab_runner
     hosts.cc
     node_command.cc
     external_participants.cc
-  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json Boost::headers
+  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json Boost::headers
        terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav terrlab_nav_node)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command terrlab_sensor_command CLI11::CLI11)

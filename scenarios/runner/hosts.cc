@@ -7,6 +7,7 @@
 #include <set>
 
 #include "scenarios/runner/scenario.h"
+#include "scenarios/runner/scenario_keys.h"
 
 namespace terrlab::runner {
 
@@ -29,21 +30,21 @@ std::string quoted_list(const std::vector<std::string>& names) {
 
 NetworkConfig read_network_config(config::Section root) {
   NetworkConfig net;
-  auto section = root.section("network");
+  auto section = root.section("network").with_keys(network_keys());
   std::string mode = "multicast";
-  section.get("discovery", mode, config::Check::choices({"multicast", "initial_peers", "server"}));
+  section.get("discovery", mode);
   net.discovery.mode = dds::parse_discovery_mode(mode);
   section.get("peers", net.discovery.peers);
   for (const auto& p : net.discovery.peers) {
     if (!is_ipv4(p)) section.fail("peers", "'" + p + "' is not an IPv4 address");
   }
   int peer_participants = static_cast<int>(net.discovery.peer_participants);
-  section.get("peer_participants", peer_participants, config::Check::range(1, 120));
+  section.get("peer_participants", peer_participants);
   net.discovery.peer_participants = static_cast<uint32_t>(peer_participants);
   auto server = section.section("server");
   server.get("address", net.discovery.server_address);
   int port = net.discovery.server_port;
-  server.get("port", port, config::Check::range(1, 65535));
+  server.get("port", port);
   net.discovery.server_port = static_cast<uint16_t>(port);
   server.get("start", net.start_server);
   server.finish();
@@ -70,7 +71,8 @@ NetworkConfig read_network_config(config::Section root) {
 
 HostPlacement::HostPlacement(config::Section root) {
   std::set<std::string> names;
-  for (auto h : root.list("hosts")) {
+  for (auto entry : root.list("hosts")) {
+    auto h = entry.with_keys(host_keys());
     HostSpec host;
     h.require("name", host.name);
     if (!std::regex_match(host.name, kName)) h.fail("name", "must be letters, digits, '_', '-' or '.', got '" + host.name + "'");

@@ -1,4 +1,4 @@
-/// The terrlab command: run, node, replay, map, certs, ... (`./terrlab` at the repository root installs, builds, then calls this.)
+/// The terrlab command: run, node, replay, map, certs, scenario keys, ... (`./terrlab` at the repository root installs, builds, then calls this.)
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +7,7 @@
 #include "ins_bridge/depth_command.h"
 #include "sensor_sim/tools/residuals_command.h"
 #include "scenarios/runner/certs_command.h"
+#include "scenarios/runner/keys_command.h"
 #include "scenarios/runner/map_command.h"
 #include "scenarios/runner/montecarlo_command.h"
 #include "scenarios/runner/node_command.h"
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
 
   add_map_command(app, exit_code);
   add_certs_command(app, exit_code);
+  add_scenario_command(app, exit_code);
   add_node_command(app, exit_code);
   add_depth_command(app, exit_code);
   terrlab::sensor::add_sensor_command(app, exit_code);

@@ -7,6 +7,7 @@
 
 #include "common/config/config.h"
 #include "scenarios/runner/components.h"
+#include "scenarios/runner/scenario_keys.h"
 
 namespace terrlab::runner {
 
@@ -20,13 +21,13 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   for (const auto& s : sets) doc.set(s);
   Scenario sc;
   sc.file = file;
-  auto root = doc.root();
+  auto root = doc.root().with_keys(scenario_keys());
   root.require("name", sc.name);
   static const std::regex kName("[A-Za-z0-9_.-]+");
   if (!std::regex_match(sc.name, kName)) root.fail("name", "must be letters, digits, '_', '-' or '.', got '" + sc.name + "'");
   root.get("seed", sc.seed);
-  root.get("duration_s", sc.duration_s, config::Check::positive());
-  root.get("step_s", sc.step_s, config::Check::range(1e-6, 3600));
+  root.get("duration_s", sc.duration_s);
+  root.get("step_s", sc.step_s);
   {
     const double n = sc.duration_s / sc.step_s;
     if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
@@ -40,18 +41,18 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   output.get("report", sc.report);
   output.finish();
   auto run = root.section("run");
-  run.get("ready_timeout_s", sc.run.ready_timeout_s, config::Check::range(0.1, 3600));
-  run.get("step_timeout_s", sc.run.step_timeout_s, config::Check::range(0.05, 3600));
-  run.get("finish_timeout_s", sc.run.finish_timeout_s, config::Check::range(0.05, 600));
+  run.get("ready_timeout_s", sc.run.ready_timeout_s);
+  run.get("step_timeout_s", sc.run.step_timeout_s);
+  run.get("finish_timeout_s", sc.run.finish_timeout_s);
   run.finish();
   {
     auto ev = root.section("evaluation");
     auto& e = sc.evaluation;
-    ev.get("burn_in_s", e.burn_in_s, config::Check::range(0, 1e9));
-    ev.get("converged_sigma_m", e.converged_sigma_m, config::Check::positive());
-    ev.get("converged_hold_s", e.converged_hold_s, config::Check::range(0, 1e9));
-    ev.get("divergence_sigma", e.divergence_sigma, config::Check::positive());
-    ev.get("divergence_hold_s", e.divergence_hold_s, config::Check::range(0, 1e9));
+    ev.get("burn_in_s", e.burn_in_s);
+    ev.get("converged_sigma_m", e.converged_sigma_m);
+    ev.get("converged_hold_s", e.converged_hold_s);
+    ev.get("divergence_sigma", e.divergence_sigma);
+    ev.get("divergence_hold_s", e.divergence_hold_s);
     ev.finish();
   }
   auto security = root.section("security");

@@ -1,12 +1,14 @@
 #include "scenarios/runner/security_config.h"
 
 #include "common/dds/security.h"
+#include "scenarios/runner/scenario_keys.h"
 
 namespace terrlab::runner {
 
 namespace fs = std::filesystem;
 
-SecuritySettings read_security_config(config::Section section, const fs::path& scenario_dir) {
+SecuritySettings read_security_config(config::Section given, const fs::path& scenario_dir) {
+  config::Section section = given.with_keys(security_keys());
   SecuritySettings s;
   std::string dir;
   section.get("enabled", s.enabled);
