@@ -79,7 +79,7 @@ const config::KeyTable& ins_keys() {
       Key::of<double>("bias.depth_bias_m", "m").def("0.2").check(Check::range(-1000, 1000)).doc("the depth bias applied"),
       Key::of<double>("bias.random_walk_m_per_sqrt_s", "m/sqrt(s)").def("0.01").check(Check::range(0, 100))
           .doc("position random walk"),
-      Key::of<double>("bias.heading_std_deg", "deg").def("1.00268").check(Check::range(0, 180))
+      Key::of<double>("bias.heading_std_deg", "deg").def("1.002676").check(Check::range(0, 180))
           .doc("the heading bias sigma the model believes"),
       Key::of<double>("bias.surge_scale_std").def("0.005").check(Check::range(0, 0.5))
           .doc("the speed scale sigma the model believes"),

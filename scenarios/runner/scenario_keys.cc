@@ -78,12 +78,12 @@ const config::KeyTable& network_keys() {
   static const config::KeyTable table("network", {
       Key::of<std::string>("discovery").def("multicast").check(Check::choices({"multicast", "initial_peers", "server"}))
           .doc("multicast, a list of initial peers, or a Discovery Server"),
-      Key::of<std::vector<std::string>>("peers").def("[]").when("discovery", "initial_peers")
+      Key::of<std::vector<std::string>>("peers").required().when("discovery", "initial_peers")
           .doc("the IPv4 address of every host of the run, this one included"),
       Key::of<int>("peer_participants").def("16").check(Check::range(1, 120))
           .doc("initial_peers: participant ids tried on each peer (participants a host holds)"),
       Key::map("server").when("discovery", "server").doc("the Discovery Server"),
-      Key::of<std::string>("server.address").def("\"\"").doc("its IPv4 address (required)"),
+      Key::of<std::string>("server.address").required().doc("its IPv4 address"),
       Key::of<int>("server.port").def("11811").check(Check::range(1, 65535)).doc("its port"),
       Key::of<bool>("server.start").def("true")
           .doc("serve it inside `terrlab run` (the address must be this host's); false: run `fastdds discovery`"),
