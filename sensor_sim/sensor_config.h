@@ -1,38 +1,15 @@
 #pragma once
 
-/// The scenario's `sensors:` list (DESIGN.md §7): one entry per bathymetric sensor.
+/// The scenario's `sensors:` list (DESIGN.md §7): one entry per bathymetric sensor, for example
 ///
 ///   sensors:
-///     - name: mbes                      # unique; the BathyPing/SensorInfo `sensor` field
-///       type: multibeam                 # altimeter | sbe | dvl | multibeam
-///       source: simulated               # simulated | replay | external (sensor_sim simulates only `simulated`)
-///       external: {participant: dvl_driver}   # source: external: the lockstep participant (not started by
-///                                       # terrlab) that publishes this sensor's SensorInfo and BathyPing
-///       rate_hz: 2                      # pings at t_j = j / rate_hz exactly (ns)
-///       geometry: range_b               # range_b [r, azimuth, zenith in B] | vector_bm [along, across, depth in BM]
-///       lever_arm_m: [0.5, 0, 0.2]      # p_B_S: sensor origin in B
-///       misalignment_deg: [0, 0, 0]     # R_B_S as ZYX Euler (roll, pitch, yaw)
-///       max_range_m: 200                # no hit within it -> beam invalid
-///       beam_width_deg: 1.5             # full -3 dB cone width of one beam
-///       rays_per_beam: 16               # K rays over the cone (rings and sectors); 1 = sharp beam
-///       detection: closest              # closest (edge) | centre_of_gravity (energy-weighted)
-///       beam_angle_deg: 25              # dvl: beam angle from the sensor z axis
-///       rotation_deg: 45                # dvl: azimuth of the first Janus beam about z
-///       beam_count: 256                 # multibeam
-///       swath_deg: 120                  # multibeam: full across-track opening
-///       spacing: equiangular            # multibeam: equiangular | equidistant (on a flat seabed)
-///       sound_speed_mps: 1500           # constant sound speed (when no svp)
-///       svp: {depth_m: [0, 50, 200], speed_mps: [1500, 1490, 1485]}   # layered profile: bent rays
-///       error:
-///         model: generic                # generic (TerrLab paper eq. (9)) | hare1995 (multibeam)
-///         range_std_pct: 0.2            # sigma_r, percent of range
-///         angle_std_pct: 5              # sigma_alpha = sigma_beta, percent of the beam width
-///         incidence_gain: 0             # sigma_r *= sqrt(1 + gain tan^2(incidence))
-///         outlier_rate: 0               # probability of a wild range per beam
-///         no_detection_prob: 0          # probability that a hit beam is reported invalid
-///         range_resolution_m: 0.02      # hare1995: range sampling (c / (2 f_s))
-///         phase_switch_deg: 12          # hare1995: amplitude detection inside, phase detection outside
-///         pulse_length_s: 150e-6        # hare1995: transmit pulse length
+///     - {name: dvl, type: dvl, rate_hz: 5, lever_arm_m: [0.3, 0, 0.2], error: {range_std_pct: 0.5}}
+///     - {name: mbes, type: multibeam, beam_count: 256, swath_deg: 120, rays_per_beam: 16,
+///        svp: {depth_m: [0, 50, 200], speed_mps: [1500, 1490, 1485]}, error: {model: hare1995}}
+///
+/// Every key with its type, default, unit, range and meaning: `terrlab scenario keys sensors` (declared once
+/// in sensor_keys.cc; read_sensors_config reads only those). A sensor with `source: external` is published by
+/// a lockstep participant terrlab does not start (docs/DDS_CONTRACT.md, "Connecting real equipment").
 ///
 /// The sensor frame S is B rotated by R_B_S: with no misalignment, S = B (x forward, y starboard,
 /// z down) and a zenith of 0 looks straight down.

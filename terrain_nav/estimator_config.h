@@ -1,32 +1,13 @@
 #pragma once
 /// One entry of the scenario's `navigation:` list (DESIGN.md §7) as a plain struct, defaults in the
-/// members, read and validated in one place (read_estimator_config).
+/// members, read and validated in one place (read_estimator_config), for example
 ///
 ///   navigation:
-///     - name: pmf                      # unique; the PositionFix estimator name
-///       algorithm: pmf2d               # pmf2d | pmf2d_adaptive | pmf3d | tercom | pf2d | pf3d
-///       sensors: [dvl]                 # BathyPing sensors used (empty: all)
-///       prior: {std_m: 100, depth_std_m: 2, from_nav: false}
-///       grid: {half_width_m: 400, cells: 201, depth_half_width_m: 8, depth_cells: 17}
-///       profile: absolute              # absolute | relative_mean | relative_median (paper §V.D)
-///       measurement: {model: sensor, shared_nodes_memory_s: 60, pdf: gaussian, student_nu: 4, extra_std_m: 0}
-///                                      # sensor | axis (beam_model.h); gaussian | student_t
-///       estimate: mmse                 # mmse | ml
-///       drift: {std_m_per_sqrt_s: 0.05, pct_of_distance: 0, from_nav: false, convolution: auto}  # auto|separable|fft
-///       map_lookup: auto               # auto | exact | lattice
-///       lattice_max_spacing_m: 5
-///       batch_pings: 1                 # 1 = recursive; n: a batch of n pings (paper §III.D)
-///       batch_distance_m: 0            # > 0: a batch also spans this much navigated track (see below)
-///       decimation: {min_interval_s: 0, min_spacing_m: 0, memory_s: 30,
-///                    sensors: {mbes: {min_interval_s: 5, min_spacing_m: 10}}}   # per-sensor overrides
-///       wild_point: {enabled: false, k_sigma: 4}
-///       adaptive: {cells: 81, sigma_span: 5, min_cell_m: 0.25}
-///       particles: {count: 10000, resample_ess: 0.5, noise_floor_m: 0.3, roughening_k: 0.2}
-///       tercom: {metric: mad, covariance: pdf, gate_k: 4, min_half_width_m: 30}   # mad | msd ; pdf | ml_theory
-///       status: {converged_std_m: 15, diverged_chi2: 9}
-///       aiding: {fix: information, min_gain: 0.01, max_mass_outside_mode: 0.05}  # information | posterior
-///       health: {reinitialise: true, window_updates: 20, probability: 0.999}
-///       snapshot_interval_s: 10
+///     - {name: pmf, algorithm: pmf2d, sensors: [dvl, mbes], prior: {std_m: 50, from_nav: true},
+///        grid: {half_width_m: 200, cells: 201}, decimation: {min_interval_s: 2, sensors: {mbes: {min_spacing_m: 10}}}}
+///
+/// Every key with its type, default, unit, range and meaning: `terrlab scenario keys navigation` (declared
+/// once in estimator_keys.cc, enum names in estimator_names.h; read_estimator_config reads only those).
 ///
 /// Decimation is per sensor (issue 15): each sensor of the estimator has its own time decimation (its
 /// last used ping), its own spatial memory of kept footprints and its own wild-point level, so a DVL ping

@@ -1,27 +1,20 @@
 #pragma once
 
-/// The scenario's `vehicle:` section (DESIGN.md §7):
+/// The scenario's `vehicle:` section (DESIGN.md §7), for example
 ///
 ///   vehicle:
-///     model: remus100                 # a vehicle file vehicles/<model>.yaml, or
-///     file: my_auv.yaml               # an explicit vehicle file (relative to the YAML file it is read from)
-///     start: {north_m: 0, east_m: 0,  # from the terrain centre, or lat_deg/lon_deg (default: the centre)
-///             depth_m: 20, heading_deg: 0, speed_mps: 1.5}
-///     guidance:
-///       steer_on: nav                 # nav (NavSolution, what the vehicle believes) | truth
-///       depth_m: 20                   # constant depth, or
-///       altitude_m: 20                # constant altitude above the seabed (the vehicle's altimeter)
-///       speed_mps: 1.5
-///       waypoints: [{north_m: .., east_m: ..}, ...]   # from the terrain centre, or
-///       lawnmower: {north_m, east_m, heading_deg, leg_length_m, spacing_m, legs, turn: starboard | port}
-///       lookahead_m: 10, acceptance_radius_m: 10, integral_gain: 0.0
-///       altimeter_noise_std_m: 0.0    # noise of the altitude the vehicle measures (RandomStream)
-///       altitude_filter_s: 2.0        # time constant of the seabed-depth filter in altitude mode
-///     current: {north_mps: 0, east_mps: 0, profile: [{depth_m, north_mps, east_mps}, ...]}
-///     dynamics: {rate_hz: 100}
-///     trajectory: {position_csv: nav_pos.csv, attitude_csv: nav_att.csv,   # instead of the dynamics:
-///                  start_time_s: .., max_gap_s: 5}   # the true motion read from files (trajectory_file.h);
-///                                                    # relative to the YAML file; guidance must be empty
+///     model: remus100                                   # vehicles/<model>.yaml, or file: my_auv.yaml
+///     start: {north_m: 0, east_m: 0, depth_m: 20}       # from the terrain centre, or lat_deg/lon_deg
+///     guidance: {steer_on: nav, altitude_m: 20, lawnmower: {leg_length_m: 800, spacing_m: 100, legs: 6}}
+///     current: {north_mps: 0.1}                         # or profile: [{depth_m, north_mps, east_mps}, ...]
+///
+/// or, instead of the dynamics, the true motion read from files (trajectory_file.h; guidance must be empty):
+///
+///   vehicle: {trajectory: {position_csv: nav_pos.csv, attitude_csv: nav_att.csv}}
+///
+/// Every key with its type, default, unit, range and meaning: `terrlab scenario keys vehicle` (declared once
+/// in vehicle_keys.cc; read_vehicle_config reads only those). Relative file names are relative to the YAML file
+/// they are read from.
 ///
 /// Without waypoints or lawnmower the vehicle holds its start heading.
 

@@ -1,44 +1,23 @@
 #pragma once
 
 /// The scenario's `terrain:` section (DESIGN.md §7): where the true terrain comes from (what sensors
-/// and the hull hit) and how the DTM the filters carry is made from it or read from a survey.
+/// and the hull hit) and how the DTM the filters carry is made from it or read from a survey, for example
 ///
 ///   terrain:
-///     truth:
-///       source: synthetic            # synthetic | file
-///       path: [tiles/*.tif]          # file: one path or a list; '*' and '?' allowed in the file name;
-///                                    # tiles in other CRSs or resolutions are layers, finer data wins
-///                                    # (raster_layers.h)
-///       spacing_m: 5                 # file: grid spacing (default: the raster's native ground spacing)
-///       origin: {lat_deg: 36.8, lon_deg: -121.82}   # frame origin (file: default the raster centre)
-///       nodata: error                # file: what the truth's nodes without data are (land, survey gaps):
-///                                    #   error (default): a truth with holes is a config error
-///                                    #   land: solid land at land_elevation_m (hull contact, rays hit it)
-///                                    #   fill: from background where it has data, then GDAL's FillNodata
-///       land_elevation_m: 2          # land: height of the land above the datum (depth -2 m)
-///       background: {path: regional.tif}   # fill: a coarser raster (any CRS) under the survey
-///       synthetic: {size_north_m, size_east_m, spacing_m, base_depth_m, slope_north, slope_east,
-///                   fractal: {amplitude_m, roughness, wavelength_m},
-///                   seamounts: [{north_m, east_m, height_m, radius_m}],
-///                   canyons: [{start: {north_m, east_m}, end: {north_m, east_m}, depth_m, width_m}],
-///                   ridge_fields: [{region: {north_min_m, north_max_m, east_min_m, east_max_m},
-///                                   count, height_m, width_m}],
-///                   plains: [{region: {...}, depth_m, taper_m}],
-///                   parallel_ridges: [{region: {...}, depth_m, amplitude_m, wavelength_m,
-///                                      azimuth_deg, taper_m}]}
-///     dtm:
-///       from: truth                  # truth (DTM simulator) | file (a survey, read as is)
-///       path: survey.tif             # file: one path or a list
-///       spacing_m: 10                # truth: DTM spacing; file: default the native spacing
-///       node_std_m: 0.5              # truth: noise std added and stored; file: stored accuracy only
-///       node_correlation: 0.0        # [0, 1): correlation of neighbouring node errors (both uses)
-///       interpolation: bilinear      # nearest | bilinear | bicubic (the Map plug-in)
-///       grid: native                 # file: native (default) | resampled. native: a survey in a
-///                                    # projected CRS (UTM, polar stereographic, ...; not Web
-///                                    # Mercator) of one layer is used in its own cell lattice
-///                                    # (native_grid.h); others are resampled onto the local grid
-///       background: {path: regional.tif, node_std_m: 2}   # fills the DTM's holes (inside its
-///                                    # footprint) from a coarser DTM with its larger node std
+///     truth: {source: file, path: [tiles/*.tif], nodata: land}    # or source: synthetic, synthetic: {...}
+///     dtm: {from: truth, spacing_m: 10, node_std_m: 0.5, interpolation: bilinear}   # or from: file, path: ...
+///
+/// Every key with its type, default, unit, range and meaning: `terrlab scenario keys terrain` (declared once
+/// in terrain_keys.cc; read_terrain_config reads only those). What some of them mean:
+/// - truth.path, dtm.path: one raster or a list, '*' and '?' allowed in the file name; tiles in other CRSs
+///   or resolutions are layers, finer data wins (raster_layers.h).
+/// - truth.nodata, what the truth's nodes without data (land, survey gaps) are: error, a truth with holes is
+///   a config error; land, solid land at land_elevation_m above the datum (hull contact, rays hit it); fill,
+///   from truth.background where it has data, then GDAL's FillNodata.
+/// - dtm.grid (from: file): native uses a survey in a projected CRS (UTM, polar stereographic, ...; not Web
+///   Mercator) of one layer in its own cell lattice (native_grid.h); others, or with spacing_m, are
+///   resampled onto the local grid.
+/// - dtm.background fills the DTM's holes (inside its footprint) from a coarser DTM with its larger node std.
 ///
 /// The filters' DTM keeps its holes (land, gaps of the survey): a DTM made from a truth with holes
 /// is made from the truth as surveyed, before its nodata policy, so the filters never read land or

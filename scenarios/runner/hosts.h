@@ -3,8 +3,11 @@
 /// `hosts:` section (which participant runs where). Both describe the run's location, not what it simulates,
 /// so they are left out of the published ScenarioConfig like `output:` (the recording does not depend on them).
 ///
+/// Their keys with types, defaults and ranges: `terrlab scenario keys network`, `terrlab scenario keys hosts`
+/// (scenario_keys.cc).
+///
 ///   network:
-///     discovery: multicast          # multicast (default) | initial_peers | server
+///     discovery: initial_peers      # multicast | initial_peers | server
 ///     peers: [10.0.0.1, 10.0.0.2]   # initial_peers: the IPv4 address of every host of the run, this one included
 ///     peer_participants: 16         # initial_peers: participant ids tried on each peer (participants a host holds)
 ///     server: {address: 10.0.0.1, port: 11811, start: true}

@@ -1,8 +1,8 @@
 #pragma once
 /// The scenario's `security:` section: DDS Security for every participant of the run, the coordinator included.
-///   security:
-///     enabled: false   # true: PKI-DH authentication, access control, AES-GCM encryption (common/dds/security.h)
-///     dir: ""          # folder made by `terrlab certs` (relative to the scenario file); required when enabled
+///   security: {enabled: true, dir: certs}   # PKI-DH, access control, AES-GCM (common/dds/security.h); the folder
+///                                           # `terrlab certs` made, relative to the scenario file
+/// Its keys with their defaults: `terrlab scenario keys security` (scenario_keys.cc).
 #include <filesystem>
 #include <string>
 #include <vector>

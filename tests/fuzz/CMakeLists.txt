@@ -16,21 +16,26 @@ endfunction()
 # components' section readers).
 add_library(terrlab_fuzz_scenario_sources OBJECT
   ${PROJECT_SOURCE_DIR}/scenarios/runner/scenario.cc
+  ${PROJECT_SOURCE_DIR}/scenarios/runner/scenario_keys.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/components.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/external_participants.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/security_config.cc
   ${PROJECT_SOURCE_DIR}/scenarios/runner/hosts.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/vehicle_config.cc
+  ${PROJECT_SOURCE_DIR}/vehicle_sim/vehicle_keys.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/lawnmower.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/ocean_current.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/trajectory_file.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/seabed_surface.cc
   ${PROJECT_SOURCE_DIR}/vehicle_sim/land_crossing.cc
   ${PROJECT_SOURCE_DIR}/sensor_sim/sensor_config.cc
+  ${PROJECT_SOURCE_DIR}/sensor_sim/sensor_keys.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/ins_config.cc
+  ${PROJECT_SOURCE_DIR}/ins_bridge/ins_keys.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/imu_errors.cc
   ${PROJECT_SOURCE_DIR}/ins_bridge/depth_formula.cc
-  ${PROJECT_SOURCE_DIR}/terrain_nav/estimator_config.cc)
+  ${PROJECT_SOURCE_DIR}/terrain_nav/estimator_config.cc
+  ${PROJECT_SOURCE_DIR}/terrain_nav/estimator_keys.cc)
 target_include_directories(terrlab_fuzz_scenario_sources PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(terrlab_fuzz_scenario_sources PRIVATE ${TERRLAB_WARNINGS})
 target_compile_definitions(terrlab_fuzz_scenario_sources PRIVATE TERRLAB_VEHICLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/vehicle_sim/vehicles")
