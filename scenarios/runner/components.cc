@@ -57,7 +57,7 @@ YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::p
 
 }  // namespace
 
-void read_component_sections(config::Section root, const fs::path& scenario_dir) {
+void read_component_sections(config::Section root, const fs::path& scenario_dir, double duration_s) {
   // The truth of a file is built here, so holes without a nodata policy are exit 2 before any start.
   std::shared_ptr<const terrain::Grid> truth;
   if (root.has("terrain")) truth = terrain::validate_terrain(terrain::read_terrain_config(root.section("terrain"), scenario_dir));
@@ -75,11 +75,7 @@ void read_component_sections(config::Section root, const fs::path& scenario_dir)
                      -c.depth_m);
       }
     }
-    if (v.trajectory) {
-      double duration_s = 0;
-      root.get("duration_s", duration_s);
-      vehicle::check_trajectory_files(*v.trajectory, duration_s);
-    }
+    if (v.trajectory) vehicle::check_trajectory_files(*v.trajectory, duration_s);
   }
   std::vector<std::string> aiding;
   if (root.has("ins")) aiding = ins::read_ins_config(root.section("ins")).aiding;

@@ -13,8 +13,9 @@
 
 namespace terrlab::runner {
 
-/// Validates the component sections present under root (reads them through the components' readers).
-void read_component_sections(config::Section root, const std::filesystem::path& scenario_dir);
+/// Validates the component sections present under root (reads them through the components' readers);
+/// duration_s is the scenario's, its default included (trajectory files must cover it).
+void read_component_sections(config::Section root, const std::filesystem::path& scenario_dir, double duration_s);
 
 /// The participants those sections call for, each with its --config content (the sections it needs, as
 /// resolved, relative file paths made absolute). Call after the whole scenario was read.

@@ -99,7 +99,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     r.finish();
     sc.replay = rs;
   }
-  read_component_sections(root, scenario_dir);
+  read_component_sections(root, scenario_dir, sc.duration_s);
   sc.network = read_network_config(root);
   const HostPlacement placement(root);
   root.finish();
