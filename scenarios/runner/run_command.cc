@@ -382,7 +382,10 @@ int run_scenario(const RunOptions& options) {
     failure = e.what();
     exit_code = kRunFailed;
   }
-  for (const auto& e : children.shutdown(std::chrono::milliseconds(3000))) {
+  // A participant that reported FINISHED still tears down its DDS participant; under load that took more
+  // than the 3 s once given (nav_pf killed 3 s after its last line, at load 6; cause not found). It gets
+  // run.finish_timeout_s, as for FINISHED itself.
+  for (const auto& e : children.shutdown(std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000)))) {
     if (exit_code == kOk && (e.signaled || e.code != 0)) {
       failure = "participant '" + e.name + "' " + e.describe() + " while finishing; see " +
                 (out_dir / "logs" / (e.name + ".log")).string();

@@ -26,7 +26,7 @@ const config::KeyTable& scenario_keys() {
       Key::of<double>("run.step_timeout_s", "s").def("5").check(Check::range(0.05, 3600))
           .doc("a step not acknowledged within this aborts the run, naming who (step 0: ready_timeout_s)"),
       Key::of<double>("run.finish_timeout_s", "s").def("10").check(Check::range(0.05, 600))
-          .doc("participants report FINISHED within this after STOP"),
+          .doc("participants report FINISHED within this after STOP, and exit within it after the run"),
       Key::map("evaluation").doc("the referee's rules (scenarios/runner/evaluation.h, docs/REFEREE.md)"),
       Key::of<double>("evaluation.burn_in_s", "s").def("300").check(Check::range(0, 1e9))
           .doc("accuracy and consistency figures from this time on"),
