@@ -13,11 +13,15 @@
 
 namespace terrlab::eval {
 
+void chi2_band(double dof, double count, double& low, double& high) {
+  const boost::math::chi_squared chi2(dof);
+  low = boost::math::quantile(chi2, 0.025) / count;
+  high = boost::math::quantile(chi2, 0.975) / count;
+}
+
 void ensemble_band(std::size_t runs, double& low, double& high) {
   const auto m = static_cast<double>(runs);
-  const boost::math::chi_squared chi2(2.0 * m);
-  low = boost::math::quantile(chi2, 0.025) / m;
-  high = boost::math::quantile(chi2, 0.975) / m;
+  chi2_band(2.0 * m, m, low, high);
 }
 
 namespace {

@@ -39,6 +39,10 @@ struct EnsembleNees {
   EnsembleShares after;               ///< over the common epochs at or after `from_s`
 };
 
+/// Two-sided 95 % band of a sum of chi-square variables with `dof` degrees of freedom in all, divided by
+/// `count` (a mean per run, per fix or per degree of freedom): chi-square(dof) quantiles over count.
+void chi2_band(double dof, double count, double& low, double& high);
+
 /// Two-sided 95 % band of the average of M chi-square(2) variables: chi-square(2M) quantiles over M.
 void ensemble_band(std::size_t runs, double& low, double& high);
 

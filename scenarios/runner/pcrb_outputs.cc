@@ -9,12 +9,12 @@
 #include <memory>
 #include <string>
 
-#include <boost/math/distributions/chi_squared.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include "common/dds/endpoints.h"
+#include "scenarios/runner/ensemble_nees.h"
 #include "scenarios/runner/recorded_samples.h"
 #include "terrain_nav/node/nav_messages.h"
 #include "terrain_nav/node/node_config.h"
@@ -136,8 +136,9 @@ ordered_json measurement_at_truth(const std::vector<nav::PcrbEpoch>& epochs) {
   out["nis_per_dof"] = json_of(dof > 0 ? std::optional<double>(nis / dof) : std::nullopt);
   if (dof > 0) {
     // The 95 % band of a chi-square with `dof` degrees of freedom, divided by dof (the referee's band).
-    const boost::math::chi_squared chi2(dof);
-    out["nis_per_dof_band_95"] = {boost::math::quantile(chi2, 0.025) / dof, boost::math::quantile(chi2, 0.975) / dof};
+    double low = 0, high = 0;
+    eval::chi2_band(dof, dof, low, high);
+    out["nis_per_dof_band_95"] = {low, high};
   } else {
     out["nis_per_dof_band_95"] = nullptr;
   }

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iostream>
 
-#include <boost/math/distributions/chi_squared.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -79,9 +78,8 @@ void add_fix_bookkeeping(const ordered_json& components, ordered_json& ins) {
     const auto n = b.value("fixes_accepted", uint64_t{0});
     if (n > 0) {
       const auto dof = b.value("nis_dof_sum_accepted", 2 * n);
-      const boost::math::chi_squared chi2(static_cast<double>(dof));
-      const double low = boost::math::quantile(chi2, 0.025) / static_cast<double>(n);
-      const double high = boost::math::quantile(chi2, 0.975) / static_cast<double>(n);
+      double low = 0, high = 0;
+      eval::chi2_band(static_cast<double>(dof), static_cast<double>(n), low, high);
       ins["nis_mean_accepted"] = b.value("nis_sum_accepted", 0.0) / static_cast<double>(n);
       ins["nis_band_95"] = {low, high};
     } else {
