@@ -1,8 +1,9 @@
-# common/core: numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
+# common/core: crash reports, numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
 # Pure: Eigen and GeographicLib only.
 terrlab_library(terrlab_core
   SOURCES
     beam_cone.cc
+    crash_report.cc
     csv_table.cc
     random_stream.cc
     rotations.cc

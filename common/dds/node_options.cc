@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/crash_report.h"
+
 namespace terrlab::dds {
 
 namespace {
@@ -41,6 +43,7 @@ void start_node(NodeOptions& options) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  core::install_crash_report(options.participant.name.c_str());
 }
 
 }  // namespace terrlab::dds

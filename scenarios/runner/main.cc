@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/core/crash_report.h"
 #include "ins_bridge/depth_command.h"
 #include "sensor_sim/tools/residuals_command.h"
 #include "scenarios/runner/certs_command.h"
@@ -19,6 +20,7 @@
 using namespace terrlab::runner;
 
 int main(int argc, char** argv) {
+  terrlab::core::install_crash_report("terrlab");
   CLI::App app{"TerrLab: a distributed co-simulator and evaluation lab for terrain-referenced navigation"};
   app.require_subcommand(1);
   std::string log_level = "info";

@@ -316,7 +316,8 @@ int run_montecarlo(const MonteCarloOptions& options) {
       const fs::path dir = options.out_dir / e.name;
       if (e.signaled || e.code != 0) {
         ++failed;
-        spdlog::warn("montecarlo: {} {}; see {}", e.name, e.describe(), (dir / "terrlab.log").string());
+        spdlog::warn("montecarlo: {} {}; see {}{}", e.name, e.describe(), (dir / "terrlab.log").string(),
+                     log_ending(dir / "terrlab.log"));
       }
       if (fs::exists(dir / "metrics.json")) metrics.push_back(dir / "metrics.json");
       spdlog::info("montecarlo: {} of {} runs done", done, total);

@@ -7,11 +7,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 #include <thread>
 
 namespace terrlab::runner {
@@ -27,6 +31,26 @@ bool pin_threads(pid_t pid, const std::vector<int>& cpus) {
     ok = sched_setaffinity(tid, sizeof(set), &set) == 0 || ok;
   }
   return ok;
+}
+
+std::string log_ending(const std::filesystem::path& log_file, int lines) {
+  std::ifstream in(log_file, std::ios::binary);
+  if (!in) return {};
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(std::max<std::streamoff>(0, size - 4096));
+  std::vector<std::string> rows;
+  for (std::string row; std::getline(in, row);) {
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    rows.push_back(std::move(row));
+  }
+  if (size > 4096 && !rows.empty()) rows.erase(rows.begin());  // the first row is cut
+  while (!rows.empty() && rows.back().empty()) rows.pop_back();
+  if (rows.empty()) return {};
+  std::string out = "; it ends:";
+  const std::size_t keep = std::min(rows.size(), static_cast<std::size_t>(std::max(lines, 0)));
+  for (std::size_t k = rows.size() - keep; k < rows.size(); ++k) out += "\n  " + rows[k];
+  return out;
 }
 
 std::string ChildExit::describe() const {

@@ -30,6 +30,11 @@ struct ChildExit {
   std::string describe() const;  ///< "exited with status 3" / "killed by signal 9 (Killed)"
 };
 
+/// "; it ends:" and the last `lines` lines of a child's log (from its last 4 KB), one per line indented by
+/// two spaces; empty when the log is missing or empty. A failure message ends with it, so that what a
+/// crashed child wrote last (its crash report, an error) reaches the user without opening the log.
+std::string log_ending(const std::filesystem::path& log_file, int lines = 12);
+
 /// Moves every thread of process pid onto these CPUs (threads it starts later inherit it). False when pid is
 /// gone or the kernel refused.
 bool pin_threads(pid_t pid, const std::vector<int>& cpus);

@@ -294,7 +294,8 @@ int run_scenario(const RunOptions& options) {
         const uint64_t at = coordinator_ptr ? coordinator_ptr->current_step() : 0;
         throw dds::RunAborted("participant '" + e.name + "' (pid " + std::to_string(e.pid) + ") " + e.describe() +
                                   " at step " + std::to_string(at) + "; see " +
-                                  (out_dir / "logs" / (e.name + ".log")).string(),
+                                  (out_dir / "logs" / (e.name + ".log")).string() +
+                                  log_ending(out_dir / "logs" / (e.name + ".log")),
                               e.name);
       }
     };
@@ -388,7 +389,8 @@ int run_scenario(const RunOptions& options) {
   for (const auto& e : children.shutdown(std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000)))) {
     if (exit_code == kOk && (e.signaled || e.code != 0)) {
       failure = "participant '" + e.name + "' " + e.describe() + " while finishing; see " +
-                (out_dir / "logs" / (e.name + ".log")).string();
+                (out_dir / "logs" / (e.name + ".log")).string() +
+                log_ending(out_dir / "logs" / (e.name + ".log"));
       exit_code = kRunFailed;
     }
   }
