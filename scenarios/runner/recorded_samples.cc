@@ -6,25 +6,9 @@
 
 namespace terrlab::runner {
 
-void for_each_recorded_sample(const std::filesystem::path& record,
-                              const std::function<void(const dds::TopicInfo&, const mcap::Message&)>& fn) {
-  mcap::Reader reader(record);
-  std::map<uint16_t, const dds::TopicInfo*> topic_of;
-  for (const auto& [id, ch] : reader.channels()) {
-    try {
-      topic_of[id] = &dds::topic_info(ch.topic);
-    } catch (const std::out_of_range&) {
-    }
-  }
-  reader.for_each_message([&](const mcap::Message& m) {
-    auto it = topic_of.find(m.channel_id);
-    if (it != topic_of.end()) fn(*it->second, m);
-  });
-}
-
 RecordedRun read_recorded_run(const std::filesystem::path& record) {
   RecordedRun r;
-  for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
+  dds::for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
     ++r.messages[topic.name];
     auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
     if (topic.name == "VehicleTruth") {

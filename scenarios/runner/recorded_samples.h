@@ -1,15 +1,12 @@
 #pragma once
-/// Every recorded sample of a TerrLab topic in record.mcap, in file order, with its topic; channels that are
-/// not TerrLab topics are skipped. The one walk over a recording that evaluation and the report data share.
+/// What the evaluation needs of record.mcap, decoded in one walk (dds::for_each_recorded_sample).
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "common/dds/topics.h"
-#include "common/mcap/reader.h"
+#include "common/dds/recording_walk.h"
 #include "scenarios/runner/evaluation.h"
 #include "terrlab_msgs/bathy_ping.h"
 #include "terrlab_msgs/nav_solution.h"
@@ -18,10 +15,6 @@
 #include "terrlab_msgs/vehicle_truth.h"
 
 namespace terrlab::runner {
-
-/// Throws what mcap::Reader throws (naming the file).
-void for_each_recorded_sample(const std::filesystem::path& record,
-                              const std::function<void(const dds::TopicInfo&, const mcap::Message&)>& fn);
 
 /// What the evaluation (CSV files, metrics, the PCRB) needs of a recording, decoded in one walk.
 struct RecordedRun {
@@ -32,6 +25,7 @@ struct RecordedRun {
   std::vector<msg::SensorInfo> sensor_info;
   std::map<std::string, uint64_t> messages;                    ///< samples per topic
 };
+/// Throws what dds::for_each_recorded_sample throws (naming the file).
 RecordedRun read_recorded_run(const std::filesystem::path& record);
 
 /// The truth track and an estimator's fixes as the evaluation compares them.

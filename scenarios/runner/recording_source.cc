@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/dds/recording_walk.h"
 #include "common/mcap/reader.h"
 
 namespace terrlab::runner {
@@ -26,33 +27,27 @@ RecordingSource::RecordingSource(const std::filesystem::path& file, const std::v
     mcap::Reader reader(file);
     recovered_ = reader.recovered();
     if (recovered_) spdlog::warn("{} has no summary (the run was cut short); replaying what it holds", file.string());
-    std::map<uint16_t, const dds::TopicInfo*> topic_of;
-    for (const auto& [id, ch] : reader.channels()) {
-      try {
-        const auto& info = dds::topic_info(ch.topic);
-        if (ch.message_encoding != "cdr") throw std::runtime_error("channel " + ch.topic + " is not CDR");
-        topic_of[id] = &info;
-      } catch (const std::out_of_range&) {
-        spdlog::warn("{}: channel '{}' is not a TerrLab topic; skipped", file.string(), ch.topic);
-      }
-    }
-    reader.for_each_message([&](const mcap::Message& m) {
-      auto it = topic_of.find(m.channel_id);
-      if (it == topic_of.end()) return;
-      const auto& info = *it->second;
-      if (info.name == "ClockStep") {
-        auto s = dds::deserialize(info, m.data.data(), m.data.size());
-        const auto& step = *static_cast<const msg::ClockStep*>(s.get());
-        if (step.command() == msg::ClockCommand::STEP) {
-          step_ns_ = step.step_ns();
-          last_step_ = std::max<uint64_t>(last_step_, step.step());
-        }
-        return;
-      }
-      if (kControlTopics.count(info.name)) return;
-      if (!wanted.empty() && !wanted.count(info.name)) return;
-      samples_.push_back(Sample{static_cast<int64_t>(m.log_time_ns), &info, dds::deserialize(info, m.data.data(), m.data.size())});
-    });
+    const auto skipped = [&](const mcap::Channel& ch) {
+      spdlog::warn("{}: channel '{}' is not a TerrLab topic; skipped", file.string(), ch.topic);
+    };
+    dds::for_each_recorded_sample(
+        reader,
+        [&](const dds::TopicInfo& info, const mcap::Message& m) {
+          if (info.name == "ClockStep") {
+            auto s = dds::deserialize(info, m.data.data(), m.data.size());
+            const auto& step = *static_cast<const msg::ClockStep*>(s.get());
+            if (step.command() == msg::ClockCommand::STEP) {
+              step_ns_ = step.step_ns();
+              last_step_ = std::max<uint64_t>(last_step_, step.step());
+            }
+            return;
+          }
+          if (kControlTopics.count(info.name)) return;
+          if (!wanted.empty() && !wanted.count(info.name)) return;
+          samples_.push_back(
+              Sample{static_cast<int64_t>(m.log_time_ns), &info, dds::deserialize(info, m.data.data(), m.data.size())});
+        },
+        skipped);
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }

@@ -53,7 +53,7 @@ struct Recorded {
 
 Recorded read_record(const fs::path& record) {
   Recorded r;
-  for_each_recorded_sample(record, [&](const dds::TopicInfo& t, const mcap::Message& m) {
+  dds::for_each_recorded_sample(record, [&](const dds::TopicInfo& t, const mcap::Message& m) {
     auto sample = [&] { return dds::deserialize(t, m.data.data(), m.data.size()); };
     if (t.name == "FilterSnapshot") {
       auto s = std::static_pointer_cast<msg::FilterSnapshot>(sample());

@@ -14,8 +14,7 @@
 
 #include "common/config/config.h"
 #include "common/dds/endpoints.h"
-#include "common/dds/topics.h"
-#include "common/mcap/reader.h"
+#include "common/dds/recording_walk.h"
 #include "common/terrain/terrain_config.h"
 #include "sensor_sim/beam_footprint.h"
 #include "sensor_sim/node/ping_messages.h"
@@ -75,26 +74,16 @@ int run_residuals(const ResidualsOptions& options) {
     std::map<std::string, Eigen::Vector3d> lever_arm;
     std::vector<msg::BathyPing> pings;
     {
-      mcap::Reader reader(record);
-      std::map<uint16_t, const dds::TopicInfo*> topic_of;
-      for (const auto& [id, ch] : reader.channels()) {
-        try {
-          topic_of[id] = &dds::topic_info(ch.topic);
-        } catch (const std::out_of_range&) {
-        }
-      }
       std::vector<TruthSample> truth;
-      reader.for_each_message([&](const mcap::Message& m) {
-        const auto it = topic_of.find(m.channel_id);
-        if (it == topic_of.end()) return;
-        const dds::TopicInfo& topic = *it->second;
+      dds::for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
+        auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
         if (topic.name == "VehicleTruth") {
-          truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size()))));
+          truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(sample())));
         } else if (topic.name == "SensorInfo") {
-          const auto s = std::static_pointer_cast<msg::SensorInfo>(dds::deserialize(topic, m.data.data(), m.data.size()));
+          const auto s = std::static_pointer_cast<msg::SensorInfo>(sample());
           lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());
         } else if (topic.name == "BathyPing") {
-          pings.push_back(*std::static_pointer_cast<msg::BathyPing>(dds::deserialize(topic, m.data.data(), m.data.size())));
+          pings.push_back(*std::static_pointer_cast<msg::BathyPing>(sample()));
         }
       });
       std::stable_sort(truth.begin(), truth.end(), [](const TruthSample& a, const TruthSample& b) { return a.stamp < b.stamp; });
