@@ -32,6 +32,7 @@ terrlab_library(terrlab_sensor_command
     terrlab_mcap
     CLI11::CLI11
   PRIVATE_DEPS
+    terrlab_process
     nlohmann_json::nlohmann_json
 )
 target_compile_definitions(terrlab_sensor_command PRIVATE

@@ -27,7 +27,7 @@ terrlab_library(terrlab_runner
     hosts.cc
     node_command.cc
     external_participants.cc
-  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core yaml-cpp CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json Boost::headers
+  DEPS terrlab_dds terrlab_mcap terrlab_config terrlab_core terrlab_process yaml-cpp CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json Boost::headers
        terrlab_terrain terrlab_vehicle terrlab_sensor terrlab_ins terrlab_nav terrlab_nav_node)
 
 terrlab_executable(terrlab SOURCES main.cc DEPS terrlab_runner terrlab_map_command terrlab_depth_command terrlab_sensor_command CLI11::CLI11)

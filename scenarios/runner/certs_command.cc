@@ -1,9 +1,6 @@
 #include "scenarios/runner/certs_command.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <cstdlib>
 
 #include <algorithm>
 #include <cerrno>
@@ -20,11 +17,10 @@
 #include "common/config/config.h"
 #include "common/dds/security.h"
 #include "common/dds/topics.h"
+#include "common/process/run_process.h"
 #include "scenarios/runner/run_command.h"
 #include "scenarios/runner/scenario.h"
 #include "scenarios/runner/security_documents.h"
-
-extern char** environ;
 
 namespace terrlab::runner {
 
@@ -59,32 +55,23 @@ class Openssl {
   void operator()(const std::vector<std::string>& args) const {
     std::vector<std::string> argv = {"openssl"};
     argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> cargv;
-    for (auto& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
     const fs::path log = scratch_ / "openssl.log";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, "openssl", &actions, nullptr, cargv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc == ENOENT) {
+    process::RunOptions options;
+    options.output = process::RunOptions::Output::kFile;
+    options.output_file = log;
+    options.stdin_from_null = true;
+    const process::ExitStatus status = process::run(argv, options);
+    if (status.start_error == ENOENT) {
       throw std::runtime_error("the openssl command is not on PATH (Debian: apt-get install openssl)");
     }
-    if (rc != 0) throw std::runtime_error(std::string("cannot start openssl: ") + std::strerror(rc));
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (status.start_error != 0) throw std::runtime_error(std::string("cannot start openssl: ") + std::strerror(status.start_error));
+    if (!status.ok()) {
       std::string cmd;
       for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
       std::string text = read_text(log);
       while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
       throw std::runtime_error("`" + cmd + "` failed" +
-                               (WIFEXITED(status) ? " (status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
+                               (!status.signaled ? " (status " + std::to_string(status.code) + ")" : "") +
                                (text.empty() ? std::string() : ":\n" + text));
     }
   }

@@ -2,9 +2,7 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <vector>
@@ -13,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dds/endpoints.h"
+#include "common/process/run_process.h"
 #include "scenarios/runner/run_command.h"
 #include "terrlab_msgs/scenario_config.h"
 
@@ -111,13 +110,10 @@ int run_node(const NodeCommandOptions& options) {
   for (const auto& a : p.args()) args.push_back(a);
   spdlog::info("node {}: run '{}' seed {}: starting {} ({}), config {}", who, config.name(), config.seed(),
                executable.string(), p.role(), config_file.string());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   std::cout.flush();
   std::cerr.flush();
-  execv(executable.c_str(), argv.data());
-  std::cerr << "terrlab node: cannot start " << executable.string() << ": " << std::strerror(errno) << "\n";
+  const std::string why = process::exec(args);
+  std::cerr << "terrlab node: cannot start " << executable.string() << ": " << why << "\n";
   return kBadInput;
 }
 

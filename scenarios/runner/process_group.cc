@@ -18,6 +18,8 @@
 #include <vector>
 #include <thread>
 
+#include "common/process/run_process.h"
+
 namespace terrlab::runner {
 
 bool pin_threads(pid_t pid, const std::vector<int>& cpus) {
@@ -53,10 +55,7 @@ std::string log_ending(const std::filesystem::path& log_file, int lines) {
   return out;
 }
 
-std::string ChildExit::describe() const {
-  if (signaled) return "killed by signal " + std::to_string(code) + " (" + strsignal(code) + ")";
-  return "exited with status " + std::to_string(code);
-}
+std::string ChildExit::describe() const { return process::describe_wait(signaled, code); }
 
 ProcessGroup::~ProcessGroup() { shutdown(std::chrono::milliseconds(0)); }
 
@@ -69,9 +68,7 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
   std::vector<std::string> argv_store;
   argv_store.push_back(spec.executable.string());
   for (const auto& a : spec.args) argv_store.push_back(a);
-  std::vector<char*> argv;
-  for (auto& a : argv_store) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  const std::vector<char*> argv = process::c_argv(argv_store);
   int log_fd = -1;
   if (!spec.log_file.empty()) {
     log_fd = ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

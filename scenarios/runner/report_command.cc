@@ -1,10 +1,11 @@
 #include "scenarios/runner/report_command.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <iostream>
 #include <string>
+
+#include "common/process/run_process.h"
 
 namespace terrlab::runner {
 
@@ -28,13 +29,7 @@ int make_report(const fs::path& run_dir) {
     std::cerr << "terrlab report: " << python << " not found (install python3-matplotlib)\n";
     return 1;
   }
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl(python.c_str(), python.c_str(), script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!process::run({python, script, dir}).ok()) {
     std::cerr << "terrlab report: " << script << " failed for " << dir << "\n";
     return 1;
   }

@@ -1,7 +1,6 @@
 #include "sensor_sim/tools/residuals_command.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "common/config/config.h"
 #include "common/dds/endpoints.h"
 #include "common/dds/recording_walk.h"
+#include "common/process/run_process.h"
 #include "common/terrain/terrain_config.h"
 #include "sensor_sim/beam_footprint.h"
 #include "sensor_sim/node/ping_messages.h"
@@ -166,9 +166,11 @@ int run_residuals(const ResidualsOptions& options) {
       if (!csv) throw std::runtime_error("cannot write " + (options.run_dir / "sensor_residuals.csv").string());
     }
     if (options.plot && fs::exists("/usr/bin/python3")) {
-      const std::string cmd = "/usr/bin/python3 '" + plot_script().string() + "' '" + json_file.string() + "' '" +
-                              (options.run_dir / "sensor_residuals.png").string() + "' >/dev/null 2>&1";
-      if (std::system(cmd.c_str()) != 0) std::cerr << "terrlab sensor residuals: no plot (python3-matplotlib missing?)\n";
+      process::RunOptions quiet;
+      quiet.output = process::RunOptions::Output::kDiscard;
+      const std::vector<std::string> plot = {"/usr/bin/python3", plot_script().string(), json_file.string(),
+                                             (options.run_dir / "sensor_residuals.png").string()};
+      if (!process::run(plot, quiet).ok()) std::cerr << "terrlab sensor residuals: no plot (python3-matplotlib missing?)\n";
     }
     std::cout << out["sensors"].dump() << "\n";
     return 0;
