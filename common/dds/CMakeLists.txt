@@ -14,7 +14,8 @@ terrlab_library(terrlab_dds
     security.cc
     discovery.cc
     recording_walk.cc
-  DEPS terrlab_msgs terrlab_core terrlab_mcap fastrtps fastcdr spdlog::spdlog CLI11::CLI11)
+  DEPS terrlab_msgs terrlab_core terrlab_mcap fastrtps fastcdr spdlog::spdlog CLI11::CLI11
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(terrlab_dds PRIVATE TERRLAB_QOS_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/terrlab_qos.xml")
 # The profiles travel with the executables (participant.cc looks beside the executable first).
 configure_file(terrlab_qos.xml ${CMAKE_BINARY_DIR}/bin/terrlab_qos.xml COPYONLY)

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include <spdlog/fmt/fmt.h>
+#include <nlohmann/json.hpp>
 
 namespace terrlab::dds {
 
@@ -22,16 +22,12 @@ double thread_cpu_seconds() {
 
 void write_phase_profile(const std::filesystem::path& file, const std::map<std::string, const PhaseTimer*>& phases,
                          double main_thread_cpu_s) {
-  std::string text = fmt::format("{{\"main_thread_cpu_s\": {:.6f}, \"phases\": {{", main_thread_cpu_s);
-  bool first = true;
-  for (const auto& [name, timer] : phases) {
-    text += fmt::format("{}\"{}\": {{\"s\": {:.6f}, \"count\": {}}}", first ? "" : ", ", name, timer->seconds(),
-                        timer->count());
-    first = false;
-  }
-  text += "}}\n";
+  nlohmann::ordered_json j;
+  j["main_thread_cpu_s"] = main_thread_cpu_s;
+  j["phases"] = nlohmann::ordered_json::object();
+  for (const auto& [name, timer] : phases) j["phases"][name] = {{"s", timer->seconds()}, {"count", timer->count()}};
   std::ofstream out(file);
-  out << text;
+  out << j.dump() << "\n";
 }
 
 }  // namespace terrlab::dds

@@ -38,4 +38,6 @@ terrlab_library(terrlab_map_command
   DEPS
     terrlab_terrain
     CLI11::CLI11
+  PRIVATE_DEPS
+    nlohmann_json::nlohmann_json
 )

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/terrain/gdal_raster.h"
 #include "common/terrain/make_map.h"
@@ -24,35 +27,28 @@ namespace {
 
 namespace terrain = terrlab::terrain;
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
-          out += buf;
-        } else {
-          out += ch;
-        }
-    }
-  }
-  return out + "\"";
-}
+using nlohmann::ordered_json;
 
-std::string json_number(double v, int digits = 10) {
-  if (!std::isfinite(v)) {
-    return "null";
-  }
+/// v to `digits` significant digits (all the output claims), null when not finite.
+ordered_json rounded(double v, int digits = 10) {
+  if (!std::isfinite(v)) return nullptr;
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return std::strtod(buf, nullptr);
+}
+
+/// v as a user wrote it (up to 10 significant digits), for messages.
+std::string shortest(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+/// The JSON text printed: two-space indent, one key a line; bytes that are not UTF-8 (a file name, a
+/// CRS name) become U+FFFD instead of failing the command.
+void print(const ordered_json& j) {
+  std::cout << j.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
 }
 
 /// Options of the map subcommands (kept alive by the CLI::App through shared_ptr captures).
@@ -77,23 +73,48 @@ void check_files_exist(const std::vector<std::string>& files) {
 
 /// The "grid" object of `map info`: how a scenario would use the raster (native or resampled) and the
 /// representation error of the resampled local grid at the file's nodes.
-std::string grid_json(const terrain::Raster& raster) {
-  std::ostringstream o;
+ordered_json grid_json(const terrain::Raster& raster) {
+  ordered_json o;
   const std::string why = terrain::native_grid_refusal(raster);
-  o << "{\"native\": " << (why.empty() ? "true" : "false");
+  o["native"] = why.empty();
   if (why.empty()) {
     const terrain::LocalFrame frame(terrain::raster_centre(raster));
     terrain::NativeMapReport native;
     (void)terrain::make_native_map(raster, frame, terrain::Interpolation::kBilinear, {}, 0.0, &native);
-    o << ", \"transform_degree\": " << native.transform_degree
-      << ", \"transform_max_error_m\": " << json_number(native.transform_max_error_m, 3);
+    o["transform_degree"] = native.transform_degree;
+    o["transform_max_error_m"] = rounded(native.transform_max_error_m, 3);
   } else {
-    o << ", \"resampled_because\": " << json_string(why);
+    o["resampled_because"] = why;
   }
   const terrain::ResamplingError e = terrain::resampling_error(raster);
-  o << ", \"resampling_error_m\": {\"max\": " << json_number(e.max_abs_m, 4) << ", \"rms\": " << json_number(e.rms_m, 4)
-    << ", \"nodes_checked\": " << e.points << "}}";
-  return o.str();
+  o["resampling_error_m"] = {{"max", rounded(e.max_abs_m, 4)}, {"rms", rounded(e.rms_m, 4)}, {"nodes_checked", e.points}};
+  return o;
+}
+
+/// `map info` of tiles in several CRSs or resolutions: one entry a layer, finest first, and their overlap.
+ordered_json layers_json(const MapArgs& args, const std::vector<terrain::Raster>& layers,
+                         terrain::LayerReport& layers_report) {
+  (void)terrain::layers_to_grid(layers, {}, {}, &layers_report);
+  ordered_json o;
+  o["files"] = args.files;
+  o["layers"] = ordered_json::array();
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const auto& l = layers_report.layers[k];
+    const terrain::RasterInfo info = terrain::describe_raster(layers[k]);
+    o["layers"].push_back({{"source", l.source},
+                           {"crs", l.crs_name},
+                           {"tiles", l.tiles},
+                           {"cell_m", rounded(l.cell_m, 6)},
+                           {"size", {{"cols", info.width}, {"rows", info.height}}},
+                           {"nodata_count", info.nodata_count},
+                           {"grid_nodes_used", l.nodes_used},
+                           {"mosaic_overlap_cells", l.mosaic.overlap_cells}});
+  }
+  o["layer_overlap"] = {{"nodes", layers_report.overlap_nodes},
+                        {"max_abs_difference_m", rounded(layers_report.max_abs_difference_m, 6)},
+                        {"mean_difference_m", rounded(layers_report.mean_difference_m, 6)}};
+  o["grid"] = {{"native", false}, {"resampled_because", "several layers"}};
+  return o;
 }
 
 void run_info(const MapArgs& args) {
@@ -101,68 +122,43 @@ void run_info(const MapArgs& args) {
   terrain::LayerReport layers_report;
   const std::vector<terrain::Raster> layers = terrain::read_raster_layers(args.files, {}, {}, &layers_report);
   if (layers.size() > 1) {
-    // Tiles in several CRSs or resolutions: one entry a layer, finest first, and their overlap.
-    (void)terrain::layers_to_grid(layers, {}, {}, &layers_report);
-    std::ostringstream o;
-    o << "{\n  \"files\": [";
-    for (std::size_t i = 0; i < args.files.size(); ++i) o << (i == 0 ? "" : ", ") << json_string(args.files[i]);
-    o << "],\n  \"layers\": [\n";
-    for (std::size_t k = 0; k < layers.size(); ++k) {
-      const auto& l = layers_report.layers[k];
-      const terrain::RasterInfo info = terrain::describe_raster(layers[k]);
-      o << "    {\"source\": " << json_string(l.source) << ", \"crs\": " << json_string(l.crs_name)
-        << ", \"tiles\": " << l.tiles << ", \"cell_m\": " << json_number(l.cell_m, 6) << ", \"size\": {\"cols\": "
-        << info.width << ", \"rows\": " << info.height << "}, \"nodata_count\": " << info.nodata_count
-        << ", \"grid_nodes_used\": " << l.nodes_used << ", \"mosaic_overlap_cells\": " << l.mosaic.overlap_cells
-        << "}" << (k + 1 < layers.size() ? "," : "") << "\n";
-    }
-    o << "  ],\n  \"layer_overlap\": {\"nodes\": " << layers_report.overlap_nodes
-      << ", \"max_abs_difference_m\": " << json_number(layers_report.max_abs_difference_m, 6)
-      << ", \"mean_difference_m\": " << json_number(layers_report.mean_difference_m, 6) << "},\n"
-      << "  \"grid\": {\"native\": false, \"resampled_because\": \"several layers\"}\n}\n";
-    std::cout << o.str();
+    print(layers_json(args, layers, layers_report));
     return;
   }
   const terrain::Raster& raster = layers.front();
   const terrain::MosaicReport& report = layers_report.layers.front().mosaic;
   const terrain::RasterInfo info = terrain::describe_raster(raster);
-  std::ostringstream o;
-  o << "{\n  \"files\": [";
-  for (std::size_t i = 0; i < args.files.size(); ++i) {
-    o << (i == 0 ? "" : ", ") << json_string(args.files[i]);
-  }
-  o << "],\n";
-  o << "  \"driver\": " << json_string(raster.driver) << ",\n";
-  o << "  \"size\": {\"cols\": " << info.width << ", \"rows\": " << info.height << "},\n";
-  o << "  \"spacing_m\": {\"x\": " << json_number(info.spacing_x_m, 6) << ", \"y\": " << json_number(info.spacing_y_m, 6)
-    << "},\n";
-  o << "  \"crs\": {\"name\": " << json_string(raster.crs_name) << ", \"id\": " << json_string(raster.crs_authority)
-    << "},\n";
-  o << "  \"bounds_deg\": {\"lat_min\": " << json_number(info.lat_min_deg) << ", \"lat_max\": "
-    << json_number(info.lat_max_deg) << ", \"lon_min\": " << json_number(info.lon_min_deg) << ", \"lon_max\": "
-    << json_number(info.lon_max_deg) << "},\n";
-  o << "  \"depth_m\": {\"min\": " << json_number(info.depth_min_m, 7) << ", \"max\": " << json_number(info.depth_max_m, 7)
-    << "},\n";
-  o << "  \"nodata_count\": " << info.nodata_count << ",\n";
-  o << "  \"valid_count\": " << info.valid_count << ",\n";
-  o << "  \"row0\": " << json_string(info.north_up ? "north" : "south") << ",\n";
-  o << "  \"z_convention\": " << json_string(terrain::to_string(raster.z_convention)) << ",\n";
-  o << "  \"z_convention_reason\": " << json_string(raster.z_convention_reason) << ",\n";
-  o << "  \"has_uncertainty\": " << (raster.std_m.empty() ? "false" : "true") << ",\n";
-  o << "  \"mosaic\": {\"tiles\": " << args.files.size() << ", \"overlap_cells\": " << report.overlap_cells
-    << ", \"compared_cells\": " << report.compared_cells
-    << ", \"max_abs_difference_m\": " << json_number(report.max_abs_difference_m, 6) << "},\n";
-  o << "  \"grid\": " << grid_json(raster) << "\n";
-  o << "}\n";
-  std::cout << o.str();
+  ordered_json o;
+  o["files"] = args.files;
+  o["driver"] = raster.driver;
+  o["size"] = {{"cols", info.width}, {"rows", info.height}};
+  o["spacing_m"] = {{"x", rounded(info.spacing_x_m, 6)}, {"y", rounded(info.spacing_y_m, 6)}};
+  o["crs"] = {{"name", raster.crs_name}, {"id", raster.crs_authority}};
+  o["bounds_deg"] = {{"lat_min", rounded(info.lat_min_deg)},
+                     {"lat_max", rounded(info.lat_max_deg)},
+                     {"lon_min", rounded(info.lon_min_deg)},
+                     {"lon_max", rounded(info.lon_max_deg)}};
+  o["depth_m"] = {{"min", rounded(info.depth_min_m, 7)}, {"max", rounded(info.depth_max_m, 7)}};
+  o["nodata_count"] = info.nodata_count;
+  o["valid_count"] = info.valid_count;
+  o["row0"] = info.north_up ? "north" : "south";
+  o["z_convention"] = terrain::to_string(raster.z_convention);
+  o["z_convention_reason"] = raster.z_convention_reason;
+  o["has_uncertainty"] = !raster.std_m.empty();
+  o["mosaic"] = {{"tiles", args.files.size()},
+                 {"overlap_cells", report.overlap_cells},
+                 {"compared_cells", report.compared_cells},
+                 {"max_abs_difference_m", rounded(report.max_abs_difference_m, 6)}};
+  o["grid"] = grid_json(raster);
+  print(o);
 }
 
 void run_query(const MapArgs& args) {
   if (!(args.lat_deg >= -90.0 && args.lat_deg <= 90.0)) {
-    throw std::invalid_argument("--lat must be in [-90, 90] degrees, got " + json_number(args.lat_deg));
+    throw std::invalid_argument("--lat must be in [-90, 90] degrees, got " + shortest(args.lat_deg));
   }
   if (!(args.lon_deg >= -180.0 && args.lon_deg <= 360.0)) {
-    throw std::invalid_argument("--lon must be in [-180, 360] degrees, got " + json_number(args.lon_deg));
+    throw std::invalid_argument("--lon must be in [-180, 360] degrees, got " + shortest(args.lon_deg));
   }
   const terrain::Interpolation interpolation = terrain::parse_interpolation(args.interp);
   check_files_exist(args.files);
@@ -219,13 +215,16 @@ void run_query(const MapArgs& args) {
   if (s.status == terrain::MapStatus::kNoData) {
     throw terrain::TerrainError(where.str() + " is in a nodata hole of " + raster.source);
   }
-  std::ostringstream o;
-  o << "{\"lat_deg\": " << json_number(args.lat_deg, 12) << ", \"lon_deg\": " << json_number(args.lon_deg, 12)
-    << ", \"interp\": " << json_string(terrain::to_string(interpolation)) << ", \"depth_m\": " << json_number(s.depth_m)
-    << ", \"std_m\": " << json_number(s.std_m) << ", \"ddepth_dnorth\": " << json_number(s.ddepth_dnorth)
-    << ", \"ddepth_deast\": " << json_number(s.ddepth_deast) << ", \"grid\": " << json_string(native ? "native" : "resampled")
-    << "}\n";
-  std::cout << o.str();
+  ordered_json o;
+  o["lat_deg"] = rounded(args.lat_deg, 12);
+  o["lon_deg"] = rounded(args.lon_deg, 12);
+  o["interp"] = terrain::to_string(interpolation);
+  o["depth_m"] = rounded(s.depth_m);
+  o["std_m"] = rounded(s.std_m);
+  o["ddepth_dnorth"] = rounded(s.ddepth_dnorth);
+  o["ddepth_deast"] = rounded(s.ddepth_deast);
+  o["grid"] = native ? "native" : "resampled";
+  print(o);
 }
 
 /// Runs a subcommand body; any failure becomes one line on stderr and exit code 1.

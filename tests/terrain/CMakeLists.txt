@@ -7,7 +7,7 @@ terrlab_test(terrain_raster_to_grid_test SOURCES raster_to_grid_test.cc DEPS ter
 terrlab_executable(terrain_map_cli SOURCES map_cli_main.cc DEPS terrlab_map_command)
 terrlab_test(terrain_bad_input_test SOURCES bad_input_test.cc DEPS terrlab_terrain GDAL::GDAL LABELS terrain)
 add_dependencies(terrain_bad_input_test terrain_map_cli)
-terrlab_test(terrain_map_cli_test SOURCES map_cli_test.cc DEPS terrlab_terrain LABELS terrain)
+terrlab_test(terrain_map_cli_test SOURCES map_cli_test.cc DEPS terrlab_terrain nlohmann_json::nlohmann_json LABELS terrain)
 add_dependencies(terrain_map_cli_test terrain_map_cli)
 terrlab_test(terrain_synthetic_seabed_test SOURCES synthetic_seabed_test.cc DEPS terrlab_terrain LABELS terrain)
 terrlab_test(terrain_dtm_simulator_test SOURCES dtm_simulator_test.cc DEPS terrlab_terrain LABELS terrain)

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "common/terrain/gdal_raster.h"
 #include "common/terrain/raster_georef.h"
@@ -39,11 +41,14 @@ CliResult run_cli(const std::string& args) {
   return r;
 }
 
-/// The number after "key": in a flat JSON text, NaN if absent.
-double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-  std::smatch m;
-  return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
+/// The command's JSON output (parse errors fail the test with the text).
+nlohmann::json parsed(const CliResult& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const nlohmann::json::exception& e) {
+    ADD_FAILURE() << e.what() << "\n" << r.out;
+    return {};
+  }
 }
 
 std::string monterey_args() {
@@ -62,19 +67,20 @@ TEST(MapCli, InfoPrintsJsonForTheMontereyMosaic) {
   const CliResult r = run_cli("map info " + files);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  EXPECT_EQ(json_number(r.out, "cols"), 227);
-  EXPECT_EQ(json_number(r.out, "rows"), 227);
-  EXPECT_NEAR(json_number(r.out, "x"), 8.25, 0.05);
-  EXPECT_NEAR(json_number(r.out, "y"), 10.31, 0.05);
-  EXPECT_NE(r.out.find("\"id\": \"EPSG:3857\""), std::string::npos) << r.out;
-  EXPECT_NEAR(json_number(r.out, "lat_min"), 36.79, 2e-3);
-  EXPECT_NEAR(json_number(r.out, "lat_max"), 36.81, 2e-3);
-  EXPECT_NEAR(json_number(r.out, "lon_min"), -121.825, 2e-3);
-  EXPECT_NEAR(json_number(r.out, "lon_max"), -121.805, 2e-3);
-  EXPECT_GT(json_number(r.out, "min"), 10.0);
-  EXPECT_LT(json_number(r.out, "max"), 230.0);
-  EXPECT_EQ(json_number(r.out, "nodata_count"), 0);
-  EXPECT_NE(r.out.find("\"row0\": \"south\""), std::string::npos) << r.out;
+  const nlohmann::json j = parsed(r);
+  EXPECT_EQ(j["size"]["cols"], 227);
+  EXPECT_EQ(j["size"]["rows"], 227);
+  EXPECT_NEAR(j["spacing_m"]["x"].get<double>(), 8.25, 0.05);
+  EXPECT_NEAR(j["spacing_m"]["y"].get<double>(), 10.31, 0.05);
+  EXPECT_EQ(j["crs"]["id"], "EPSG:3857") << r.out;
+  EXPECT_NEAR(j["bounds_deg"]["lat_min"].get<double>(), 36.79, 2e-3);
+  EXPECT_NEAR(j["bounds_deg"]["lat_max"].get<double>(), 36.81, 2e-3);
+  EXPECT_NEAR(j["bounds_deg"]["lon_min"].get<double>(), -121.825, 2e-3);
+  EXPECT_NEAR(j["bounds_deg"]["lon_max"].get<double>(), -121.805, 2e-3);
+  EXPECT_GT(j["depth_m"]["min"].get<double>(), 10.0);
+  EXPECT_LT(j["depth_m"]["max"].get<double>(), 230.0);
+  EXPECT_EQ(j["nodata_count"], 0);
+  EXPECT_EQ(j["row0"], "south") << r.out;
 }
 
 TEST(MapCli, QueryAnswersDepthStdAndGradient) {
@@ -90,11 +96,13 @@ TEST(MapCli, QueryAnswersDepthStdAndGradient) {
   for (const char* interp : {"nearest", "bilinear", "bicubic"}) {
     const CliResult r = run_cli("map query " + files + args + " --interp " + interp + " --node-std-m 0.5");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NEAR(json_number(r.out, "depth_m"), t.depth_at(60, 40), 3.0) << interp << " " << r.out;
-    EXPECT_GT(json_number(r.out, "std_m"), 0.0) << r.out;
-    EXPECT_LE(json_number(r.out, "std_m"), 0.5 + 1e-9) << r.out;
-    EXPECT_TRUE(std::isfinite(json_number(r.out, "ddepth_dnorth"))) << r.out;
-    EXPECT_TRUE(std::isfinite(json_number(r.out, "ddepth_deast"))) << r.out;
+    const nlohmann::json j = parsed(r);
+    EXPECT_EQ(j["interp"], interp);
+    EXPECT_NEAR(j["depth_m"].get<double>(), t.depth_at(60, 40), 3.0) << interp << " " << r.out;
+    EXPECT_GT(j["std_m"].get<double>(), 0.0) << r.out;
+    EXPECT_LE(j["std_m"].get<double>(), 0.5 + 1e-9) << r.out;
+    EXPECT_TRUE(j["ddepth_dnorth"].is_number()) << r.out;
+    EXPECT_TRUE(j["ddepth_deast"].is_number()) << r.out;
   }
 }
 
@@ -155,14 +163,14 @@ TEST(MapCli, QueryOnAProjectedSurveyAnswersTheFilesValueAtItsNodes) {
       std::snprintf(args, sizeof args, " --lat %.12f --lon %.12f", rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad));
       const CliResult q = run_cli("map query " + medes + args);
       ASSERT_EQ(q.exit_code, 0) << q.err;
-      EXPECT_NE(q.out.find("\"grid\": \"native\""), std::string::npos) << q.out;
-      EXPECT_NEAR(json_number(q.out, "depth_m"), v00, 1e-3) << "col " << col << ", row " << row << ": " << q.out;
+      EXPECT_EQ(parsed(q)["grid"], "native") << q.out;
+      EXPECT_NEAR(parsed(q)["depth_m"].get<double>(), v00, 1e-3) << "col " << col << ", row " << row << ": " << q.out;
       // The middle of the cell: the mean of its four nodes.
       const GeoPoint m = georef.cell_to_geodetic({col + 0.5, 0.5 * (row + row1)});
       std::snprintf(args, sizeof args, " --lat %.12f --lon %.12f", rad_to_deg(m.lat_rad), rad_to_deg(m.lon_rad));
       const CliResult c = run_cli("map query " + medes + args);
       ASSERT_EQ(c.exit_code, 0) << c.err;
-      EXPECT_NEAR(json_number(c.out, "depth_m"), 0.25 * (v00 + v10 + v01 + v11), 1e-3) << c.out;
+      EXPECT_NEAR(parsed(c)["depth_m"].get<double>(), 0.25 * (v00 + v10 + v01 + v11), 1e-3) << c.out;
       ++checked;
     }
   }
@@ -175,19 +183,33 @@ TEST(MapCli, InfoSaysNativeOrResampledWithTheErrors) {
   if (medes.empty() || files.empty()) GTEST_SKIP() << "data not found under " TERRLAB_SHARED_DATA_DIR;
   const CliResult n = run_cli("map info " + medes);
   ASSERT_EQ(n.exit_code, 0) << n.err;
-  EXPECT_NE(n.out.find("\"native\": true"), std::string::npos) << n.out;
-  EXPECT_LT(json_number(n.out, "transform_max_error_m"), 5e-5) << n.out;
-  EXPECT_GT(json_number(n.out, "max"), 0.0) << n.out;  // depth range, then the resampling error ...
+  const nlohmann::json native = parsed(n)["grid"];
+  EXPECT_EQ(native["native"], true) << n.out;
+  EXPECT_LT(native["transform_max_error_m"].get<double>(), 5e-5) << n.out;
+  EXPECT_GT(native["resampling_error_m"]["max"].get<double>(), 0.01) << n.out;  // Medes resampled: centimetres off at nodes (why native)
+  EXPECT_GT(native["resampling_error_m"]["nodes_checked"].get<int>(), 0) << n.out;
   const CliResult m = run_cli("map info " + files);
   ASSERT_EQ(m.exit_code, 0) << m.err;
-  EXPECT_NE(m.out.find("\"native\": false, \"resampled_because\": \"Web Mercator"), std::string::npos) << m.out;
-  const std::regex re("\"resampling_error_m\": \\{\"max\": ([0-9.eE+-]+), \"rms\": ([0-9.eE+-]+)");
-  std::smatch sm;
-  ASSERT_TRUE(std::regex_search(m.out, sm, re)) << m.out;
-  EXPECT_GT(std::stod(sm[1]), 0.0);
-  EXPECT_LT(std::stod(sm[2]), 1.0);
-  ASSERT_TRUE(std::regex_search(n.out, sm, re)) << n.out;
-  EXPECT_GT(std::stod(sm[1]), 0.01);  // Medes resampled: centimetres off at nodes (why native)
+  const nlohmann::json resampled = parsed(m)["grid"];
+  EXPECT_EQ(resampled["native"], false) << m.out;
+  EXPECT_EQ(resampled["resampled_because"].get<std::string>().rfind("Web Mercator", 0), 0U) << m.out;
+  EXPECT_GT(resampled["resampling_error_m"]["max"].get<double>(), 0.0) << m.out;
+  EXPECT_LT(resampled["resampling_error_m"]["rms"].get<double>(), 1.0) << m.out;
+}
+
+// Issue 19: the JSON is nlohmann's, so names that need escaping come out as valid JSON holding them.
+TEST(MapCli, InfoEscapesFileNames) {
+  const std::string medes = testing::shared_data("medes/medes_bathy_10m_utm31n.asc");
+  if (medes.empty()) GTEST_SKIP() << "medes/ not found under " TERRLAB_SHARED_DATA_DIR;
+  const TempDir dir("map_cli_names");
+  const std::string stem = "quote\" and\ttab";  // not a backslash: GDAL reads it as a folder separator
+  std::filesystem::copy_file(medes, dir.file(stem + ".asc"));
+  std::filesystem::copy_file(medes.substr(0, medes.size() - 4) + ".prj", dir.file(stem + ".prj"));
+  const CliResult r = run_cli("map info '" + dir.file(stem + ".asc") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = parsed(r);
+  ASSERT_EQ(j["files"].size(), 1U) << r.out;
+  EXPECT_EQ(j["files"][0], dir.file(stem + ".asc"));
 }
 
 TEST(MapCli, UsageErrorsAreNonZero) {
