@@ -60,9 +60,9 @@ AidedIns::AidedIns(const AidedInsOptions& options, std::uint64_t seed)
       imu_errors_(options.imu, seed),
       sensors_(options.dvl, options.depth, options.heading, options.gnss, seed),
       initial_stream_(seed, "ins/initial"),
-      imu_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / options.imu_rate_hz))) {
+      imu_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / options.imu_rate_hz))),
+      history_(options.history_s) {
   if (!(options.imu_rate_hz > 0) || imu_period_ns_ <= 0) throw std::invalid_argument("imu_rate_hz must be > 0");
-  if (!(options.history_s > 0)) throw std::invalid_argument("history_s must be > 0");
   if (!(options.gate_probability > 0 && options.gate_probability < 1)) {
     throw std::invalid_argument("gate_probability must be in (0, 1)");
   }
@@ -89,7 +89,7 @@ void AidedIns::add_truth(const TruthSample& truth) {
     }
     sensors_.sample(truth, e.measurements);
     if (options_.filter_enabled) apply_measurements(e);
-    history_.push_back(std::move(e));
+    history_.push(std::move(e));
     last_truth_ = truth;
     started_ = true;
     return;
@@ -101,21 +101,11 @@ void AidedIns::add_truth(const TruthSample& truth) {
   e.imu = ideal_increment(last_truth_, truth);
   imu_errors_.corrupt(e.imu);
   sensors_.sample(truth, e.measurements);
-  propagate(history_.back(), e);
-  history_.push_back(std::move(e));
+  propagate(history_.latest(), e);
+  history_.push(std::move(e));
   last_truth_ = truth;
-  const SimTime keep = from_seconds(options_.history_s);
-  while (history_.size() > 2 && history_.back().t - history_[1].t > keep) history_.pop_front();
   // Fixes that waited for the INS to reach their stamp.
-  std::vector<PositionFixSample> waiting;
-  waiting.swap(pending_);
-  for (auto& f : waiting) {
-    if (f.t <= truth.t) {
-      fuse(f);
-    } else {
-      pending_.push_back(std::move(f));
-    }
-  }
+  for (const auto& f : pending_.take_due(truth.t)) fuse(f);
 }
 
 void AidedIns::propagate(const Epoch& prev, Epoch& next) const {
@@ -208,8 +198,8 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
     counts_.count(check, 0);
     return check;
   }
-  if (!started_ || fix.t > history_.back().t) {
-    pending_.push_back(fix);
+  if (!started_ || fix.t > history_.latest().t) {
+    pending_.hold(fix);
     return FixOutcome::kPending;
   }
   return fuse(fix);
@@ -218,18 +208,14 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
 FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
   FixOutcome o = FixOutcome::kRejectedTooOld;
   int dof = 0;
-  if (fix.t >= history_.front().t) {
-    // The epoch t_j <= t_f < t_{j+1}.
-    auto it = std::upper_bound(history_.begin(), history_.end(), fix.t,
-                               [](SimTime t, const Epoch& e) { return t < e.t; });
-    const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
-    Epoch& ej = history_[j];
+  if (const auto j = history_.index_of(fix.t)) {
+    Epoch& ej = history_[*j];
     const UpdateResult r = apply_fix(ej, fix, options_.gate_probability, &dof);
     last_nis_ = r.nis;
     o = FixOutcome::kRejectedGate;
     if (r.accepted) {
       ej.fixes.push_back(fix);
-      for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
+      history_.repropagate_after(*j, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); });
       o = FixOutcome::kAccepted;
     }
   }
@@ -237,20 +223,17 @@ FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
   return o;
 }
 
-bool AidedIns::is_epoch(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
-  return it != history_.end() && it->t == t;
-}
+bool AidedIns::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
 
 std::optional<NavOutput> AidedIns::nav_at(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
-  if (it == history_.end() || it->t != t) return std::nullopt;
-  return output(*it);
+  const Epoch* e = history_.find(t);
+  if (!e) return std::nullopt;
+  return output(*e);
 }
 
 std::optional<NavOutput> AidedIns::predict(SimTime t) const {
-  if (history_.empty() || t < history_.back().t) return std::nullopt;
-  const Epoch& e = history_.back();
+  if (history_.empty() || t < history_.latest().t) return std::nullopt;
+  const Epoch& e = history_.latest();
   if (t == e.t) return output(e);
   Epoch p;
   p.t = t;
@@ -278,22 +261,22 @@ NavOutput AidedIns::output(const Epoch& e) const {
 
 const NavState& AidedIns::state() const {
   if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
-  return history_.back().x;
+  return history_.latest().x;
 }
 
 const ErrorCov& AidedIns::covariance() const {
   if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
-  return history_.back().P;
+  return history_.latest().P;
 }
 
 SimTime AidedIns::latest_time() const {
   if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
-  return history_.back().t;
+  return history_.latest().t;
 }
 
 NavOutput AidedIns::latest() const {
   if (history_.empty()) throw std::logic_error("AidedIns: no truth yet");
-  return output(history_.back());
+  return output(history_.latest());
 }
 
 }  // namespace terrlab::ins

@@ -5,8 +5,9 @@
 /// (strapdown.h) and runs the error-state Kalman filter (eskf.h) with DVL, depth, heading and GNSS
 /// updates, and terrain-navigation fixes.
 ///
-/// Delayed fixes: every navigation epoch (one per IMU interval) is kept for `history_s` with its IMU
-/// increment, its aiding measurements, the fixes fused there and the state and covariance after them.
+/// Delayed fixes: every navigation epoch (one per IMU interval) is kept for `history_s` (epoch_history.h)
+/// with its IMU increment, its aiding measurements, the fixes fused there and the state and covariance
+/// after them.
 /// A fix stamped t_f is fused at the epoch t_j <= t_f < t_{j+1} (the state extrapolated by its velocity
 /// over t_f − t_j), gated on its NIS against the 2-dof χ² quantile of `gate_probability`, and the later
 /// epochs are re-propagated with their stored increments and measurements (no new random draws, so
@@ -14,10 +15,10 @@
 /// Only the horizontal part of a fix is fused (depth comes from the pressure sensor).
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include "ins_bridge/aiding_sensors.h"
+#include "ins_bridge/epoch_history.h"
 #include "ins_bridge/eskf.h"
 #include "ins_bridge/imu_simulator.h"
 #include "ins_bridge/nav_model.h"
@@ -50,7 +51,7 @@ struct AidedInsOptions {
 
 class AidedIns final : public NavModel {
  public:
-  /// Throws std::invalid_argument for IMU parameters out of range or non-positive rates.
+  /// Throws std::invalid_argument for IMU parameters out of range, non-positive rates or history_s.
   AidedIns(const AidedInsOptions& options, std::uint64_t seed);
 
   void add_truth(const TruthSample& truth) override;
@@ -96,10 +97,10 @@ class AidedIns final : public NavModel {
   AidingSensors sensors_;
   RandomStream initial_stream_;
   std::int64_t imu_period_ns_;
-  std::deque<Epoch> history_;
+  EpochHistory<Epoch> history_;
   TruthSample last_truth_;
   bool started_ = false;
-  std::vector<PositionFixSample> pending_;
+  PendingFixes pending_;
   FixCounts counts_;
   double last_nis_ = 0;
 };

@@ -16,12 +16,12 @@
 
 namespace terrlab::ins {
 
-BiasModel::BiasModel(const BiasModelOptions& o, std::uint64_t seed) : options_(o), walk_stream_(seed, "ins/bias/random_walk") {
+BiasModel::BiasModel(const BiasModelOptions& o, std::uint64_t seed)
+    : options_(o), walk_stream_(seed, "ins/bias/random_walk"), history_(o.history_s) {
   for (double v : {o.random_walk_m_per_sqrt_s, o.heading_std_rad, o.surge_scale_std, o.depth_std_m, o.initial_std_m}) {
     if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("bias model: standard deviations must be >= 0");
   }
   if (!(o.gate_probability > 0 && o.gate_probability < 1)) throw std::invalid_argument("gate_probability must be in (0, 1)");
-  if (!(o.history_s > 0)) throw std::invalid_argument("history_s must be > 0");
 }
 
 Eigen::Vector2d BiasModel::dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est,
@@ -43,30 +43,20 @@ void BiasModel::add_truth(const TruthSample& truth) {
     const double s0 = options_.initial_std_m;
     e.P.diagonal() << s0 * s0, s0 * s0, options_.heading_std_rad * options_.heading_std_rad,
         options_.surge_scale_std * options_.surge_scale_std;
-    history_.push_back(e);
+    history_.push(e);
     return;
   }
-  if (truth.t <= history_.back().t) return;
+  if (truth.t <= history_.latest().t) return;
   Epoch e;
   e.t = truth.t;
   e.truth = truth;
-  const double dt = to_seconds(truth.t - history_.back().t);
+  const double dt = to_seconds(truth.t - history_.latest().t);
   const double sw = options_.random_walk_m_per_sqrt_s * std::sqrt(dt);
   const double wn = walk_stream_.normal(0, sw), we = walk_stream_.normal(0, sw);
   e.walk_m = Eigen::Vector2d(wn, we);
-  propagate(history_.back(), e);
-  history_.push_back(std::move(e));
-  const SimTime keep = from_seconds(options_.history_s);
-  while (history_.size() > 2 && history_.back().t - history_[1].t > keep) history_.pop_front();
-  std::vector<PositionFixSample> waiting;
-  waiting.swap(pending_);
-  for (auto& f : waiting) {
-    if (f.t <= truth.t) {
-      add_fix(f);
-    } else {
-      pending_.push_back(std::move(f));
-    }
-  }
+  propagate(history_.latest(), e);
+  history_.push(std::move(e));
+  for (const auto& f : pending_.take_due(truth.t)) add_fix(f);
 }
 
 void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
@@ -144,42 +134,38 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
     counts_.count(check, 0);
     return check;
   }
-  if (history_.empty() || fix.t > history_.back().t) {
-    pending_.push_back(fix);
+  if (history_.empty() || fix.t > history_.latest().t) {
+    pending_.hold(fix);
     return FixOutcome::kPending;
   }
-  if (fix.t < history_.front().t) {
+  const auto j = history_.index_of(fix.t);
+  if (!j) {
     counts_.count(FixOutcome::kRejectedTooOld, 0);
     return FixOutcome::kRejectedTooOld;
   }
-  auto it = std::upper_bound(history_.begin(), history_.end(), fix.t, [](SimTime t, const Epoch& e) { return t < e.t; });
-  const std::size_t j = static_cast<std::size_t>(std::distance(history_.begin(), it)) - 1;
   double nis = 0;
   int dof = 0;
-  if (!apply_fix(history_[j], fix, options_.gate_probability, &nis, &dof)) {
+  if (!apply_fix(history_[*j], fix, options_.gate_probability, &nis, &dof)) {
     counts_.count(FixOutcome::kRejectedGate, nis);
     return FixOutcome::kRejectedGate;
   }
-  history_[j].fixes.push_back(fix);
-  for (std::size_t i = j + 1; i < history_.size(); ++i) propagate(history_[i - 1], history_[i]);
+  history_[*j].fixes.push_back(fix);
+  history_.repropagate_after(*j, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); });
   counts_.count(FixOutcome::kAccepted, nis, dof);
   return FixOutcome::kAccepted;
 }
 
-bool BiasModel::is_epoch(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
-  return it != history_.end() && it->t == t;
-}
+bool BiasModel::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
 
 std::optional<NavOutput> BiasModel::nav_at(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Epoch& e, SimTime s) { return e.t < s; });
-  if (it == history_.end() || it->t != t) return std::nullopt;
-  return output(*it);
+  const Epoch* e = history_.find(t);
+  if (!e) return std::nullopt;
+  return output(*e);
 }
 
 std::optional<NavOutput> BiasModel::predict(SimTime t) const {
-  if (history_.empty() || t < history_.back().t) return std::nullopt;
-  Epoch e = history_.back();
+  if (history_.empty() || t < history_.latest().t) return std::nullopt;
+  Epoch e = history_.latest();
   if (t == e.t) return output(e);
   Epoch next;
   next.t = t;
@@ -191,7 +177,7 @@ std::optional<NavOutput> BiasModel::predict(SimTime t) const {
 
 NavOutput BiasModel::latest() const {
   if (history_.empty()) throw std::logic_error("BiasModel: no truth yet");
-  return output(history_.back());
+  return output(history_.latest());
 }
 
 NavOutput BiasModel::output(const Epoch& e) const {

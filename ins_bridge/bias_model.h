@@ -9,16 +9,16 @@
 /// 4-state Kalman filter of its error e = [δN, δE, ψ_b − ψ̂, s − ŝ] (Titterton & Weston 2004 §10.x,
 /// dead-reckoning error model):  ė_NE = −δψ [−v_E, v_N]ᵀ − δs v_h − w,  ψ_b and s constant.
 /// So the covariance grows with distance (heading and surge) and with √t (random walk), and a fix also
-/// estimates the heading and surge biases. Delayed fixes: as AidedIns (history, rewind, re-propagate).
+/// estimates the heading and surge biases. Delayed fixes: as AidedIns (epoch_history.h).
 /// Heading = true + ψ_b − ψ̂; depth = true + depth bias; roll, pitch, vertical velocity are the truth's.
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "common/core/random_stream.h"
+#include "ins_bridge/epoch_history.h"
 #include "ins_bridge/nav_model.h"
 
 namespace terrlab::ins {
@@ -38,7 +38,7 @@ struct BiasModelOptions {
 
 class BiasModel final : public NavModel {
  public:
-  /// Throws std::invalid_argument for negative standard deviations or a gate outside (0, 1).
+  /// Throws std::invalid_argument for negative standard deviations, a gate outside (0, 1) or history_s <= 0.
   BiasModel(const BiasModelOptions& options, std::uint64_t seed);
 
   void add_truth(const TruthSample& truth) override;
@@ -71,8 +71,8 @@ class BiasModel final : public NavModel {
 
   BiasModelOptions options_;
   RandomStream walk_stream_;
-  std::deque<Epoch> history_;
-  std::vector<PositionFixSample> pending_;
+  EpochHistory<Epoch> history_;
+  PendingFixes pending_;
   FixCounts counts_;
 };
 

@@ -9,21 +9,18 @@
 
 namespace terrlab::ins {
 
-TranslationModel::TranslationModel(const TranslationOptions& o) : options_(o) {
+TranslationModel::TranslationModel(const TranslationOptions& o) : options_(o), history_(o.history_s) {
   for (double v : {o.north_m, o.east_m, o.down_m}) {
     if (!std::isfinite(v)) throw std::invalid_argument("translation model: the translation must be finite");
   }
   for (double v : {o.horizontal_std_m, o.depth_std_m, o.attitude_std_rad}) {
     if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("translation model: standard deviations must be >= 0");
   }
-  if (!(o.history_s > 0)) throw std::invalid_argument("translation model: history_s must be > 0");
 }
 
 void TranslationModel::add_truth(const TruthSample& truth) {
-  if (!history_.empty() && truth.t <= history_.back().t) return;
-  history_.push_back(truth);
-  const SimTime keep = from_seconds(options_.history_s);
-  while (history_.size() > 1 && truth.t - history_.front().t > keep) history_.pop_front();
+  if (!history_.empty() && truth.t <= history_.latest().t) return;
+  history_.push({truth.t, truth});
 }
 
 FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
@@ -51,20 +48,17 @@ NavOutput TranslationModel::translated(const TruthSample& truth) const {
   return o;
 }
 
-bool TranslationModel::is_epoch(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const TruthSample& s, SimTime x) { return s.t < x; });
-  return it != history_.end() && it->t == t;
-}
+bool TranslationModel::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
 
 std::optional<NavOutput> TranslationModel::nav_at(SimTime t) const {
-  auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const TruthSample& s, SimTime x) { return s.t < x; });
-  if (it == history_.end() || it->t != t) return std::nullopt;
-  return translated(*it);
+  const Epoch* e = history_.find(t);
+  if (!e) return std::nullopt;
+  return translated(e->truth);
 }
 
 std::optional<NavOutput> TranslationModel::predict(SimTime t) const {
-  if (history_.empty() || t < history_.back().t) return std::nullopt;
-  TruthSample moved = history_.back();
+  if (history_.empty() || t < history_.latest().t) return std::nullopt;
+  TruthSample moved = history_.latest().truth;
   const double dt_s = to_seconds(t - moved.t);
   if (dt_s > 0) {
     const auto p = geo::offset({moved.lat_rad, moved.lon_rad}, moved.v_N_mps.x() * dt_s, moved.v_N_mps.y() * dt_s,

@@ -7,8 +7,8 @@
 /// are not fused (a translated truth has nothing to correct: aiding is a configuration error).
 
 #include <cstdint>
-#include <deque>
 
+#include "ins_bridge/epoch_history.h"
 #include "ins_bridge/nav_model.h"
 
 namespace terrlab::ins {
@@ -36,10 +36,15 @@ class TranslationModel final : public NavModel {
   const FixCounts& fix_counts() const override { return counts_; }
 
  private:
+  /// A navigation epoch: a truth sample as received.
+  struct Epoch {
+    SimTime t{0};
+    TruthSample truth;
+  };
   NavOutput translated(const TruthSample& truth) const;
 
   TranslationOptions options_;
-  std::deque<TruthSample> history_;
+  EpochHistory<Epoch> history_;
   FixCounts counts_;
 };
 
