@@ -71,7 +71,7 @@ AidedIns::AidedIns(const AidedInsOptions& options, std::uint64_t seed)
 void AidedIns::add_truth(const TruthSample& truth) {
   if (!started_) {
     Epoch e;
-    e.t = truth.t;
+    e.t = truth.stamp;
     e.x = nav_state_from_truth(truth);
     const InitialUncertainty& u = options_.initial;
     ErrorVector sd;
@@ -94,10 +94,10 @@ void AidedIns::add_truth(const TruthSample& truth) {
     started_ = true;
     return;
   }
-  if (truth.t <= last_truth_.t) return;
-  if ((truth.t - last_truth_.t).count() < imu_period_ns_ - imu_period_ns_ / 1000) return;  // decimate
+  if (truth.stamp <= last_truth_.stamp) return;
+  if ((truth.stamp - last_truth_.stamp).count() < imu_period_ns_ - imu_period_ns_ / 1000) return;  // decimate
   Epoch e;
-  e.t = truth.t;
+  e.t = truth.stamp;
   e.imu = ideal_increment(last_truth_, truth);
   imu_errors_.corrupt(e.imu);
   sensors_.sample(truth, e.measurements);
@@ -105,7 +105,7 @@ void AidedIns::add_truth(const TruthSample& truth) {
   history_.push(std::move(e));
   last_truth_ = truth;
   // Fixes that waited for the INS to reach their stamp.
-  for (const auto& f : pending_.take_due(truth.t)) fuse(f);
+  for (const auto& f : pending_.take_due(truth.stamp)) fuse(f);
 }
 
 void AidedIns::propagate(const Epoch& prev, Epoch& next) const {

@@ -38,10 +38,10 @@ AidingSensors::AidingSensors(const DvlConfig& dvl, const PressureDepthConfig& de
 
 void AidingSensors::sample(const TruthSample& truth, std::vector<AidingMeasurement>& out) {
   using Kind = AidingMeasurement::Kind;
-  if (dvl_.enabled && dvl_clock_.due(truth.t)) {
+  if (dvl_.enabled && dvl_clock_.due(truth.stamp)) {
     const bool lock = truth.altitude_valid && truth.altitude_m >= dvl_.min_range_m && truth.altitude_m <= dvl_.max_range_m;
     if (lock) {
-      const Eigen::Matrix3d R_N_B = R_N_B_from_euler(truth.roll_rad, truth.pitch_rad, truth.heading_rad);
+      const Eigen::Matrix3d R_N_B = R_N_B_from_euler(truth.attitude);
       const Eigen::Vector3d v_B = R_N_B.transpose() * truth.v_N_mps;
       AidingMeasurement m;
       m.kind = Kind::kDvlVelocity;
@@ -54,7 +54,7 @@ void AidingSensors::sample(const TruthSample& truth, std::vector<AidingMeasureme
       ++dvl_lock_lost_;
     }
   }
-  if (depth_.enabled && depth_clock_.due(truth.t)) {
+  if (depth_.enabled && depth_clock_.due(truth.stamp)) {
     /// Pressure from true depth by the inverse formula, noise in pressure, converted back (§3 of issue 6).
     const double p = depth_to_pressure(std::max(0.0, truth.depth_m), truth.lat_rad, depth_.formula) +
                      depth_noise_.normal(0, depth_.noise_std_dbar);
@@ -64,14 +64,14 @@ void AidingSensors::sample(const TruthSample& truth, std::vector<AidingMeasureme
     m.std = depth_.noise_std_dbar * depth_per_dbar(std::max(p, 0.0), truth.lat_rad, depth_.formula);
     out.push_back(m);
   }
-  if (heading_.enabled && heading_clock_.due(truth.t)) {
+  if (heading_.enabled && heading_clock_.due(truth.stamp)) {
     AidingMeasurement m;
     m.kind = Kind::kHeading;
-    m.value.x() = wrap_pi(truth.heading_rad + heading_noise_.normal(0, heading_.noise_std_rad));
+    m.value.x() = wrap_pi(truth.attitude.heading + heading_noise_.normal(0, heading_.noise_std_rad));
     m.std = heading_.noise_std_rad;
     out.push_back(m);
   }
-  if (gnss_.enabled && gnss_clock_.due(truth.t) && truth.depth_m <= gnss_.max_depth_m) {
+  if (gnss_.enabled && gnss_clock_.due(truth.stamp) && truth.depth_m <= gnss_.max_depth_m) {
     const double dn = gnss_noise_.normal(0, gnss_.noise_std_m), de = gnss_noise_.normal(0, gnss_.noise_std_m);
     const geo::LatLon p = geo::offset({truth.lat_rad, truth.lon_rad}, dn, de, -truth.depth_m);
     AidingMeasurement m;

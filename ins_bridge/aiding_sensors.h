@@ -69,7 +69,7 @@ class AidingSensors {
  public:
   AidingSensors(const DvlConfig& dvl, const PressureDepthConfig& depth, const HeadingReferenceConfig& heading,
                 const GnssConfig& gnss, std::uint64_t seed);
-  /// Appends the measurements due at `truth.t` to `out`.
+  /// Appends the measurements due at `truth.stamp` to `out`.
   void sample(const TruthSample& truth, std::vector<AidingMeasurement>& out);
   double dvl_scale_factor() const { return dvl_scale_; }
   std::uint64_t dvl_lock_lost() const { return dvl_lock_lost_; }

@@ -35,7 +35,7 @@ Eigen::Vector2d BiasModel::dead_reckoned_velocity(const TruthSample& truth, doub
 void BiasModel::add_truth(const TruthSample& truth) {
   if (history_.empty()) {
     Epoch e;
-    e.t = truth.t;
+    e.t = truth.stamp;
     e.truth = truth;
     e.lat = truth.lat_rad;
     e.lon = truth.lon_rad;
@@ -46,17 +46,17 @@ void BiasModel::add_truth(const TruthSample& truth) {
     history_.push(e);
     return;
   }
-  if (truth.t <= history_.latest().t) return;
+  if (truth.stamp <= history_.latest().t) return;
   Epoch e;
-  e.t = truth.t;
+  e.t = truth.stamp;
   e.truth = truth;
-  const double dt = to_seconds(truth.t - history_.latest().t);
+  const double dt = to_seconds(truth.stamp - history_.latest().t);
   const double sw = options_.random_walk_m_per_sqrt_s * std::sqrt(dt);
   const double wn = walk_stream_.normal(0, sw), we = walk_stream_.normal(0, sw);
   e.walk_m = Eigen::Vector2d(wn, we);
   propagate(history_.latest(), e);
   history_.push(std::move(e));
-  for (const auto& f : pending_.take_due(truth.t)) add_fix(f);
+  for (const auto& f : pending_.take_due(truth.stamp)) add_fix(f);
 }
 
 void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
@@ -170,7 +170,7 @@ std::optional<NavOutput> BiasModel::predict(SimTime t) const {
   Epoch next;
   next.t = t;
   next.truth = e.truth;
-  next.truth.t = t;
+  next.truth.stamp = t;
   propagate(e, next);
   return output(next);
 }
@@ -186,9 +186,9 @@ NavOutput BiasModel::output(const Epoch& e) const {
   o.lat_rad = e.lat;
   o.lon_rad = e.lon;
   o.depth_m = e.truth.depth_m + options_.depth_bias_m;
-  o.roll_rad = e.truth.roll_rad;
-  o.pitch_rad = e.truth.pitch_rad;
-  o.heading_rad = wrap_pi(e.truth.heading_rad + options_.heading_bias_rad - e.heading_bias_est);
+  o.roll_rad = e.truth.attitude.roll;
+  o.pitch_rad = e.truth.attitude.pitch;
+  o.heading_rad = wrap_pi(e.truth.attitude.heading + options_.heading_bias_rad - e.heading_bias_est);
   o.cov_NE_m2 = e.P.topLeftCorner<2, 2>();
   o.north_std_m = std::sqrt(e.P(0, 0));
   o.east_std_m = std::sqrt(e.P(1, 1));

@@ -13,14 +13,14 @@ NavState nav_state_from_truth(const TruthSample& truth) {
   x.lon_rad = truth.lon_rad;
   x.height_m = -truth.depth_m;
   x.v_N_mps = truth.v_N_mps;
-  x.q_N_B = Eigen::Quaterniond(R_N_B_from_euler(truth.roll_rad, truth.pitch_rad, truth.heading_rad));
+  x.q_N_B = Eigen::Quaterniond(R_N_B_from_euler(truth.attitude));
   return x;
 }
 
 ImuIncrement ideal_increment(const TruthSample& a, const TruthSample& b) {
   ImuIncrement inc;
-  inc.t = b.t;
-  inc.dt_s = to_seconds(b.t - a.t);
+  inc.t = b.stamp;
+  inc.dt_s = to_seconds(b.stamp - a.stamp);
   const double dt = inc.dt_s;
   const NavState xa = nav_state_from_truth(a);
   const NavState xb = nav_state_from_truth(b);

@@ -38,7 +38,7 @@ struct ImuIncrement {
 
 /// The navigation state that a truth sample describes (biases zero).
 NavState nav_state_from_truth(const TruthSample& truth);
-/// The ideal increments between truth samples a and b (b.t > a.t).
+/// The ideal increments between truth samples a and b (b.stamp > a.stamp).
 ImuIncrement ideal_increment(const TruthSample& a, const TruthSample& b);
 
 class ImuErrorModel {

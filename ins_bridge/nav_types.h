@@ -1,8 +1,9 @@
 #pragma once
 
 /// The typed inputs and outputs of the ins_bridge core (no DDS): the true vehicle state it simulates
-/// sensors from, the terrain-navigation fixes it fuses, and the navigation solution it produces
-/// (TerrLab's Nav). The node maps them to VehicleTruth, PositionFix and NavSolution.
+/// sensors from (TruthSample, common/core/truth_sample.h), the terrain-navigation fixes it fuses, and the
+/// navigation solution it produces (TerrLab's Nav). The node maps them to VehicleTruth, PositionFix and
+/// NavSolution.
 
 #include <cstdint>
 #include <string>
@@ -10,20 +11,9 @@
 #include <Eigen/Core>
 
 #include "common/core/sim_time.h"
+#include "common/core/truth_sample.h"
 
 namespace terrlab::ins {
-
-/// One true vehicle state (VehicleTruth), radians and metres.
-struct TruthSample {
-  SimTime t{0};
-  double lat_rad = 0;
-  double lon_rad = 0;
-  double depth_m = 0;                                  ///< positive down
-  double roll_rad = 0, pitch_rad = 0, heading_rad = 0;  ///< ZYX Euler angles of R_N_B
-  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();   ///< velocity over ground in N
-  double altitude_m = 0;                               ///< range straight down to the seabed
-  bool altitude_valid = false;
-};
 
 /// What of a fix the INS may fuse (PositionFix.kind, issue 14).
 enum class FixKind {

@@ -19,8 +19,8 @@ TranslationModel::TranslationModel(const TranslationOptions& o) : options_(o), h
 }
 
 void TranslationModel::add_truth(const TruthSample& truth) {
-  if (!history_.empty() && truth.t <= history_.latest().t) return;
-  history_.push({truth.t, truth});
+  if (!history_.empty() && truth.stamp <= history_.latest().t) return;
+  history_.push({truth.stamp, truth});
 }
 
 FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
@@ -30,15 +30,15 @@ FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
 
 NavOutput TranslationModel::translated(const TruthSample& truth) const {
   NavOutput o;
-  o.t = truth.t;
+  o.t = truth.stamp;
   // The offset is applied at the truth's own depth, so the translation is the same metres everywhere.
   const auto p = geo::offset({truth.lat_rad, truth.lon_rad}, options_.north_m, options_.east_m, -truth.depth_m);
   o.lat_rad = p.lat;
   o.lon_rad = p.lon;
   o.depth_m = truth.depth_m + options_.down_m;
-  o.roll_rad = truth.roll_rad;
-  o.pitch_rad = truth.pitch_rad;
-  o.heading_rad = truth.heading_rad;
+  o.roll_rad = truth.attitude.roll;
+  o.pitch_rad = truth.attitude.pitch;
+  o.heading_rad = truth.attitude.heading;
   o.north_std_m = o.east_std_m = options_.horizontal_std_m;
   o.depth_std_m = options_.depth_std_m;
   o.roll_std_rad = o.pitch_std_rad = o.heading_std_rad = options_.attitude_std_rad;
@@ -59,14 +59,14 @@ std::optional<NavOutput> TranslationModel::nav_at(SimTime t) const {
 std::optional<NavOutput> TranslationModel::predict(SimTime t) const {
   if (history_.empty() || t < history_.latest().t) return std::nullopt;
   TruthSample moved = history_.latest().truth;
-  const double dt_s = to_seconds(t - moved.t);
+  const double dt_s = to_seconds(t - moved.stamp);
   if (dt_s > 0) {
     const auto p = geo::offset({moved.lat_rad, moved.lon_rad}, moved.v_N_mps.x() * dt_s, moved.v_N_mps.y() * dt_s,
                                -moved.depth_m);
     moved.lat_rad = p.lat;
     moved.lon_rad = p.lon;
     moved.depth_m += moved.v_N_mps.z() * dt_s;
-    moved.t = t;
+    moved.stamp = t;
   }
   return translated(moved);
 }

@@ -29,6 +29,7 @@ terrlab_library(terrlab_sensor_command
     tools/residuals_command.cc
   DEPS
     terrlab_sensor_messages
+    terrlab_node_ports
     terrlab_mcap
     CLI11::CLI11
   PRIVATE_DEPS

@@ -8,7 +8,7 @@ namespace terrlab::sensor {
 namespace {
 
 Eigen::Quaterniond attitude(const TruthSample& s) {
-  return Eigen::Quaterniond(R_N_B_from_euler(s.roll_rad, s.pitch_rad, s.heading_rad));
+  return Eigen::Quaterniond(R_N_B_from_euler(s.attitude));
 }
 
 TruthState state_of(const TruthSample& s) { return {s.stamp, s.lat_rad, s.lon_rad, s.depth_m, attitude(s)}; }

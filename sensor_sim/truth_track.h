@@ -6,19 +6,9 @@
 #include <Eigen/Geometry>
 
 #include "common/core/sim_time.h"
+#include "common/core/truth_sample.h"
 
 namespace terrlab::sensor {
-
-/// One true vehicle state, as VehicleTruth carries it (WGS84, depth positive down, ZYX Euler of R_N_B).
-struct TruthSample {
-  SimTime stamp{0};
-  double lat_rad = 0.0;
-  double lon_rad = 0.0;
-  double depth_m = 0.0;
-  double roll_rad = 0.0;
-  double pitch_rad = 0.0;
-  double heading_rad = 0.0;
-};
 
 /// The true state at a time between two samples: position linear in (lat, lon, depth), attitude by
 /// quaternion slerp of R_N_B (so headings across +-pi and any attitude interpolate correctly).

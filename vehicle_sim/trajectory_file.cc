@@ -142,6 +142,7 @@ TruthSample TrueTrajectory::at(SimTime t) const {
   const double x = start_time_s_ + ts;
   TruthSample s;
   s.stamp = t;
+  Eigen::Vector3d p_N_m;  // north, east (grid frame), depth
   {
     const std::size_t i = interval(t_pos_, x);
     const double h = t_pos_[i + 1] - t_pos_[i];
@@ -150,12 +151,13 @@ TruthSample TrueTrajectory::at(SimTime t) const {
     const Eigen::Vector3d m0 = tangent_[i] * h, m1 = tangent_[i + 1] * h;
     // Cubic Hermite basis and its first two derivatives in u.
     const double u2 = u * u, u3 = u2 * u;
-    s.p_N_m = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
+    p_N_m = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
     s.v_N_mps = ((6 * u2 - 6 * u) * p0 + (3 * u2 - 4 * u + 1) * m0 + (-6 * u2 + 6 * u) * p1 + (3 * u2 - 2 * u) * m1) / h;
     const Eigen::Vector3d a_N = ((12 * u - 6) * p0 + (6 * u - 4) * m0 + (-12 * u + 6) * p1 + (6 * u - 2) * m1) / (h * h);
-    const auto geo = grid_->frame().to_geodetic({s.p_N_m.x(), s.p_N_m.y()});
+    const auto geo = grid_->frame().to_geodetic({p_N_m.x(), p_N_m.y()});
     s.lat_rad = geo.lat_rad;
     s.lon_rad = geo.lon_rad;
+    s.depth_m = p_N_m.z();
     const std::size_t j = interval(t_att_, x);
     const double ha = t_att_[j + 1] - t_att_[j];
     const double ua = std::clamp((x - t_att_[j]) / ha, 0.0, 1.0);
@@ -168,8 +170,8 @@ TruthSample TrueTrajectory::at(SimTime t) const {
     s.v_B_mps = R.transpose() * s.v_N_mps;
     s.f_B_mps2 = R.transpose() * (a_N - Eigen::Vector3d(0, 0, gravity_mps2_));
   }
-  if (const auto d = seabed_.depth_m(s.p_N_m.x(), s.p_N_m.y())) {
-    s.altitude_m = *d - s.p_N_m.z();
+  if (const auto d = seabed_.depth_m(p_N_m.x(), p_N_m.y())) {
+    s.altitude_m = *d - p_N_m.z();
     s.altitude_valid = true;
     s.seabed_contact = s.altitude_m <= 0;
   }

@@ -85,10 +85,10 @@ void VehicleSimulator::update_truth(bool initial) {
   const VehicleState& s = dyn_.state();
   TruthSample t;
   t.stamp = time_;
-  t.p_N_m = s.p_N_m;
   const auto geo = grid_->frame().to_geodetic({s.p_N_m.x(), s.p_N_m.y()});
   t.lat_rad = geo.lat_rad;
   t.lon_rad = geo.lon_rad;
+  t.depth_m = s.p_N_m.z();
   t.attitude = s.euler();
   t.v_N_mps = s.v_N_mps;
   t.v_B_mps = s.v_B_mps();
@@ -102,7 +102,8 @@ void VehicleSimulator::update_truth(bool initial) {
   t.seabed_contact = s.seabed_contact;
   if (t.seabed_contact && !truth_.seabed_contact) ++contact_onsets_;
   truth_ = t;
-  history_.push_back(t);
+  p_N_m_ = s.p_N_m;
+  history_.push_back(PastStep{t.stamp, s.p_N_m, t.v_N_mps, t.attitude});
   if (history_.size() > kHistory) history_.pop_front();
 }
 
@@ -110,8 +111,8 @@ void VehicleSimulator::add_nav(const NavSample& nav) {
   if (!steers_on_nav() || history_.empty()) return;
   // The truth at the nav stamp: exact when stamps share the dynamics grid, else the latest before.
   auto it = std::upper_bound(history_.begin(), history_.end(), nav.stamp,
-                             [](SimTime t, const TruthSample& s) { return t < s.stamp; });
-  const TruthSample& ref = it == history_.begin() ? history_.front() : *std::prev(it);
+                             [](SimTime t, const PastStep& s) { return t < s.stamp; });
+  const PastStep& ref = it == history_.begin() ? history_.front() : *std::prev(it);
   const auto ne = grid_->frame().to_local({nav.lat_rad, nav.lon_rad});
   nav_dp_ = Eigen::Vector3d(ne.north_m, ne.east_m, nav.depth_m) - ref.p_N_m;
   nav_dv_ = nav.v_N_mps - ref.v_N_mps;
@@ -122,7 +123,7 @@ void VehicleSimulator::add_nav(const NavSample& nav) {
 
 VehicleSimulator::Belief VehicleSimulator::belief() const {
   Belief b;
-  b.p_N_m = truth_.p_N_m;
+  b.p_N_m = p_N_m_;
   b.heading = truth_.attitude.heading;
   b.pitch = truth_.attitude.pitch;
   b.v_N_mps = truth_.v_N_mps;
@@ -169,7 +170,7 @@ const TruthSample& VehicleSimulator::step() {
   dyn_.step(act_);
   time_ += period_;
   update_truth(false);
-  if (stats_ && pattern_reached_ && !pattern_done_) stats_->add(truth_.p_N_m.x(), truth_.p_N_m.y());
+  if (stats_ && pattern_reached_ && !pattern_done_) stats_->add(p_N_m_.x(), p_N_m_.y());
   return truth_;
 }
 

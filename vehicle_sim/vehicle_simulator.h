@@ -20,6 +20,7 @@
 #include "common/core/random_stream.h"
 #include "common/core/rotations.h"
 #include "common/core/sim_time.h"
+#include "common/core/truth_sample.h"
 #include "common/terrain/grid.h"
 #include "vehicle_sim/autopilot.h"
 #include "vehicle_sim/cross_track.h"
@@ -30,22 +31,6 @@
 #include "vehicle_sim/vehicle_params.h"
 
 namespace terrlab::vehicle {
-
-/// What VehicleTruth carries, for the reference point CO.
-struct TruthSample {
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  SimTime stamp{0};
-  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();  ///< north, east in the terrain frame; depth
-  double lat_rad = 0, lon_rad = 0;
-  Euler attitude;
-  Eigen::Vector3d v_B_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w_B_rps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d f_B_mps2 = Eigen::Vector3d::Zero();  ///< specific force a - g in B (local level frame)
-  double altitude_m = kNaN;
-  bool altitude_valid = false;
-  bool seabed_contact = false;
-};
 
 /// What the vehicle believes (a NavSolution).
 struct NavSample {
@@ -66,7 +51,10 @@ class VehicleSimulator {
 
   SimTime time() const { return time_; }
   SimTime period() const { return period_; }
+  /// The truth of the reference point CO at time() (TruthSample: what VehicleTruth carries).
   const TruthSample& truth() const { return truth_; }
+  /// CO at time() in the terrain frame: north, east, depth (what truth().lat/lon/depth are made from).
+  const Eigen::Vector3d& p_N_m() const { return p_N_m_; }
 
   /// A NavSolution for steering (ignored when steering on truth).
   void add_nav(const NavSample& nav);
@@ -88,6 +76,13 @@ class VehicleSimulator {
   Waypoint terrain_centre() const { return centre_; }
 
  private:
+  /// What add_nav() compares a NavSolution with: the truth of a past step.
+  struct PastStep {
+    SimTime stamp{0};
+    Eigen::Vector3d p_N_m;
+    Eigen::Vector3d v_N_mps;
+    Euler attitude;
+  };
   struct Belief {
     Eigen::Vector3d p_N_m;
     double heading = 0, pitch = 0;
@@ -111,8 +106,9 @@ class VehicleSimulator {
   RandomStream altimeter_noise_;
   SimTime time_{0};
   TruthSample truth_;
+  Eigen::Vector3d p_N_m_ = Eigen::Vector3d::Zero();
   Actuators act_;
-  std::deque<TruthSample> history_;
+  std::deque<PastStep> history_;
   bool have_nav_ = false;
   Eigen::Vector3d nav_dp_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d nav_dv_ = Eigen::Vector3d::Zero();

@@ -25,9 +25,9 @@ std::vector<TruthSample> circle(int n, double rate_hz) {
   t.altitude_valid = true;
   for (int k = 0; k < n; ++k) {
     const double s = k / rate_hz;
-    t.t = from_seconds(s);
-    t.heading_rad = wrap_pi(0.05 * s);
-    t.v_N_mps = Eigen::Vector3d(1.5 * std::cos(t.heading_rad), 1.5 * std::sin(t.heading_rad), 0);
+    t.stamp = from_seconds(s);
+    t.attitude.heading = wrap_pi(0.05 * s);
+    t.v_N_mps = Eigen::Vector3d(1.5 * std::cos(t.attitude.heading), 1.5 * std::sin(t.attitude.heading), 0);
     out.push_back(t);
     t.lat_rad += t.v_N_mps.x() / 6.4e6 / rate_hz;
     t.lon_rad += t.v_N_mps.y() / 3.2e6 / rate_hz;

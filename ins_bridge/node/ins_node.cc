@@ -3,25 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/node/truth_message.h"
 #include "ins_bridge/external_nav.h"
 #include "ins_bridge/make_nav_model.h"
 
 namespace terrlab::ins {
-
-TruthSample to_truth_sample(const msg::VehicleTruth& s) {
-  TruthSample t;
-  t.t = SimTime(s.header().stamp_ns());
-  t.lat_rad = s.lat_rad();
-  t.lon_rad = s.lon_rad();
-  t.depth_m = s.depth_m();
-  t.roll_rad = s.roll_rad();
-  t.pitch_rad = s.pitch_rad();
-  t.heading_rad = s.heading_rad();
-  t.v_N_mps = Eigen::Vector3d(s.v_N_mps().x(), s.v_N_mps().y(), s.v_N_mps().z());
-  t.altitude_m = s.altitude_m();
-  t.altitude_valid = s.altitude_valid();
-  return t;
-}
 
 PositionFixSample to_fix_sample(const msg::PositionFix& s) {
   PositionFixSample f;
@@ -87,7 +73,7 @@ std::vector<msg::NavSolution> InsNode::step(const dds::StepContext& ctx, const s
     }
     return out;
   }
-  for (const auto& s : truth) model_->add_truth(to_truth_sample(s));
+  for (const auto& s : truth) model_->add_truth(node::to_truth_sample(s));
   for (const auto& f : fixes) {
     if (std::find(config_.aiding.begin(), config_.aiding.end(), f.estimator()) == config_.aiding.end()) continue;
     // An estimator that says it diverged or is off its map gives no position to fuse.

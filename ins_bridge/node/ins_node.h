@@ -31,7 +31,6 @@
 
 namespace terrlab::ins {
 
-TruthSample to_truth_sample(const msg::VehicleTruth& s);
 PositionFixSample to_fix_sample(const msg::PositionFix& s);
 msg::NavSolution to_nav_solution(const NavOutput& o);
 

@@ -11,14 +11,14 @@
 namespace terrlab::eval {
 
 std::optional<TruthSample> truth_at(const std::vector<TruthSample>& truth, int64_t t_ns) {
-  if (truth.empty() || t_ns < truth.front().t_ns || t_ns > truth.back().t_ns) return std::nullopt;
-  auto hi = std::lower_bound(truth.begin(), truth.end(), t_ns,
-                             [](const TruthSample& s, int64_t t) { return s.t_ns < t; });
-  if (hi->t_ns == t_ns || hi == truth.begin()) return *hi;
+  const SimTime t(t_ns);
+  if (truth.empty() || t < truth.front().stamp || t > truth.back().stamp) return std::nullopt;
+  auto hi = std::lower_bound(truth.begin(), truth.end(), t, [](const TruthSample& s, SimTime v) { return s.stamp < v; });
+  if (hi->stamp == t || hi == truth.begin()) return *hi;
   const auto lo = hi - 1;
-  const double a = static_cast<double>(t_ns - lo->t_ns) / static_cast<double>(hi->t_ns - lo->t_ns);
+  const double a = static_cast<double>((t - lo->stamp).count()) / static_cast<double>((hi->stamp - lo->stamp).count());
   TruthSample s;
-  s.t_ns = t_ns;
+  s.stamp = t;
   s.lat_rad = lo->lat_rad + a * (hi->lat_rad - lo->lat_rad);
   s.lon_rad = lo->lon_rad + a * (hi->lon_rad - lo->lon_rad);
   s.depth_m = lo->depth_m + a * (hi->depth_m - lo->depth_m);

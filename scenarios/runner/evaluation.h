@@ -13,12 +13,9 @@
 
 #include <Eigen/Core>
 
-namespace terrlab::eval {
+#include "common/core/truth_sample.h"
 
-struct TruthSample {
-  int64_t t_ns = 0;
-  double lat_rad = 0, lon_rad = 0, depth_m = 0;
-};
+namespace terrlab::eval {
 
 struct EstimateSample {
   int64_t t_ns = 0;

@@ -31,13 +31,13 @@ std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) :
 
 /// The recording as the bound replays it: the navigation and the sensor models as the node reads them.
 struct Recording {
-  const std::vector<eval::TruthSample>& truth;
+  const std::vector<TruthSample>& truth;
   std::vector<nav::Nav> nav;
   const std::vector<msg::BathyPing>& pings;
   std::map<std::string, nav::SensorModel> sensors;
 };
 
-Recording replay_view(const RecordedRun& run, const std::vector<eval::TruthSample>& truth) {
+Recording replay_view(const RecordedRun& run, const std::vector<TruthSample>& truth) {
   Recording r{truth, {}, run.pings, {}};
   r.nav.reserve(run.nav.size());
   for (const auto& n : run.nav) r.nav.push_back(nav::from_message(n));
@@ -175,7 +175,7 @@ PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std:
   return s;
 }
 
-void add_pcrb(const fs::path& run_dir, const RecordedRun& run, const std::vector<eval::TruthSample>& truth,
+void add_pcrb(const fs::path& run_dir, const RecordedRun& run, const std::vector<TruthSample>& truth,
               const std::map<std::string, std::vector<eval::ErrorSample>>& errors, double burn_in_s,
               ordered_json& estimators) {
   if (estimators.empty()) return;

@@ -57,7 +57,7 @@ PcrbSummary summarize_pcrb(const std::vector<nav::PcrbEpoch>& epochs, const std:
 /// the recorded run `rec` (the truth as `truth`, each estimator's fix errors in `errors`, all decoded once by
 /// write_run_outputs) and adds pcrb_rms_m and efficiency to its entry. Throws std::runtime_error naming the
 /// file on an unwritable CSV; a missing or unusable estimator configuration gives nulls instead.
-void add_pcrb(const std::filesystem::path& run_dir, const RecordedRun& rec, const std::vector<eval::TruthSample>& truth,
+void add_pcrb(const std::filesystem::path& run_dir, const RecordedRun& rec, const std::vector<TruthSample>& truth,
               const std::map<std::string, std::vector<eval::ErrorSample>>& errors, double burn_in_s,
               nlohmann::ordered_json& estimators);
 

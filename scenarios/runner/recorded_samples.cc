@@ -3,6 +3,7 @@
 #include <map>
 
 #include "common/dds/endpoints.h"
+#include "common/node/truth_message.h"
 
 namespace terrlab::runner {
 
@@ -27,10 +28,10 @@ RecordedRun read_recorded_run(const std::filesystem::path& record) {
   return r;
 }
 
-std::vector<eval::TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth) {
-  std::vector<eval::TruthSample> out;
+std::vector<TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth) {
+  std::vector<TruthSample> out;
   out.reserve(truth.size());
-  for (const auto& s : truth) out.push_back({s.header().stamp_ns(), s.lat_rad(), s.lon_rad(), s.depth_m()});
+  for (const auto& s : truth) out.push_back(node::to_truth_sample(s));
   return out;
 }
 

@@ -29,7 +29,7 @@ struct RecordedRun {
 RecordedRun read_recorded_run(const std::filesystem::path& record);
 
 /// The truth track and an estimator's fixes as the evaluation compares them.
-std::vector<eval::TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth);
+std::vector<TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth);
 std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::PositionFix>& fixes);
 
 }  // namespace terrlab::runner

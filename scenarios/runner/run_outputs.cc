@@ -145,7 +145,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
   const auto& nav = rec.nav;
   const auto& fixes = rec.fixes;
   const auto& messages = rec.messages;
-  const std::vector<eval::TruthSample> truth_track = truth_series(truth);
+  const std::vector<TruthSample> truth_track = truth_series(truth);
   std::map<std::string, std::vector<eval::ErrorSample>> errors_of;  // by estimator, for the PCRB
   {
     Csv csv(run_dir / "truth.csv",

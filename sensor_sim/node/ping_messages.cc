@@ -51,16 +51,4 @@ msg::SensorInfo to_message(const SensorConfig& c) {
   return m;
 }
 
-TruthSample from_message(const msg::VehicleTruth& t) {
-  TruthSample s;
-  s.stamp = SimTime(t.header().stamp_ns());
-  s.lat_rad = t.lat_rad();
-  s.lon_rad = t.lon_rad();
-  s.depth_m = t.depth_m();
-  s.roll_rad = t.roll_rad();
-  s.pitch_rad = t.pitch_rad();
-  s.heading_rad = t.heading_rad();
-  return s;
-}
-
 }  // namespace terrlab::sensor

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/node/truth_message.h"
 #include "common/terrain/terrain_config.h"
 #include "sensor_sim/node/ping_messages.h"
 
@@ -35,7 +36,7 @@ void SensorAdapter::step(const dds::StepContext& step, const Inputs& in, Outputs
   if (step.step == 0) {
     for (const auto& sim : sims_) out.write(to_message(sim->config()));
   }
-  for (const auto& t : in.get<msg::VehicleTruth>()) track_.add(from_message(t));
+  for (const auto& t : in.get<msg::VehicleTruth>()) track_.add(node::to_truth_sample(t));
   const auto latest = track_.latest();
   if (!latest) return;
   std::vector<std::tuple<SimTime, std::size_t, msg::BathyPing>> pings;

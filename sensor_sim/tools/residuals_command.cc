@@ -14,6 +14,7 @@
 #include "common/config/config.h"
 #include "common/dds/endpoints.h"
 #include "common/dds/recording_walk.h"
+#include "common/node/truth_message.h"
 #include "common/process/run_process.h"
 #include "common/terrain/terrain_config.h"
 #include "sensor_sim/beam_footprint.h"
@@ -78,7 +79,7 @@ int run_residuals(const ResidualsOptions& options) {
       dds::for_each_recorded_sample(record, [&](const dds::TopicInfo& topic, const mcap::Message& m) {
         auto sample = [&] { return dds::deserialize(topic, m.data.data(), m.data.size()); };
         if (topic.name == "VehicleTruth") {
-          truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(sample())));
+          truth.push_back(node::to_truth_sample(*std::static_pointer_cast<msg::VehicleTruth>(sample())));
         } else if (topic.name == "SensorInfo") {
           const auto s = std::static_pointer_cast<msg::SensorInfo>(sample());
           lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());

@@ -26,7 +26,7 @@ ErrorVector true_error(const AidedIns& ins, const TruthSample& t) {
   dx(1) = wrap_pi(t.lon_rad - x.lon_rad) * (re + x.height_m) * std::cos(x.lat_rad);
   dx(2) = t.depth_m - x.depth_m();
   dx.segment<3>(3) = t.v_N_mps - x.v_N_mps;
-  const Eigen::Quaterniond q(R_N_B_from_euler(t.roll_rad, t.pitch_rad, t.heading_rad));
+  const Eigen::Quaterniond q(R_N_B_from_euler(t.attitude.roll, t.attitude.pitch, t.attitude.heading));
   dx.segment<3>(6) = quat_log(q * x.q_N_B.conjugate());
   dx.segment<3>(9) = ins.imu().accel_bias_mps2() - x.b_a_mps2;
   dx.segment<3>(12) = ins.imu().gyro_bias_rps() - x.b_g_rps;
@@ -87,7 +87,7 @@ TEST(AidedIns, NeesOverFiftyRunsIsInsideItsNinetyFivePercentInterval) {
     std::size_t e = 0;
     for (const auto& t : truth) {
       ins.add_truth(t);
-      if (e < eval_s.size() && std::abs(to_seconds(t.t) - eval_s[e]) < 1e-9) {
+      if (e < eval_s.size() && std::abs(to_seconds(t.stamp) - eval_s[e]) < 1e-9) {
         sum[e] += nees(true_error(ins, t), ins.covariance());
         ++e;
       }
@@ -112,7 +112,7 @@ double horizontal_error(const NavState& x, const TruthSample& t) {
 
 PositionFixSample fix_at(const TruthSample& t, double north_m, double east_m, double std_m) {
   PositionFixSample f;
-  f.t = t.t;
+  f.t = t.stamp;
   f.estimator = "pmf";
   const auto p = geo::offset({t.lat_rad, t.lon_rad}, north_m, east_m, -t.depth_m);
   f.lat_rad = p.lat;
@@ -134,7 +134,7 @@ TEST(AidedIns, DelayedTrnFixReducesHorizontalCovarianceAndError) {
   const auto truth = testing::make_trajectory(testing::s_turn, deg_to_rad(36.8), deg_to_rad(-121.9), 50.0, 60.0, 50.0, 2);
   AidedIns ins(trn_options(), 7);
   std::size_t k = 0;
-  for (; to_seconds(truth[k].t) < 40.0; ++k) ins.add_truth(truth[k]);
+  for (; to_seconds(truth[k].stamp) < 40.0; ++k) ins.add_truth(truth[k]);
   const std::size_t i_fix = k - 50;  // the fix is for one second ago
   const double err_before = horizontal_error(ins.state(), truth[k - 1]);
   const double trace_before = ins.covariance().topLeftCorner<2, 2>().trace();
@@ -149,8 +149,8 @@ TEST(AidedIns, DelayedTrnFixReducesHorizontalCovarianceAndError) {
   EXPECT_LT(trace_after, 0.1 * trace_before);
   EXPECT_EQ(ins.fixes_accepted(), 1u);
   EXPECT_EQ(ins.fixes_rejected(), 0u);
-  ASSERT_TRUE(ins.nav_at(truth[k - 1].t));
-  EXPECT_EQ(ins.nav_at(truth[k - 1].t)->fixes_accepted, 1u);
+  ASSERT_TRUE(ins.nav_at(truth[k - 1].stamp));
+  EXPECT_EQ(ins.nav_at(truth[k - 1].stamp)->fixes_accepted, 1u);
 }
 
 TEST(AidedIns, LateFixGivesTheSameStateAsAnOnTimeFix) {
@@ -163,10 +163,10 @@ TEST(AidedIns, LateFixGivesTheSameStateAsAnOnTimeFix) {
   for (; k < truth.size(); ++k) {
     on_time.add_truth(truth[k]);
     late.add_truth(truth[k]);
-    if (truth[k].t == from_seconds(12.34)) {
+    if (truth[k].stamp == from_seconds(12.34)) {
       EXPECT_EQ(on_time.add_fix(f), FixOutcome::kPending);  // not yet at 12.345: fused at the next epoch
     }
-    if (truth[k].t == from_seconds(17.34)) {
+    if (truth[k].stamp == from_seconds(17.34)) {
       EXPECT_EQ(late.add_fix(f), FixOutcome::kAccepted);
     }
   }
@@ -259,11 +259,11 @@ TEST(AidedIns, OneStepPredictionMatchesTheLaterSolution) {
   o.imu_rate_hz = 100;
   AidedIns ins(o, 4);
   std::size_t k = 0;
-  for (; to_seconds(truth[k].t) < 20.0 - 1e-9; ++k) ins.add_truth(truth[k]);
+  for (; to_seconds(truth[k].stamp) < 20.0 - 1e-9; ++k) ins.add_truth(truth[k]);
   ins.add_truth(truth[k]);  // at 20.0 s
-  EXPECT_FALSE(ins.predict(truth[k - 1].t));  // before the latest epoch
+  EXPECT_FALSE(ins.predict(truth[k - 1].stamp));  // before the latest epoch
   const auto predicted = *ins.predict(from_seconds(20.1));
-  for (++k; to_seconds(truth[k].t) < 20.1 - 1e-9; ++k) ins.add_truth(truth[k]);
+  for (++k; to_seconds(truth[k].stamp) < 20.1 - 1e-9; ++k) ins.add_truth(truth[k]);
   ins.add_truth(truth[k]);
   const auto actual = *ins.nav_at(from_seconds(20.1));
   const auto d = geo::displacement({actual.lat_rad, actual.lon_rad}, {predicted.lat_rad, predicted.lon_rad});
@@ -288,7 +288,7 @@ TEST(AidedIns, GnssAtTheSurfaceOnly) {
   double std_at_60 = 0;
   for (const auto& t : truth) {
     ins.add_truth(t);
-    if (t.t == from_seconds(60.0)) std_at_60 = ins.latest().north_std_m;
+    if (t.stamp == from_seconds(60.0)) std_at_60 = ins.latest().north_std_m;
   }
   EXPECT_LT(std_at_60, 2.5);  // GNSS pulled 30 m down to about its own 3 m / sqrt(n)
   EXPECT_GT(truth.back().depth_m, 5.0);

@@ -67,12 +67,12 @@ TEST(BiasModel, FixesCorrectPositionAndEstimateTheHeadingBias) {
     if (k > 0 && k % 1000 == 0) {  // a perfect-ish fix every 100 s, 0.5 s late
       const auto& tf = truth[k - 5];
       if (k == 1000) {
-        const auto nav = *m.nav_at(tf.t);
+        const auto nav = *m.nav_at(tf.stamp);
         const auto d = geo::displacement({tf.lat_rad, tf.lon_rad}, {nav.lat_rad, nav.lon_rad});
         err_before_first = std::hypot(d.north, d.east);
       }
       PositionFixSample f;
-      f.t = tf.t;
+      f.t = tf.stamp;
       f.lat_rad = tf.lat_rad;
       f.lon_rad = tf.lon_rad;
       f.cov_NED_m2 = Eigen::Matrix3d::Identity();
@@ -86,7 +86,7 @@ TEST(BiasModel, FixesCorrectPositionAndEstimateTheHeadingBias) {
   EXPECT_NEAR(nav.heading_rad, M_PI / 2, deg_to_rad(0.1));  // the heading bias is estimated away
   EXPECT_EQ(m.fixes_accepted(), 10u);
   PositionFixSample far;
-  far.t = truth.back().t;
+  far.t = truth.back().stamp;
   const auto p = geo::offset({truth.back().lat_rad, truth.back().lon_rad}, 500.0, 0.0);
   far.lat_rad = p.lat;
   far.lon_rad = p.lon;

@@ -84,7 +84,7 @@ TEST(DvlAidedDrift, HorizontalNeesOverOneHourIsConsistent) {
     std::size_t e = 0;
     for (const auto& t : truth) {
       ins.add_truth(t);
-      if (t.t.count() > 0 && t.t.count() % 600'000'000'000 == 0) {
+      if (t.stamp.count() > 0 && t.stamp.count() % 600'000'000'000 == 0) {
         const auto d = geo::displacement({ins.state().lat_rad, ins.state().lon_rad}, {t.lat_rad, t.lon_rad});
         const Eigen::Vector2d y(d.north, d.east);
         sum[e++] += y.dot(ins.covariance().topLeftCorner<2, 2>().ldlt().solve(y));

@@ -19,13 +19,13 @@ namespace {
 
 msg::VehicleTruth to_msg(const TruthSample& t) {
   msg::VehicleTruth s;
-  s.header().stamp_ns(t.t.count());
+  s.header().stamp_ns(t.stamp.count());
   s.lat_rad(t.lat_rad);
   s.lon_rad(t.lon_rad);
   s.depth_m(t.depth_m);
-  s.heading_rad(t.heading_rad);
-  s.pitch_rad(t.pitch_rad);
-  s.roll_rad(t.roll_rad);
+  s.heading_rad(t.attitude.heading);
+  s.pitch_rad(t.attitude.pitch);
+  s.roll_rad(t.attitude.roll);
   msg::Vector3 v;
   v.x(t.v_N_mps.x());
   v.y(t.v_N_mps.y());
@@ -38,7 +38,7 @@ msg::VehicleTruth to_msg(const TruthSample& t) {
 
 msg::PositionFix fix_msg(const TruthSample& t, const std::string& estimator, double north_m) {
   msg::PositionFix f;
-  f.header().stamp_ns(t.t.count());
+  f.header().stamp_ns(t.stamp.count());
   f.estimator(estimator);
   const auto p = geo::offset({t.lat_rad, t.lon_rad}, north_m, 0.0, -t.depth_m);
   f.lat_rad(p.lat);
@@ -85,7 +85,7 @@ TEST(InsNode, PublishesEachStepsTicksAndFusesOnlyTheAidingEstimators) {
       EXPECT_EQ(out[1].fixes_rejected(), 0u);
     }
     produced.clear();
-    while (next < truth.size() && truth[next].t <= ctx.t) produced.push_back(to_msg(truth[next++]));
+    while (next < truth.size() && truth[next].stamp <= ctx.t) produced.push_back(to_msg(truth[next++]));
   }
   // The bookkeeping: the pmf fix accepted, the DIVERGED one ignored (never offered), tercom's not aiding.
   EXPECT_EQ(node.fix_counts().accepted, 1u);

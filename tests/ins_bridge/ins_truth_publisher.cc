@@ -57,25 +57,25 @@ int truth_publisher_main(int argc, char** argv) {
     const std::int64_t fix_period_ns = fix_every_s > 0 ? from_seconds(fix_every_s).count() : 0;
     const std::int64_t bad_fix_ns = bad_fix_at_s >= 0 ? from_seconds(bad_fix_at_s).count() + 10'000'000 : -1;
     lockstep.run([&](const dds::StepContext& step) {
-      while (next < truth.size() && truth[next].t <= step.t) {
+      while (next < truth.size() && truth[next].stamp <= step.t) {
         const auto& t = truth[next++];
         msg::VehicleTruth s;
-        s.header().stamp_ns(t.t.count());
+        s.header().stamp_ns(t.stamp.count());
         s.lat_rad(t.lat_rad);
         s.lon_rad(t.lon_rad);
         s.depth_m(t.depth_m);
-        s.roll_rad(t.roll_rad);
-        s.pitch_rad(t.pitch_rad);
-        s.heading_rad(t.heading_rad);
-        const Eigen::Matrix3d R_N_B = R_N_B_from_euler(t.roll_rad, t.pitch_rad, t.heading_rad);
+        s.roll_rad(t.attitude.roll);
+        s.pitch_rad(t.attitude.pitch);
+        s.heading_rad(t.attitude.heading);
+        const Eigen::Matrix3d R_N_B = R_N_B_from_euler(t.attitude.roll, t.attitude.pitch, t.attitude.heading);
         s.v_N_mps(vec(t.v_N_mps));
         s.v_B_mps(vec(R_N_B.transpose() * t.v_N_mps));
         s.altitude_m(t.altitude_m);
         s.altitude_valid(true);
         truth_out.write(s);
-        auto write_fix = [&](const ins::TruthSample& at, double north_m) {
+        auto write_fix = [&](const TruthSample& at, double north_m) {
           msg::PositionFix f;
-          f.header().stamp_ns(at.t.count());
+          f.header().stamp_ns(at.stamp.count());
           f.estimator(fix_estimator);
           const auto p = geo::offset({at.lat_rad, at.lon_rad}, north_m, 0.0, -at.depth_m);
           f.lat_rad(p.lat);
@@ -85,7 +85,7 @@ int truth_publisher_main(int argc, char** argv) {
           f.status(msg::FixStatus::CONVERGED);
           fix_out.write(f);
         };
-        const std::int64_t ns = t.t.count();
+        const std::int64_t ns = t.stamp.count();
         if (fix_period_ns > 0 && ns > fix_period_ns && ns % fix_period_ns == 10'000'000) write_fix(t, 0.0);
         if (ns == bad_fix_ns) write_fix(t, 1000.0);
       }

@@ -64,7 +64,7 @@ const std::vector<TruthSample>& track40() {
 PositionFixSample fix_near(const TruthSample& s, double north, double east, double sigma_m,
                            SimTime ahead = std::chrono::milliseconds(3)) {
   PositionFixSample f;
-  f.t = s.t + ahead;
+  f.t = s.stamp + ahead;
   f.estimator = "contract";
   const double dt = to_seconds(ahead);
   const geo::LatLon p =
@@ -126,7 +126,7 @@ class NavModelContract : public ::testing::TestWithParam<Case> {
   /// exactly once under it, and leave the latest solution untouched unless accepted.
   void expect_outcome(NavModel& m, const PositionFixSample& f, FixOutcome expected, const std::string& what) const {
     const FixCounts before = m.fix_counts();
-    const SimTime t = track40()[latest_].t;
+    const SimTime t = track40()[latest_].stamp;
     const NavOutput nav_before = *m.nav_at(t);
     const FixOutcome got = m.add_fix(f);
     if (GetParam().fuses_fixes) {
@@ -152,12 +152,12 @@ class NavModelContract : public ::testing::TestWithParam<Case> {
 TEST_P(NavModelContract, EpochsAreIncreasingTruthStampsAndStaleTruthIsIgnored) {
   const auto truth = track(4.0, 200.0);  // twice the IMU rate
   const auto m = make();
-  EXPECT_FALSE(m->nav_at(truth[0].t).has_value()) << "nothing before the first truth sample";
-  EXPECT_FALSE(m->predict(truth[0].t).has_value());
+  EXPECT_FALSE(m->nav_at(truth[0].stamp).has_value()) << "nothing before the first truth sample";
+  EXPECT_FALSE(m->predict(truth[0].stamp).has_value());
   std::vector<SimTime> epochs;
   for (const TruthSample& s : truth) {
     m->add_truth(s);
-    if (m->is_epoch(s.t)) epochs.push_back(s.t);
+    if (m->is_epoch(s.stamp)) epochs.push_back(s.stamp);
   }
   ASSERT_GE(epochs.size(), truth.size() / 2 - 1);
   if (GetParam().decimates) {
@@ -167,24 +167,24 @@ TEST_P(NavModelContract, EpochsAreIncreasingTruthStampsAndStaleTruthIsIgnored) {
   }
   for (std::size_t i = 1; i < epochs.size(); ++i) ASSERT_LT(epochs[i - 1], epochs[i]);
   for (const TruthSample& s : truth) {
-    const auto nav = m->nav_at(s.t);
-    EXPECT_EQ(nav.has_value(), m->is_epoch(s.t)) << "nav_at exactly at the epochs";
+    const auto nav = m->nav_at(s.stamp);
+    EXPECT_EQ(nav.has_value(), m->is_epoch(s.stamp)) << "nav_at exactly at the epochs";
     if (nav) {
-      EXPECT_EQ(nav->t, s.t);
+      EXPECT_EQ(nav->t, s.stamp);
     }
-    EXPECT_FALSE(m->is_epoch(s.t + SimTime(1)));
-    EXPECT_FALSE(m->nav_at(s.t + SimTime(1)).has_value()) << "nav_at only at epochs";
+    EXPECT_FALSE(m->is_epoch(s.stamp + SimTime(1)));
+    EXPECT_FALSE(m->nav_at(s.stamp + SimTime(1)).has_value()) << "nav_at only at epochs";
   }
   // Stale truth (an old stamp, and the latest stamp again with other contents) changes nothing.
   const NavOutput last = *m->nav_at(epochs.back());
   TruthSample stale = truth[truth.size() / 2];
   stale.lat_rad += 1e-4;
-  stale.t += SimTime(1);
+  stale.stamp += SimTime(1);
   m->add_truth(stale);
   TruthSample again = truth.back();
   again.lon_rad += 1e-4;
   m->add_truth(again);
-  EXPECT_FALSE(m->is_epoch(stale.t));
+  EXPECT_FALSE(m->is_epoch(stale.stamp));
   EXPECT_TRUE(identical(*m->nav_at(epochs.back()), last));
   EXPECT_TRUE(identical(*m->predict(epochs.back()), last));
 }
@@ -192,20 +192,20 @@ TEST_P(NavModelContract, EpochsAreIncreasingTruthStampsAndStaleTruthIsIgnored) {
 TEST_P(NavModelContract, EpochsOlderThanTheHistoryAreDropped) {
   const auto m = make();
   feed(*m, 0, track40().size() - 1);  // 40 s, history 30 s
-  EXPECT_FALSE(m->nav_at(track40().front().t).has_value());
-  EXPECT_FALSE(m->is_epoch(track40().front().t));
-  EXPECT_TRUE(m->nav_at(track40().back().t).has_value());
-  EXPECT_TRUE(m->nav_at(track40()[track40().size() - 2000].t).has_value()) << "20 s back is kept";
+  EXPECT_FALSE(m->nav_at(track40().front().stamp).has_value());
+  EXPECT_FALSE(m->is_epoch(track40().front().stamp));
+  EXPECT_TRUE(m->nav_at(track40().back().stamp).has_value());
+  EXPECT_TRUE(m->nav_at(track40()[track40().size() - 2000].stamp).has_value()) << "20 s back is kept";
 }
 
 TEST_P(NavModelContract, PredictIsTheLatestEpochThereAndNothingBefore) {
   const auto m = make();
   feed(*m, 0, 500);
-  const SimTime t = track40()[500].t;
+  const SimTime t = track40()[500].stamp;
   ASSERT_TRUE(m->is_epoch(t));
   EXPECT_TRUE(identical(*m->predict(t), *m->nav_at(t)));
   EXPECT_FALSE(m->predict(t - SimTime(1)).has_value());
-  EXPECT_FALSE(m->predict(track40()[100].t).has_value());
+  EXPECT_FALSE(m->predict(track40()[100].stamp).has_value());
   const auto p = m->predict(t + std::chrono::milliseconds(250));
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(p->t, t + std::chrono::milliseconds(250));
@@ -217,15 +217,15 @@ TEST_P(NavModelContract, PredictionAgreesWithTheEpochThatFollowsIt) {
   feed(*m, 0, 200);
   std::vector<double> steps;
   for (std::size_t k = 201; k < 1500; ++k) {
-    const NavOutput now = *m->predict(track40()[k - 1].t);
-    const auto step = m->predict(track40()[k].t);
-    const auto half_s = m->predict(track40()[k - 1].t + std::chrono::milliseconds(500));
+    const NavOutput now = *m->predict(track40()[k - 1].stamp);
+    const auto step = m->predict(track40()[k].stamp);
+    const auto half_s = m->predict(track40()[k - 1].stamp + std::chrono::milliseconds(500));
     ASSERT_TRUE(step && half_s);
     // No measurements in a prediction: the horizontal covariance does not shrink.
     EXPECT_GE(step->cov_NE_m2.trace(), now.cov_NE_m2.trace() * (1 - 1e-12)) << k;
     EXPECT_GE(half_s->cov_NE_m2.trace(), step->cov_NE_m2.trace() * (1 - 1e-12)) << k;
     m->add_truth(track40()[k]);
-    const NavOutput next = *m->nav_at(track40()[k].t);
+    const NavOutput next = *m->nav_at(track40()[k].stamp);
     steps.push_back(std::hypot(horizontal_distance(*step, next), step->depth_m - next.depth_m));
   }
   // A step is 15 mm at 1.5 m/s. The next epoch brings what a prediction cannot know (the aiding updates
@@ -239,10 +239,10 @@ TEST_P(NavModelContract, PredictionAgreesWithTheEpochThatFollowsIt) {
   const auto m2 = make();
   feed(*m2, 0, 800);
   for (std::size_t k = 800; k + 50 < 2000; k += 50) {
-    const auto p = m2->predict(track40()[k + 50].t);
+    const auto p = m2->predict(track40()[k + 50].stamp);
     ASSERT_TRUE(p.has_value());
     feed(*m2, k + 1, k + 50);
-    const NavOutput there = *m2->nav_at(track40()[k + 50].t);
+    const NavOutput there = *m2->nav_at(track40()[k + 50].stamp);
     worst_half_s = std::max(worst_half_s, horizontal_distance(*p, there));
     worst_depth = std::max(worst_depth, std::abs(p->depth_m - there.depth_m));
   }
@@ -284,8 +284,8 @@ TEST_P(NavModelContract, CovarianceIsFiniteSymmetricPsdAndMatchesTheStds) {
       f.inc_info_NE_per_m2 << 0.5, 0.5, 0.5, 0.5;  // rank 1: along north-east only
       m->add_fix(f);
     }
-    if (const auto o = m->nav_at(track40()[k].t)) check(*o, "epoch " + std::to_string(k));
-    if (k % 100 == 0) check(*m->predict(track40()[k].t + std::chrono::seconds(5)), "prediction at " + std::to_string(k));
+    if (const auto o = m->nav_at(track40()[k].stamp)) check(*o, "epoch " + std::to_string(k));
+    if (k % 100 == 0) check(*m->predict(track40()[k].stamp + std::chrono::seconds(5)), "prediction at " + std::to_string(k));
   }
   if (GetParam().fuses_fixes) {
     EXPECT_GT(m->fixes_accepted(), 30U);
@@ -362,11 +362,11 @@ TEST_P(NavModelContract, AcceptedFixIsCountedWithItsNisAndPullsTheSolution) {
   const auto m = make();
   feed(*m, 0, 1000);
   const TruthSample& s = track40()[990];
-  const NavOutput before = *m->nav_at(s.t);
+  const NavOutput before = *m->nav_at(s.stamp);
   const FixCounts counts_before = m->fix_counts();
   PositionFixSample f = fix_near(s, 0, 0, 0.2, SimTime(0));  // exactly at an epoch
   const FixOutcome o = m->add_fix(f);
-  const NavOutput after = *m->nav_at(s.t);
+  const NavOutput after = *m->nav_at(s.stamp);
   if (!GetParam().fuses_fixes) {
     EXPECT_EQ(m->fix_counts().rejected_no_filter, counts_before.rejected_no_filter + 1);
     EXPECT_EQ(m->fixes_accepted(), 0U);
@@ -400,7 +400,7 @@ TEST_P(NavModelContract, AcceptedFixIsCountedWithItsNisAndPullsTheSolution) {
 TEST_P(NavModelContract, FutureFixIsPendingUntilTheModelGetsThereThenCounted) {
   const auto m = make();
   feed(*m, 0, 1000);
-  const SimTime t = track40()[1000].t;
+  const SimTime t = track40()[1000].stamp;
   const NavOutput before = *m->nav_at(t);
   const PositionFixSample f = fix_near(track40()[1020], 1.0, 0.0, 0.5);  // 0.2 s ahead, between epochs
   const FixOutcome o = m->add_fix(f);
@@ -421,7 +421,7 @@ TEST_P(NavModelContract, FutureFixIsPendingUntilTheModelGetsThereThenCounted) {
   const auto late = make();
   feed(*late, 0, 1021);
   ASSERT_EQ(late->add_fix(f), FixOutcome::kAccepted);
-  const SimTime t2 = track40()[1021].t;
+  const SimTime t2 = track40()[1021].stamp;
   EXPECT_LT(horizontal_distance(*m->nav_at(t2), *late->nav_at(t2)), 1e-9);
   EXPECT_NEAR(m->nav_at(t2)->cov_NE_m2.trace(), late->nav_at(t2)->cov_NE_m2.trace(), 1e-12);
 }
@@ -436,12 +436,12 @@ TEST_P(NavModelContract, CountsAddUpToEveryFixOfferedAndTheOutputsCarryThem) {
       if (k % 7 == 0) f.multimodal = true;
       if (k % 11 == 0) f.lat_rad = kNaN;
       if (k % 13 == 0) f = fix_near(track40()[k], 300.0, 0.0, 1.0);  // gated
-      if (k % 17 == 0) f.t = track40()[k].t + std::chrono::milliseconds(400);  // pending
+      if (k % 17 == 0) f.t = track40()[k].stamp + std::chrono::milliseconds(400);  // pending
       const FixOutcome o = m->add_fix(f);
       ++offered;
       EXPECT_TRUE(GetParam().fuses_fixes || (o != FixOutcome::kAccepted && o != FixOutcome::kPending));
     }
-    if (const auto nav = m->nav_at(track40()[k].t)) {
+    if (const auto nav = m->nav_at(track40()[k].stamp)) {
       ASSERT_EQ(nav->fixes_accepted, m->fixes_accepted());
       ASSERT_EQ(nav->fixes_rejected, m->fixes_rejected());
     }
@@ -466,7 +466,7 @@ std::vector<NavOutput> run(NavModel& m, const std::function<void(NavModel&, std:
   for (std::size_t k = 0; k < 2500; ++k) {
     m.add_truth(track40()[k]);
     deliver(m, k);
-    if (const auto o = m.nav_at(track40()[k].t)) out.push_back(*o);
+    if (const auto o = m.nav_at(track40()[k].stamp)) out.push_back(*o);
   }
   return out;
 }
@@ -481,8 +481,8 @@ TEST_P(NavModelContract, SameSeedSameSolutionAndOnlyRandomModelsDependOnTheSeed)
   const auto fixes = some_fixes();
   auto deliver = [&](NavModel& m, std::size_t k) {
     for (const auto& f : fixes) {
-      if (f.t > track40()[k].t - std::chrono::milliseconds(1500) &&
-          f.t <= track40()[k].t - std::chrono::milliseconds(1490)) {
+      if (f.t > track40()[k].stamp - std::chrono::milliseconds(1500) &&
+          f.t <= track40()[k].stamp - std::chrono::milliseconds(1490)) {
         m.add_fix(f);
       }
     }
@@ -505,7 +505,7 @@ TEST_P(NavModelContract, DelayedFixesGiveTheSameSolutionWhateverTheArrivalOrder)
   // On time: each as soon as the model has passed its stamp.
   auto on_time = [&](NavModel& m, std::size_t k) {
     for (const auto& f : fixes) {
-      if (f.t <= track40()[k].t && (k == 0 || f.t > track40()[k - 1].t)) m.add_fix(f);
+      if (f.t <= track40()[k].stamp && (k == 0 || f.t > track40()[k - 1].stamp)) m.add_fix(f);
     }
   };
   // Early: all at the start (pending).
@@ -516,7 +516,7 @@ TEST_P(NavModelContract, DelayedFixesGiveTheSameSolutionWhateverTheArrivalOrder)
   auto shuffled = [&](NavModel& m, std::size_t k) {
     for (std::size_t i = 0; i + 1 < fixes.size(); i += 2) {
       const SimTime due = fixes[i].t + std::chrono::seconds(3);
-      if (k > 0 && due <= track40()[k].t && due > track40()[k - 1].t) {
+      if (k > 0 && due <= track40()[k].stamp && due > track40()[k - 1].stamp) {
         m.add_fix(fixes[i + 1]);
         m.add_fix(fixes[i]);
       }
@@ -528,7 +528,7 @@ TEST_P(NavModelContract, DelayedFixesGiveTheSameSolutionWhateverTheArrivalOrder)
   run(*b, early);
   run(*c, shuffled);
   run(*none, [](NavModel&, std::size_t) {});
-  const SimTime end = track40()[2499].t;
+  const SimTime end = track40()[2499].stamp;
   EXPECT_EQ(GetParam().fuses_fixes, horizontal_distance(*a->nav_at(end), *none->nav_at(end)) > 1e-3)
       << "the fixes must show in the final solution iff the model fuses them";
   EXPECT_EQ(a->fixes_accepted(), GetParam().fuses_fixes ? fixes.size() : 0U);
@@ -536,7 +536,7 @@ TEST_P(NavModelContract, DelayedFixesGiveTheSameSolutionWhateverTheArrivalOrder)
   EXPECT_EQ(c->fixes_accepted(), a->fixes_accepted());
   // Compare the epochs after the last fix: from then on every run has fused them all.
   for (std::size_t k = 2300; k < 2500; ++k) {
-    const SimTime t = track40()[k].t;
+    const SimTime t = track40()[k].stamp;
     if (!a->is_epoch(t)) continue;
     const NavOutput na = *a->nav_at(t), nb = *b->nav_at(t), nc = *c->nav_at(t);
     ASSERT_LT(horizontal_distance(na, nb), 1e-9) << "pending vs on time, epoch " << k;
@@ -555,11 +555,11 @@ TEST_P(NavModelContract, LateFixChangesTheEpochsFromItsStampOnOnly) {
   const FixOutcome o = m->add_fix(f);
   EXPECT_EQ(o == FixOutcome::kAccepted, GetParam().fuses_fixes);
   // Fused at the epoch t_j <= t_f < t_{j+1} (nav_model.h, aided_ins.h): t_j is the 1000th truth sample.
-  const SimTime t_j = track40()[1000].t;
+  const SimTime t_j = track40()[1000].stamp;
   ASSERT_TRUE(ref->is_epoch(t_j));
   std::size_t changed = 0;
   for (std::size_t k = 600; k <= 1500; ++k) {
-    const SimTime t = track40()[k].t;
+    const SimTime t = track40()[k].stamp;
     if (!ref->is_epoch(t)) continue;
     NavOutput a = *m->nav_at(t);
     const NavOutput r = *ref->nav_at(t);
@@ -589,10 +589,10 @@ TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
   const auto in_order = make(), reversed = make();
   feed(*in_order, 0, 1600);
   feed(*reversed, 0, 1600);
-  const NavOutput n1 = *in_order->nav_at(track40()[1000].t);
+  const NavOutput n1 = *in_order->nav_at(track40()[1000].stamp);
   const double p = n1.cov_NE_m2.eigenvalues().real().maxCoeff();
   auto fix = [&](std::size_t k, double variance_m2) {
-    const NavOutput nk = *in_order->nav_at(track40()[k].t);
+    const NavOutput nk = *in_order->nav_at(track40()[k].stamp);
     PositionFixSample f;
     f.t = nk.t;
     f.estimator = "contract";
@@ -608,7 +608,7 @@ TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
   reversed->add_fix(f2);
   reversed->add_fix(f1);
   EXPECT_EQ(reversed->fixes_accepted(), in_order->fixes_accepted());
-  const SimTime end = track40()[1600].t;
+  const SimTime end = track40()[1600].stamp;
   EXPECT_LT(horizontal_distance(*in_order->nav_at(end), *reversed->nav_at(end)), 1e-9);
 }
 

@@ -40,11 +40,11 @@ TEST(Strapdown, QuaternionExpLogRoundTrip) {
 TEST(Strapdown, StationaryPerfectImuSensesEarthRateAndGravity) {
   TruthSample a;
   a.lat_rad = deg_to_rad(45.0);
-  a.heading_rad = deg_to_rad(30.0);
+  a.attitude.heading = deg_to_rad(30.0);
   TruthSample b = a;
-  b.t = from_seconds(0.01);
+  b.stamp = from_seconds(0.01);
   const ImuIncrement inc = ideal_increment(a, b);
-  const Eigen::Matrix3d R_N_B = R_N_B_from_euler(0, 0, a.heading_rad);
+  const Eigen::Matrix3d R_N_B = R_N_B_from_euler(0, 0, a.attitude.heading);
   const Eigen::Vector3d w_B = inc.dtheta_B_rad / 0.01, f_B = inc.dv_B_mps / 0.01;
   EXPECT_LT((R_N_B * w_B - geo::earth_rate_N(a.lat_rad)).norm(), 1e-12);
   EXPECT_NEAR((R_N_B * f_B).z(), -geo::normal_gravity(a.lat_rad), 1e-9);
@@ -61,7 +61,7 @@ TEST(Strapdown, PerfectImuReproducesTruthOverTenMinutesOfTurnsAndDives) {
     strapdown_step(x, inc.dtheta_B_rad, inc.dv_B_mps, inc.dt_s);
     worst_m = std::max(worst_m, horizontal_error_m(x, truth[k]));
     worst_depth_m = std::max(worst_depth_m, std::abs(x.depth_m() - truth[k].depth_m));
-    const Eigen::Quaterniond q(R_N_B_from_euler(truth[k].roll_rad, truth[k].pitch_rad, truth[k].heading_rad));
+    const Eigen::Quaterniond q(R_N_B_from_euler(truth[k].attitude.roll, truth[k].attitude.pitch, truth[k].attitude.heading));
     worst_att = std::max(worst_att, quat_log(q * x.q_N_B.conjugate()).norm());
     worst_v = std::max(worst_v, (x.v_N_mps - truth[k].v_N_mps).norm());
   }
@@ -87,7 +87,7 @@ StationaryRun run_stationary(const Eigen::Vector3d& gyro_bias_B_rps, double dura
   a.lon_rad = deg_to_rad(5.0);
   a.depth_m = 100.0;
   TruthSample b = a;
-  b.t = from_seconds(1.0 / rate_hz);
+  b.stamp = from_seconds(1.0 / rate_hz);
   const ImuIncrement inc = ideal_increment(a, b);
   NavState x = nav_state_from_truth(a);
   StationaryRun r;
@@ -98,7 +98,7 @@ StationaryRun run_stationary(const Eigen::Vector3d& gyro_bias_B_rps, double dura
     x.v_N_mps.z() = 0;
     if (k % static_cast<long>(rate_hz) == 0) {
       r.t_s.push_back(static_cast<double>(k) / rate_hz);
-      r.heading_err_rad.push_back(wrap_pi(euler_from_R_N_B(x.q_N_B.toRotationMatrix()).heading - a.heading_rad));
+      r.heading_err_rad.push_back(wrap_pi(euler_from_R_N_B(x.q_N_B.toRotationMatrix()).heading - a.attitude.heading));
       r.v_east_mps.push_back(x.v_N_mps.y());
       r.v_north_mps.push_back(x.v_N_mps.x());
       r.east_err_m.push_back(geo::displacement({a.lat_rad, a.lon_rad}, {x.lat_rad, x.lon_rad}, -a.depth_m).east);

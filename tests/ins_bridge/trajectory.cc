@@ -34,13 +34,13 @@ std::vector<TruthSample> make_trajectory(const std::function<Motion(double t)>& 
     const double t = static_cast<double>(k) / rate_hz;
     const Motion m = motion(t);
     TruthSample s;
-    s.t = from_seconds(t);
+    s.stamp = from_seconds(t);
     s.lat_rad = p.x();
     s.lon_rad = p.y();
     s.depth_m = -p.z();
-    s.roll_rad = m.roll_rad;
-    s.pitch_rad = m.pitch_rad;
-    s.heading_rad = wrap_pi(m.heading_rad);
+    s.attitude.roll = m.roll_rad;
+    s.attitude.pitch = m.pitch_rad;
+    s.attitude.heading = wrap_pi(m.heading_rad);
     s.v_N_mps = velocity(m);
     s.altitude_m = altitude_m;
     s.altitude_valid = true;

@@ -24,29 +24,29 @@ TEST(TranslationModel, EveryEpochIsTheTruthMovedByTheOffset) {
   const auto truth = testing::make_trajectory(testing::turns_and_dives, 1.04, 0.18, 60, 120, 10);
   for (const auto& t : truth) model.add_truth(t);
   for (std::size_t i = truth.size() - 200; i < truth.size(); i += 37) {
-    const auto nav = model.nav_at(truth[i].t);
+    const auto nav = model.nav_at(truth[i].stamp);
     ASSERT_TRUE(nav.has_value());
     const auto d = geo::displacement({truth[i].lat_rad, truth[i].lon_rad}, {nav->lat_rad, nav->lon_rad}, -truth[i].depth_m);
     EXPECT_NEAR(d.north, 40.0, 1e-6);
     EXPECT_NEAR(d.east, -25.0, 1e-6);
     EXPECT_NEAR(nav->depth_m - truth[i].depth_m, 1.5, 1e-12);
-    EXPECT_DOUBLE_EQ(nav->heading_rad, truth[i].heading_rad);
+    EXPECT_DOUBLE_EQ(nav->heading_rad, truth[i].attitude.heading);
     EXPECT_DOUBLE_EQ(nav->cov_NE_m2(0, 0), 900.0);
     EXPECT_DOUBLE_EQ(nav->cov_NE_m2(0, 1), 0.0);
     EXPECT_DOUBLE_EQ(nav->north_std_m, 30.0);
   }
-  EXPECT_FALSE(model.nav_at(truth.front().t).has_value()) << "older than history_s (30 s)";
+  EXPECT_FALSE(model.nav_at(truth.front().stamp).has_value()) << "older than history_s (30 s)";
 }
 
 TEST(TranslationModel, PredictionMovesOnWithTheLatestVelocity) {
   TranslationModel model(TranslationOptions{});
   const auto truth = testing::make_trajectory([](double) { return testing::Motion{2.0, 0, 0, 0}; }, 1.0, 0.2, 50, 10, 10);
   for (const auto& t : truth) model.add_truth(t);
-  const auto later = model.predict(truth.back().t + from_seconds(0.5));
+  const auto later = model.predict(truth.back().stamp + from_seconds(0.5));
   ASSERT_TRUE(later.has_value());
   const auto d = geo::displacement({truth.back().lat_rad, truth.back().lon_rad}, {later->lat_rad, later->lon_rad}, -50.0);
   EXPECT_NEAR(d.north, 1.0, 1e-6);  // 2 m/s north for 0.5 s
-  EXPECT_FALSE(model.predict(truth.back().t - from_seconds(0.1)).has_value());
+  EXPECT_FALSE(model.predict(truth.back().stamp - from_seconds(0.1)).has_value());
 }
 
 TEST(TranslationModel, FixesAreCountedAsRejected) {

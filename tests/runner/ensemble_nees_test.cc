@@ -45,7 +45,12 @@ SyntheticRun synthetic_run(uint64_t seed, double claimed_scale) {
   for (int k = 0; k < kEpochs; ++k) {
     const auto t_ns = int64_t{k} * 1'000'000'000;
     const auto p = geo::offset(kOrigin, 0.0, 1.5 * k, -kDepth);
-    truth.push_back({t_ns, p.lat, p.lon, kDepth});
+    TruthSample s_true;
+    s_true.stamp = SimTime(t_ns);
+    s_true.lat_rad = p.lat;
+    s_true.lon_rad = p.lon;
+    s_true.depth_m = kDepth;
+    truth.push_back(s_true);
     if (k > 0) e = rho * e + std::sqrt(1 - rho * rho) * (L * Eigen::Vector2d(draws.normal(), draws.normal()));
     const auto q = geo::offset(p, e.x(), e.y(), -kDepth);
     EstimateSample s;

@@ -17,7 +17,12 @@ std::vector<TruthSample> straight_north() {
   std::vector<TruthSample> t;
   for (int i = 0; i <= 100; ++i) {
     const auto p = geo::offset(kOrigin, static_cast<double>(i), 0.0, -50.0);
-    t.push_back(TruthSample{int64_t{i} * 1000000000, p.lat, p.lon, 50.0});
+    TruthSample s;
+    s.stamp = SimTime(int64_t{i} * 1000000000);
+    s.lat_rad = p.lat;
+    s.lon_rad = p.lon;
+    s.depth_m = 50.0;
+    t.push_back(s);
   }
   return t;
 }

@@ -17,7 +17,7 @@ TruthSample sample(std::int64_t ms, double lat, double depth, double heading) {
   s.lat_rad = lat;
   s.lon_rad = -2.1;
   s.depth_m = depth;
-  s.heading_rad = heading;
+  s.attitude.heading = heading;
   return s;
 }
 

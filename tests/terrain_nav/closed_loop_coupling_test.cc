@@ -88,22 +88,22 @@ LoopResult closed_loop(nav::AidingFix coupling, int pings) {
     const double t = k * dt;
     const Eigen::Vector2d p = Eigen::Vector2d(-600.0, -600.0) + dir * kSpeed * t;
     const terrain::GeoPoint geo = frame.to_geodetic({p.x(), p.y()});
-    ins::TruthSample truth;
-    truth.t = from_seconds(t);
+    TruthSample truth;
+    truth.stamp = from_seconds(t);
     truth.lat_rad = geo.lat_rad;
     truth.lon_rad = geo.lon_rad;
     truth.depth_m = kVehicleDepth;
-    truth.heading_rad = kHeading;
+    truth.attitude.heading = kHeading;
     truth.v_N_mps = Eigen::Vector3d(dir.x() * kSpeed, dir.y() * kSpeed, 0.0);
     ins.add_truth(truth);
     if (k > 0) P_ref += Eigen::Matrix2d::Identity() * kRandomWalk * kRandomWalk * dt;
     if (k % 10 != 0) continue;
     // A ping straight down: the range to the true plane, noisy.
-    const ins::NavOutput o = *ins.nav_at(truth.t);
+    const ins::NavOutput o = *ins.nav_at(truth.stamp);
     const double true_range = plane.depth_at({p.x(), p.y()}) - kVehicleDepth;
     const double range = true_range + noise.normal(0.0, kRangeStdPct / 100.0 * true_range);
     nav::Nav n;
-    n.stamp_ns = truth.t.count();
+    n.stamp_ns = truth.stamp.count();
     n.lat_rad = o.lat_rad;
     n.lon_rad = o.lon_rad;
     n.depth_m = kVehicleDepth;
@@ -125,7 +125,7 @@ LoopResult closed_loop(nav::AidingFix coupling, int pings) {
     const auto fix = navigator.process(n, bat, sensor);
     if (!fix) continue;
     ins::PositionFixSample f;
-    f.t = truth.t;
+    f.t = truth.stamp;
     f.estimator = "pmf";
     f.lat_rad = fix->lat_rad;
     f.lon_rad = fix->lon_rad;
@@ -141,7 +141,7 @@ LoopResult closed_loop(nav::AidingFix coupling, int pings) {
     }
     if (ins.add_fix(f) != ins::FixOutcome::kAccepted) continue;
     // The INS moved: the PMF's navigation error follows (what the node sees as a jump).
-    const ins::NavOutput after = *ins.nav_at(truth.t);
+    const ins::NavOutput after = *ins.nav_at(truth.stamp);
     const terrain::NorthEast a = frame.to_local({o.lat_rad, o.lon_rad}), b = frame.to_local({after.lat_rad, after.lon_rad});
     navigator.navigation_jump(Eigen::Vector2d(b.north_m - a.north_m, b.east_m - a.east_m));
   }

@@ -85,13 +85,14 @@ TEST_F(TrajectoryFile, SynchronisesPositionAndAttitudeOntoAnyTime) {
     const double x = 0.05 + to_seconds(t);
     const Eigen::Vector3d p(r_ * std::cos(w_ * x), -r_ * std::sin(w_ * x), 50 + 2 * std::sin(x / 20));
     const Eigen::Vector3d v(-r_ * w_ * std::sin(w_ * x), -r_ * w_ * std::cos(w_ * x), 0.1 * std::cos(x / 20));
-    worst_pos = std::max(worst_pos, (s.p_N_m - p).norm());
+    const auto ne = grid->frame().to_local({s.lat_rad, s.lon_rad});
+    worst_pos = std::max(worst_pos, (Eigen::Vector3d(ne.north_m, ne.east_m, s.depth_m) - p).norm());
     worst_vel = std::max(worst_vel, (s.v_N_mps - v).norm());
     worst_heading = std::max(worst_heading, std::abs(wrap_pi(s.attitude.heading - heading_deg(x) * kDeg)));
     EXPECT_NEAR(s.attitude.roll, 5 * kDeg, 1e-9);
     EXPECT_NEAR(s.attitude.pitch, -2 * kDeg, 1e-9);
     EXPECT_TRUE(s.altitude_valid);
-    EXPECT_NEAR(s.altitude_m, 100 - s.p_N_m.z(), 1e-6);
+    EXPECT_NEAR(s.altitude_m, 100 - s.depth_m, 1e-6);
   }
   // 1 Hz records of a 60 m circle (1.4 deg of arc a record): millimetres in position, mm/s in velocity.
   EXPECT_LT(worst_pos, 0.005);

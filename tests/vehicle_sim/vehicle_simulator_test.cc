@@ -73,9 +73,10 @@ TEST(VehicleSimulator, InitialTruthIsTheStart) {
   VehicleSimulator sim(c, remus(), flat_seabed(100), 1);
   const TruthSample& t = sim.truth();
   EXPECT_EQ(t.stamp.count(), 0);
-  EXPECT_NEAR(t.p_N_m.x(), 100, 1e-9);
-  EXPECT_NEAR(t.p_N_m.y(), -50, 1e-9);
-  EXPECT_NEAR(t.p_N_m.z(), 20, 1e-9);
+  EXPECT_NEAR(sim.p_N_m().x(), 100, 1e-9);
+  EXPECT_NEAR(sim.p_N_m().y(), -50, 1e-9);
+  EXPECT_NEAR(sim.p_N_m().z(), 20, 1e-9);
+  EXPECT_EQ(t.depth_m, sim.p_N_m().z()) << "the truth's depth is CO's in the terrain frame";
   EXPECT_NEAR(t.attitude.heading, deg_to_rad(30), 1e-12);
   EXPECT_NEAR(t.v_B_mps.x(), 1.5, 1e-12);
   EXPECT_TRUE(t.altitude_valid);
@@ -115,9 +116,9 @@ TEST(VehicleSimulator, CrossCurrentIsRejectedByIntegralLos) {
     c.start.heading_deg = 90;
     VehicleSimulator sim(c, remus(), flat_seabed(100), 1);
     for (int i = 0; i < 40000; ++i) sim.step();
-    std::cout << "0.3 m/s cross current, integral gain " << kappa << ": cross-track " << sim.truth().p_N_m.x() << " m\n";
-    if (kappa > 0) EXPECT_LT(std::abs(sim.truth().p_N_m.x()), 0.5);
-    else EXPECT_GT(std::abs(sim.truth().p_N_m.x()), 1.0);  // plain LOS keeps an offset in a current
+    std::cout << "0.3 m/s cross current, integral gain " << kappa << ": cross-track " << sim.p_N_m().x() << " m\n";
+    if (kappa > 0) EXPECT_LT(std::abs(sim.p_N_m().x()), 0.5);
+    else EXPECT_GT(std::abs(sim.p_N_m().x()), 1.0);  // plain LOS keeps an offset in a current
   }
 }
 
@@ -131,22 +132,22 @@ TEST(VehicleSimulator, SteersOnTheBeliefSoNavigationErrorMovesTheTrueTrack) {
   const auto& frame = grid->frame();
   for (int k = 0; k < 600; ++k) {  // 60 s in macro steps of 0.1 s, nav 10 m north of the truth
     const TruthSample t = sim.truth();
-    const auto geo = frame.to_geodetic({t.p_N_m.x() + 10.0, t.p_N_m.y()});
+    const auto geo = frame.to_geodetic({sim.p_N_m().x() + 10.0, sim.p_N_m().y()});
     NavSample nav;
     nav.stamp = t.stamp;
     nav.lat_rad = geo.lat_rad;
     nav.lon_rad = geo.lon_rad;
-    nav.depth_m = t.p_N_m.z() - 2.0;  // believes 2 m shallower
+    nav.depth_m = sim.p_N_m().z() - 2.0;  // believes 2 m shallower
     nav.attitude = t.attitude;
     nav.v_N_mps = t.v_N_mps;
     sim.add_nav(nav);
     for (int i = 0; i < 10; ++i) sim.step();
   }
   EXPECT_TRUE(sim.has_nav());
-  std::cout << "nav 10 m north, 2 m shallow: true track north " << sim.truth().p_N_m.x() << " m, depth "
-            << sim.truth().p_N_m.z() << " m\n";
-  EXPECT_NEAR(sim.truth().p_N_m.x(), -10.0, 1.0);
-  EXPECT_NEAR(sim.truth().p_N_m.z(), 22.0, 0.5);
+  std::cout << "nav 10 m north, 2 m shallow: true track north " << sim.p_N_m().x() << " m, depth "
+            << sim.p_N_m().z() << " m\n";
+  EXPECT_NEAR(sim.p_N_m().x(), -10.0, 1.0);
+  EXPECT_NEAR(sim.p_N_m().z(), 22.0, 0.5);
 }
 
 TEST(VehicleSimulator, TerrainFollowingHoldsTheAltitude) {
@@ -198,10 +199,10 @@ TEST(VehicleSimulator, SeabedContactIsReportedAndTheHullStaysOnTheTerrain) {
   for (int i = 0; i < 20000; ++i) {
     const TruthSample& t = sim.step();
     contact = contact || t.seabed_contact;
-    worst = std::max(worst, t.p_N_m.z() + 0.0955 - *surface.depth_m(t.p_N_m.x(), t.p_N_m.y()));
+    worst = std::max(worst, sim.p_N_m().z() + 0.0955 - *surface.depth_m(sim.p_N_m().x(), sim.p_N_m().y()));
   }
   std::cout << "seamount run: " << sim.contact_onsets() << " contact onsets, deepest penetration of the hull "
-            << worst << " m, east " << sim.truth().p_N_m.y() << " m\n";
+            << worst << " m, east " << sim.p_N_m().y() << " m\n";
   EXPECT_TRUE(contact);
   EXPECT_GE(sim.contact_onsets(), 1);
   EXPECT_LT(worst, 0.05);  // no tunnelling: at most the contact solver's slop
@@ -232,9 +233,9 @@ TEST(VehicleSimulator, SteeredIntoAnIslandTheHullRecordsContactAndThePathIsFlagg
   SeabedSurface surface(grid);
   double worst = -1e9, closest = 1e9;
   for (int i = 0; i < 20000; ++i) {
-    const TruthSample& t = sim.step();
-    worst = std::max(worst, t.p_N_m.z() + 0.0955 - *surface.depth_m(t.p_N_m.x(), t.p_N_m.y()));
-    closest = std::min(closest, std::hypot(t.p_N_m.x(), t.p_N_m.y() - 300.0));
+    (void)sim.step();
+    worst = std::max(worst, sim.p_N_m().z() + 0.0955 - *surface.depth_m(sim.p_N_m().x(), sim.p_N_m().y()));
+    closest = std::min(closest, std::hypot(sim.p_N_m().x(), sim.p_N_m().y() - 300.0));
   }
   std::cout << "island run: " << sim.contact_onsets() << " contact onsets, closest to the island centre " << closest
             << " m (coast at 80 m), deepest penetration of the hull " << worst << " m\n";
@@ -257,7 +258,7 @@ TEST(VehicleSimulator, SameSeedSameTruthDifferentSeedDifferentNoise) {
     std::vector<double> out;
     for (int i = 0; i < 3000; ++i) {
       const TruthSample& t = sim.step();
-      out.insert(out.end(), {t.p_N_m.x(), t.p_N_m.y(), t.p_N_m.z(), t.attitude.roll, t.f_B_mps2.x(), t.altitude_m});
+      out.insert(out.end(), {sim.p_N_m().x(), sim.p_N_m().y(), sim.p_N_m().z(), t.attitude.roll, t.f_B_mps2.x(), t.altitude_m});
     }
     return out;
   };

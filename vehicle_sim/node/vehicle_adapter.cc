@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/terrain/terrain_config.h"
+#include "common/node/truth_message.h"
 #include "vehicle_sim/node/truth_messages.h"
 
 namespace terrlab::vehicle {
@@ -97,14 +98,14 @@ void VehicleAdapter::step(const dds::StepContext& step, const Inputs& in, Output
 void VehicleAdapter::step_trajectory(const dds::StepContext& step, Outputs& out) {
   const SimTime period(config_.vehicle.period_ns());
   while (next_ <= step.t && to_seconds(next_) <= trajectory_->end_s() + 1e-9) {
-    out.write(to_message(trajectory_->at(next_)));
+    out.write(node::to_vehicle_truth(trajectory_->at(next_)));
     next_ += period;
   }
 }
 
 void VehicleAdapter::step_dynamics(const dds::StepContext& step, const Inputs& in, Outputs& out) {
   if (step.step == 0) {
-    out.write(to_message(sim_->truth()));
+    out.write(node::to_vehicle_truth(sim_->truth()));
     return;
   }
   if (sim_->steers_on_nav()) {
@@ -116,11 +117,11 @@ void VehicleAdapter::step_dynamics(const dds::StepContext& step, const Inputs& i
   }
   while (sim_->time() < step.t) {
     const TruthSample& t = sim_->step();
-    out.write(to_message(t));
+    out.write(node::to_vehicle_truth(t));
     if (sim_->contact_onsets() > contacts_logged_) {
       contacts_logged_ = sim_->contact_onsets();
       spdlog::warn("{}: seabed contact at t = {:.2f} s (north {:.1f} m, east {:.1f} m, depth {:.2f} m)", name_,
-                   to_seconds(t.stamp), t.p_N_m.x(), t.p_N_m.y(), t.p_N_m.z());
+                   to_seconds(t.stamp), sim_->p_N_m().x(), sim_->p_N_m().y(), sim_->p_N_m().z());
     }
   }
 }
