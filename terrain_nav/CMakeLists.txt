@@ -3,6 +3,7 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: the health check's 
 terrlab_library(terrlab_nav
   SOURCES
     meas.cc
+    nav_interpolation.cc
     beam_model.cc
     estimator_config.cc
     estimator_keys.cc

@@ -1,4 +1,5 @@
-# common/core: crash reports, numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
+# common/core: crash reports, numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams,
+# the truth sample and interpolation between timed samples.
 # Pure: Eigen and GeographicLib only.
 terrlab_library(terrlab_core
   SOURCES
@@ -8,5 +9,7 @@ terrlab_library(terrlab_core
     random_stream.cc
     rotations.cc
     sim_time.cc
+    time_series.cc
+    truth_sample.cc
     wgs84.cc
   DEPS Eigen3::Eigen terrlab::geographiclib)

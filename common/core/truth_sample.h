@@ -3,11 +3,14 @@
 /// (idl/vehicle_truth.idl): what vehicle_sim produces and sensor_sim, ins_bridge and the referee take in.
 /// The message mapping is common/node/truth_message.h.
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "common/core/rotations.h"
 #include "common/core/sim_time.h"
+#include "common/core/time_series.h"
 
 namespace terrlab {
 
@@ -27,5 +30,24 @@ struct TruthSample {
   bool altitude_valid = false;                          ///< false where the seabed is outside the terrain
   bool seabed_contact = false;                          ///< the hull touches the seabed
 };
+
+/// The true pose at a time between two samples: position linear in (lat, lon, depth), the short way
+/// across ±π in longitude, attitude by quaternion slerp of R_N_B (time_series.h).
+struct TruthPose {
+  SimTime stamp{0};
+  double lat_rad = 0.0;
+  double lon_rad = 0.0;
+  double depth_m = 0.0;
+  Eigen::Quaterniond q_N_B = Eigen::Quaterniond::Identity();
+};
+
+/// The pose a fraction u of the way from a to b (a itself at u = 0), stamped t.
+TruthPose pose_between(const TruthSample& a, const TruthSample& b, double u, SimTime t);
+
+/// The pose at t over truth samples sorted by stamp (a vector or a deque); nothing outside their span.
+template <class Samples>
+std::optional<TruthPose> truth_pose_at(const Samples& truth, SimTime t) {
+  return value_at(truth, t, [](const TruthSample& s) { return s.stamp; }, pose_between);
+}
 
 }  // namespace terrlab

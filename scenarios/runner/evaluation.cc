@@ -10,19 +10,8 @@
 
 namespace terrlab::eval {
 
-std::optional<TruthSample> truth_at(const std::vector<TruthSample>& truth, int64_t t_ns) {
-  const SimTime t(t_ns);
-  if (truth.empty() || t < truth.front().stamp || t > truth.back().stamp) return std::nullopt;
-  auto hi = std::lower_bound(truth.begin(), truth.end(), t, [](const TruthSample& s, SimTime v) { return s.stamp < v; });
-  if (hi->stamp == t || hi == truth.begin()) return *hi;
-  const auto lo = hi - 1;
-  const double a = static_cast<double>((t - lo->stamp).count()) / static_cast<double>((hi->stamp - lo->stamp).count());
-  TruthSample s;
-  s.stamp = t;
-  s.lat_rad = lo->lat_rad + a * (hi->lat_rad - lo->lat_rad);
-  s.lon_rad = lo->lon_rad + a * (hi->lon_rad - lo->lon_rad);
-  s.depth_m = lo->depth_m + a * (hi->depth_m - lo->depth_m);
-  return s;
+std::optional<TruthPose> truth_at(const std::vector<TruthSample>& truth, int64_t t_ns) {
+  return truth_pose_at(truth, SimTime(t_ns));
 }
 
 std::vector<ErrorSample> errors_against_truth(const std::vector<TruthSample>& truth,

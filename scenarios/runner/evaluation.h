@@ -74,8 +74,9 @@ inline constexpr double kNees2High = 7.377758908227871;
 /// Chi-square(2) at 0.999: -2 ln 0.001.
 inline constexpr double kNees2P999 = 13.815510557964274;
 
-/// Truth linearly interpolated at t (samples sorted by time); nullopt outside the truth's time span.
-std::optional<TruthSample> truth_at(const std::vector<TruthSample>& truth, int64_t t_ns);
+/// The truth at t (truth_pose_at of common/core/truth_sample.h; samples sorted by time); nullopt outside
+/// the truth's time span.
+std::optional<TruthPose> truth_at(const std::vector<TruthSample>& truth, int64_t t_ns);
 
 /// Errors of every estimate that falls inside the truth's time span, using the WGS84 radii of curvature.
 std::vector<ErrorSample> errors_against_truth(const std::vector<TruthSample>& truth,

@@ -16,6 +16,7 @@
 #include "common/dds/endpoints.h"
 #include "scenarios/runner/ensemble_nees.h"
 #include "scenarios/runner/recorded_samples.h"
+#include "terrain_nav/nav_interpolation.h"
 #include "terrain_nav/node/nav_messages.h"
 #include "terrain_nav/node/node_config.h"
 #include "terrain_nav/terrain_navigator.h"
@@ -45,19 +46,6 @@ Recording replay_view(const RecordedRun& run, const std::vector<TruthSample>& tr
   return r;
 }
 
-/// The navigation solution at t as the terrain_nav node interpolates it (terrain_nav/node/ping_fusion.cc, nav_at).
-std::optional<nav::Nav> nav_at(const std::vector<nav::Nav>& navs, std::int64_t t) {
-  if (navs.empty() || t < navs.front().stamp_ns) return std::nullopt;
-  const auto it = std::lower_bound(navs.begin(), navs.end(), t, [](const nav::Nav& n, std::int64_t x) { return n.stamp_ns < x; });
-  if (it == navs.end()) {
-    nav::Nav n = navs.back();
-    n.stamp_ns = t;
-    return n;
-  }
-  if (it == navs.begin()) return nav::interpolate(*it, it + 1 != navs.end() ? *(it + 1) : *it, t);
-  return nav::interpolate(*(it - 1), *it, t);
-}
-
 /// The bound of one estimator along the recorded track; nullopt (with the reason logged) where it
 /// cannot be computed.
 std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& name, const nav::EstimatorConfig& config,
@@ -78,7 +66,7 @@ std::optional<std::vector<nav::PcrbEpoch>> estimator_bound(const std::string& na
       }
       ++next_nav;
     }
-    const auto n = nav_at(rec.nav, t);
+    const auto n = nav::nav_at(rec.nav, t);  // as the terrain_nav node interpolates it
     const auto sensor = rec.sensors.find(p.sensor());
     const auto truth = eval::truth_at(rec.truth, t);
     if (!n || sensor == rec.sensors.end() || !truth) continue;

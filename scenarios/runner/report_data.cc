@@ -15,6 +15,7 @@
 #include "common/terrain/map.h"
 #include "common/terrain/terrain_config.h"
 #include "terrain_nav/meas.h"
+#include "terrain_nav/nav_interpolation.h"
 #include "terrain_nav/node/nav_messages.h"
 #include "scenarios/runner/recorded_samples.h"
 
@@ -130,6 +131,9 @@ nav::Nav nav_of_truth(const msg::VehicleTruth& t) {
 void write_residuals(const fs::path& run_dir, const Recorded& rec, const terrain::Map& map) {
   std::map<std::string, std::vector<const msg::BathyPing*>> by_sensor;
   for (const auto& p : rec.pings) by_sensor[p.sensor()].push_back(&p);
+  std::vector<nav::Nav> navs;
+  navs.reserve(rec.nav.size());
+  for (const auto& n : rec.nav) navs.push_back(nav::from_message(n));
   for (const auto& [name, pings] : by_sensor) {
     auto info = rec.sensors.find(name);
     if (info == rec.sensors.end()) continue;  // no SensorInfo: the mounting is unknown
@@ -147,14 +151,7 @@ void write_residuals(const fs::path& run_dir, const Recorded& rec, const terrain
       const nav::Bat bat = nav::from_message(ping);
       const nav::Meas by_truth = nav::fuse_meas(nav_of_truth(rec.truth[static_cast<std::size_t>(it)]), bat, model);
       std::optional<nav::Meas> by_nav;
-      const auto in = at_or_before(rec.nav, t);
-      if (in >= 0) {
-        nav::Nav n = nav::from_message(rec.nav[static_cast<std::size_t>(in)]);
-        if (static_cast<std::size_t>(in) + 1 < rec.nav.size() && n.stamp_ns != t) {
-          n = nav::interpolate(n, nav::from_message(rec.nav[static_cast<std::size_t>(in) + 1]), t);
-        }
-        by_nav = nav::fuse_meas(n, bat, model);
-      }
+      if (const auto n = nav::nav_at(navs, t)) by_nav = nav::fuse_meas(*n, bat, model);  // as terrain_nav does
       // Beams of both Meas are the valid beams of the ping in the same order.
       for (std::size_t i = 0; i < by_truth.beams.size(); ++i) {
         auto residual = [&](const nav::Meas& m, double* std_m) {

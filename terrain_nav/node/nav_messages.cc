@@ -63,21 +63,6 @@ SensorModel sensor_model(const msg::SensorInfo& info, bool beams_in_sensor_frame
   return s;
 }
 
-Nav interpolate(const Nav& a, const Nav& b, std::int64_t t) {
-  if (b.stamp_ns == a.stamp_ns) return b;
-  const double f = std::clamp(static_cast<double>(t - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns), 0.0, 1.0);
-  auto lin = [f](double x, double y) { return x + f * (y - x); };
-  auto ang = [f](double x, double y) { return wrap_pi(x + f * wrap_pi(y - x)); };
-  Nav n = f < 0.5 ? a : b;  // stds and covariance of the nearer sample
-  n.stamp_ns = t;
-  n.lat_rad = lin(a.lat_rad, b.lat_rad);
-  n.lon_rad = a.lon_rad + f * wrap_pi(b.lon_rad - a.lon_rad);
-  n.depth_m = lin(a.depth_m, b.depth_m);
-  n.attitude = Euler{ang(a.attitude.roll, b.attitude.roll), ang(a.attitude.pitch, b.attitude.pitch),
-                     ang(a.attitude.heading, b.attitude.heading)};
-  return n;
-}
-
 msg::PositionFix to_message(const Fix& fix, const std::string& estimator, const std::string& source) {
   msg::PositionFix m;
   m.header().stamp_ns(fix.stamp_ns);

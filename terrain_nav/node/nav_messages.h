@@ -21,9 +21,6 @@ Bat from_message(const msg::BathyPing& p);
 /// (`misaligned_beams`); the calibrated misalignment is otherwise already in the angles.
 SensorModel sensor_model(const msg::SensorInfo& info, bool beams_in_sensor_frame = false);
 
-/// Nav at `stamp_ns` between two samples (linear; heading and angles by the shortest way).
-Nav interpolate(const Nav& a, const Nav& b, std::int64_t stamp_ns);
-
 msg::PositionFix to_message(const Fix& fix, const std::string& estimator, const std::string& source);
 msg::FilterSnapshot to_message(const Snapshot& snap, const Fix& fix, const std::string& estimator,
                                const terrain::Map& map, std::size_t max_particles);

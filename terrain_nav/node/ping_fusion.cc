@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "terrain_nav/nav_interpolation.h"
 #include "terrain_nav/node/nav_messages.h"
 
 namespace terrlab::nav {
@@ -29,16 +30,6 @@ void PingFusion::add_ping(Bat ping) {
   if (config_.uses_sensor(ping.sensor)) pending_.push_back(std::move(ping));
 }
 
-std::optional<Nav> PingFusion::nav_at(std::int64_t t) const {
-  if (navs_.empty() || t < navs_.front().stamp_ns) return std::nullopt;
-  for (std::size_t i = 1; i < navs_.size(); ++i) {
-    if (navs_[i].stamp_ns >= t) return interpolate(navs_[i - 1], navs_[i], t);
-  }
-  Nav n = navs_.back();
-  n.stamp_ns = t;
-  return n;
-}
-
 std::vector<FusedPing> PingFusion::fuse(std::int64_t t_prev_ns) {
   std::vector<FusedPing> out;
   while (!pending_.empty()) {
@@ -47,7 +38,7 @@ std::vector<FusedPing> PingFusion::fuse(std::int64_t t_prev_ns) {
     // Wait for the Nav after the ping, unless the navigation has gone quiet.
     if (!navs_.empty() && navs_.back().stamp_ns < t && t_prev_ns - navs_.back().stamp_ns < kMaxNavGapNs) break;
     ++counters_.pings;
-    const std::optional<Nav> nav = nav_at(t);
+    const std::optional<Nav> nav = nav_at(navs_, t);
     const auto sensor = sensors_.find(ping.sensor);
     if (!nav) {
       ++counters_.pings_without_nav;

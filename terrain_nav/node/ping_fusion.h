@@ -67,14 +67,10 @@ class PingFusion {
   const TerrainNavigator& navigator() const { return navigator_; }
   /// Pings held back, waiting for the Nav after them.
   std::size_t held_pings() const { return pending_.size(); }
-  /// Nav samples kept for interpolation.
+  /// Nav samples kept for interpolation (nav_interpolation.h).
   std::size_t kept_navs() const { return navs_.size(); }
 
  private:
-  /// The navigation at stamp t: interpolated between the samples around it, the latest as is after them,
-  /// nothing before the first.
-  std::optional<Nav> nav_at(std::int64_t t) const;
-
   EstimatorConfig config_;
   std::shared_ptr<const terrain::Map> map_;
   TerrainNavigator navigator_;

@@ -34,5 +34,6 @@ terrlab_test(terrain_nav_closed_loop_coupling_test SOURCES closed_loop_coupling_
 # The beam model against sensor_sim's own detections (the sensor it models).
 terrlab_test(terrain_nav_beam_model_test SOURCES beam_model_test.cc DEPS terrlab_nav_test_sim terrlab_sensor LABELS terrain_nav)
 # The node's step logic and adapter without DDS (terrain_nav/node/ping_fusion.h, nav_adapter.h).
+terrlab_test(terrain_nav_nav_interpolation_test SOURCES nav_interpolation_test.cc DEPS terrlab_nav LABELS terrain_nav)
 terrlab_test(terrain_nav_ping_fusion_test SOURCES ping_fusion_test.cc DEPS terrlab_nav_node terrlab_nav_test_sim LABELS terrain_nav)
 terrlab_test(terrain_nav_nav_adapter_test SOURCES nav_adapter_test.cc DEPS terrlab_nav_node terrlab_nav_sim_messages LABELS terrain_nav)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "terrain_nav/nav_interpolation.h"
 #include "terrain_nav/node/nav_messages.h"
 #include "terrain_nav/node/ping_fusion.h"
 #include "tests/terrain_nav/nav_sim.h"
@@ -67,7 +68,7 @@ TEST_F(PingFusionTest, PingWaitsForTheNavAfterItAndIsFusedAtTheInterpolatedNav) 
   // The same as the navigator given the navigation interpolated to the ping's stamp.
   TerrainNavigator reference(pmf_config(), world_.dtm_map);
   reference.navigation_sample(nav(0), nav(1));
-  const auto expected = reference.process(interpolate(nav(0), nav(1), ping(0).stamp_ns), ping(0), sensor_.model);
+  const auto expected = reference.process(*nav_at(std::vector<Nav>{nav(0), nav(1)}, ping(0).stamp_ns), ping(0), sensor_.model);
   ASSERT_TRUE(expected);
   EXPECT_EQ(fused[0].fix.lat_rad, expected->lat_rad);
   EXPECT_EQ(fused[0].fix.lon_rad, expected->lon_rad);
