@@ -6,6 +6,11 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <cpl_error.h>
+#include <gdal_alg.h>
 
 #include "common/terrain/terrain_error.h"
 
@@ -57,49 +62,35 @@ Grid grid_soundings(std::span<const Sounding> soundings, const LocalFrame& frame
   g.cols = std::max(2, static_cast<int>(cols_d));
   Grid grid(frame, g);
 
-  // Bucket the soundings by node cell so each node looks only at nearby buckets.
-  const int reach = static_cast<int>(std::ceil(radius / spec.spacing_m));
-  std::vector<std::vector<std::uint32_t>> buckets(g.node_count());
+  // GDAL's inverse distance to a power with a search radius: x east, y north, one value per pixel centre,
+  // so the extent reaches half a cell past the nodes; row 0 is ymin, the south edge, as in Grid.
+  std::vector<double> east(ne.size()), north(ne.size()), depth(ne.size());
   for (std::size_t i = 0; i < ne.size(); ++i) {
-    const int r = static_cast<int>(std::lround((ne[i].north_m - g.north0_m) / g.dnorth_m));
-    const int c = static_cast<int>(std::lround((ne[i].east_m - g.east0_m) / g.deast_m));
-    if (r >= -reach && r < g.rows + reach && c >= -reach && c < g.cols + reach) {
-      buckets[grid.index(std::clamp(r, 0, g.rows - 1), std::clamp(c, 0, g.cols - 1))].push_back(
-          static_cast<std::uint32_t>(i));
-    }
+    east[i] = ne[i].east_m;
+    north[i] = ne[i].north_m;
+    depth[i] = soundings[i].depth_m;
   }
-  const double r2max = radius * radius;
+  GDALGridInverseDistanceToAPowerNearestNeighborOptions idw{};
+  idw.nSizeOfStructure = sizeof(idw);
+  idw.dfPower = spec.idw_power;
+  idw.dfRadius = radius;
+  idw.dfSmoothing = 0.0;
+  idw.nMaxPoints = static_cast<GUInt32>(ne.size());  // every sounding within the radius
+  idw.nMinPoints = static_cast<GUInt32>(spec.min_soundings);
+  idw.dfNoDataValue = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> nodes(g.node_count());
+  const CPLErr err = GDALGridCreate(
+      GGA_InverseDistanceToAPowerNearestNeighbor, &idw, static_cast<GUInt32>(ne.size()), east.data(), north.data(),
+      depth.data(), g.east0_m - 0.5 * g.deast_m, g.east0_m + (g.cols - 0.5) * g.deast_m, g.north0_m - 0.5 * g.dnorth_m,
+      g.north0_m + (g.rows - 0.5) * g.dnorth_m, static_cast<GUInt32>(g.cols), static_cast<GUInt32>(g.rows),
+      GDT_Float64, nodes.data(), nullptr, nullptr);
+  if (err != CE_None) {
+    throw TerrainError(std::string("grid_soundings: GDALGridCreate failed: ") + CPLGetLastErrorMsg());
+  }
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
-      const NorthEast p = grid.node_position(r, c);
-      double wsum = 0.0;
-      double dsum = 0.0;
-      int count = 0;
-      bool exact = false;
-      double exact_depth = 0.0;
-      for (int br = std::max(0, r - reach - 1); br <= std::min(g.rows - 1, r + reach + 1) && !exact; ++br) {
-        for (int bc = std::max(0, c - reach - 1); bc <= std::min(g.cols - 1, c + reach + 1) && !exact; ++bc) {
-          for (const std::uint32_t i : buckets[grid.index(br, bc)]) {
-            const double d2 = (ne[i].north_m - p.north_m) * (ne[i].north_m - p.north_m) +
-                              (ne[i].east_m - p.east_m) * (ne[i].east_m - p.east_m);
-            if (d2 > r2max) continue;
-            if (d2 < 1e-12) {
-              exact = true;
-              exact_depth = soundings[i].depth_m;
-              break;
-            }
-            const double w = std::pow(d2, -0.5 * spec.idw_power);
-            wsum += w;
-            dsum += w * soundings[i].depth_m;
-            ++count;
-          }
-        }
-      }
-      if (exact) {
-        grid.set_depth_m(r, c, static_cast<float>(exact_depth));
-      } else if (count >= spec.min_soundings && wsum > 0.0) {
-        grid.set_depth_m(r, c, static_cast<float>(dsum / wsum));
-      }
+      const double d = nodes[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c)];
+      if (std::isfinite(d)) grid.set_depth_m(r, c, static_cast<float>(d));
     }
   }
   grid.set_uniform_node_std_m(static_cast<float>(spec.node_std_m));

@@ -32,10 +32,11 @@ struct SoundingGridSpec {
 /// Largest grid grid_soundings makes (10^8 nodes: 10 km x 10 km at 1 m, 400 MB of depths).
 inline constexpr double kMaxSoundingGridNodes = 1e8;
 
-/// Grid scattered soundings onto a regular N/E grid in `frame` by inverse-distance weighting
-/// within the search radius (a sounding on a node gives that node its depth exactly).
+/// Grid scattered soundings onto a regular N/E grid in `frame` by GDAL's inverse distance to a power
+/// over the soundings within the search radius (GDALGridCreate, GGA_InverseDistanceToAPowerNearestNeighbor;
+/// a sounding on a node gives that node its depth).
 /// Throws std::invalid_argument naming the bad field, when there are no soundings, or when the grid would
-/// have more than kMaxSoundingGridNodes nodes.
+/// have more than kMaxSoundingGridNodes nodes; TerrainError with GDAL's message when gridding fails.
 Grid grid_soundings(std::span<const Sounding> soundings, const LocalFrame& frame, const SoundingGridSpec& spec);
 
 /// Read "lon lat z" lines (WGS84 degrees; separated by spaces, tabs or commas; '#' starts a comment)

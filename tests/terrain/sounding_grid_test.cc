@@ -36,6 +36,50 @@ TEST(SoundingGrid, DenseSoundingsOfAPlaneGiveThePlane) {
   }
 }
 
+// GDALGridCreate does the gridding (issue 19): every node is the inverse-distance mean of the soundings
+// within the radius, or no data with fewer than min_soundings, as the hand-written gridding computed it.
+TEST(SoundingGrid, EveryNodeIsTheInverseDistanceMeanWithinTheRadius) {
+  std::mt19937_64 rng(7);
+  std::vector<Sounding> s;
+  std::vector<NorthEast> at;
+  for (int k = 0; k < 600; ++k) {
+    const NorthEast p{-200 + 400 * testing::uniform01(rng), -200 + 400 * testing::uniform01(rng)};
+    s.push_back({kFrame.to_geodetic(p), 50.0 + 20.0 * testing::uniform01(rng)});
+    at.push_back(kFrame.to_local(s.back().position));
+  }
+  SoundingGridSpec spec;
+  spec.spacing_m = 20.0;
+  spec.search_radius_m = 25.0;
+  spec.min_soundings = 3;
+  spec.idw_power = 1.5;
+  spec.bounds = NorthEastBounds{-200, 200, -200, 200};
+  const Grid g = grid_soundings(s, kFrame, spec);
+  int empty = 0;
+  for (int r = 0; r < g.rows(); ++r) {
+    for (int c = 0; c < g.cols(); ++c) {
+      const NorthEast p = g.node_position(r, c);
+      double wsum = 0, dsum = 0;
+      int n = 0;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const double d = std::hypot(at[i].north_m - p.north_m, at[i].east_m - p.east_m);
+        if (d > spec.search_radius_m) continue;
+        const double w = std::pow(d, -spec.idw_power);
+        wsum += w;
+        dsum += w * s[i].depth_m;
+        ++n;
+      }
+      if (n < spec.min_soundings) {
+        EXPECT_TRUE(std::isnan(g.depth_m(r, c))) << r << "," << c;
+        ++empty;
+      } else {
+        EXPECT_NEAR(g.depth_m(r, c), dsum / wsum, 2e-5) << r << "," << c;
+      }
+    }
+  }
+  EXPECT_GT(empty, 0) << "some nodes have too few soundings";
+  EXPECT_LT(empty, g.rows() * g.cols() / 4);
+}
+
 TEST(SoundingGrid, NodesFarFromSoundingsStayNoData) {
   std::vector<Sounding> s{{kFrame.to_geodetic({0, 0}), 50.0}, {kFrame.to_geodetic({200, 200}), 60.0}};
   SoundingGridSpec spec;
