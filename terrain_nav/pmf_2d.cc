@@ -46,11 +46,13 @@ Estimate Grid2dFilter::estimate(PointEstimate how) const {
   return e;
 }
 
-void Pmf2d::do_reset(const Prior& prior) {
-  f_.grid.layout(prior.mean_NE_m, config_.half_width_m, config_.cells);
+void Grid2dEstimator::start(const Prior& prior, double half_north_m, double half_east_m, int cells) {
+  f_.grid.layout(prior.mean_NE_m, half_north_m, half_east_m, cells);
   f_.grid.set_gaussian(prior.mean_NE_m, prior.cov_NE_m2);
   f_.bias_m = f_.bias_var_m2 = 0.0;
 }
+
+void Pmf2d::do_reset(const Prior& prior) { start(prior, config_.half_width_m, config_.half_width_m, config_.cells); }
 
 void Pmf2d::do_predict(const Eigen::Matrix3d& Q) { f_.grid.convolve(Q.topLeftCorner<2, 2>(), config_.convolution); }
 

@@ -24,21 +24,32 @@ struct Grid2dFilter {
   Estimate estimate(PointEstimate how) const;
 };
 
-class Pmf2d final : public Estimator {
+/// The Estimator face of a Grid2dFilter (snapshot, estimate, shift, a fresh grid from a prior); Pmf2d and
+/// Pmf2dAdaptive add how the grid is laid out and how it moves.
+class Grid2dEstimator : public Estimator {
  public:
-  explicit Pmf2d(EstimatorConfig config) : Estimator(std::move(config)) {}
   Snapshot snapshot() const override { return f_.grid.snapshot(); }
   const PointMassGrid& grid() const { return f_.grid; }
+
+ protected:
+  explicit Grid2dEstimator(EstimatorConfig config) : Estimator(std::move(config)) {}
+  /// A grid of `cells` x `cells` over the prior's mean +- half widths, holding its Gaussian; no bias yet.
+  void start(const Prior& prior, double half_north_m, double half_east_m, int cells);
+  Estimate do_estimate() const override { return f_.estimate(config_.estimate); }
+  void do_shift(const Eigen::Vector2d& d) override { f_.grid.translate(d); }
+
+  Grid2dFilter f_;
+};
+
+/// The fixed grid: config.cells over +- half_width_m, following the mean by whole cells.
+class Pmf2d final : public Grid2dEstimator {
+ public:
+  explicit Pmf2d(EstimatorConfig config) : Grid2dEstimator(std::move(config)) {}
 
  protected:
   void do_reset(const Prior& prior) override;
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
-  Estimate do_estimate() const override { return f_.estimate(config_.estimate); }
-  void do_shift(const Eigen::Vector2d& d) override { f_.grid.translate(d); }
-
- private:
-  Grid2dFilter f_;
 };
 
 /// The bias estimate of a grid: the PDF-weighted level and its variance (spread + measurement).

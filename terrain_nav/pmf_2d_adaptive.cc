@@ -9,9 +9,7 @@ namespace terrlab::nav {
 void Pmf2dAdaptive::do_reset(const Prior& prior) {
   const double hn = std::min(config_.half_width_m, config_.adaptive_sigma_span * std::sqrt(prior.cov_NE_m2(0, 0)));
   const double he = std::min(config_.half_width_m, config_.adaptive_sigma_span * std::sqrt(prior.cov_NE_m2(1, 1)));
-  f_.grid.layout(prior.mean_NE_m, hn, he, config_.adaptive_cells);
-  f_.grid.set_gaussian(prior.mean_NE_m, prior.cov_NE_m2);
-  f_.bias_m = f_.bias_var_m2 = 0.0;
+  start(prior, hn, he, config_.adaptive_cells);
 }
 
 void Pmf2dAdaptive::adapt() {

@@ -8,22 +8,17 @@
 
 namespace terrlab::nav {
 
-class Pmf2dAdaptive final : public Estimator {
+class Pmf2dAdaptive final : public Grid2dEstimator {
  public:
-  explicit Pmf2dAdaptive(EstimatorConfig config) : Estimator(std::move(config)) {}
-  Snapshot snapshot() const override { return f_.grid.snapshot(); }
-  const PointMassGrid& grid() const { return f_.grid; }
+  explicit Pmf2dAdaptive(EstimatorConfig config) : Grid2dEstimator(std::move(config)) {}
 
  protected:
   void do_reset(const Prior& prior) override;
   void do_predict(const Eigen::Matrix3d& Q) override;
   UpdateReport do_update(const Meas& meas, const terrain::Map& map) override;
-  Estimate do_estimate() const override { return f_.estimate(config_.estimate); }
-  void do_shift(const Eigen::Vector2d& d) override { f_.grid.translate(d); }
 
  private:
   void adapt();
-  Grid2dFilter f_;
 };
 
 }  // namespace terrlab::nav
