@@ -52,15 +52,8 @@ void fold_weights(Patch& w, const std::array<std::array<bool, 4>, 4>& col_filled
 
 MapSample BicubicMap::sample(double fi, double fj, MapFields fields) const {
   const GridView& g = view();
-  if (!(fi >= -kEdgeCells && fi <= g.rows - 1 + kEdgeCells && fj >= -kEdgeCells && fj <= g.cols - 1 + kEdgeCells)) {
-    return make(MapStatus::kOutside);
-  }
-  fi = std::clamp(fi, 0.0, g.rows - 1.0);
-  fj = std::clamp(fj, 0.0, g.cols - 1.0);
-  const int i0 = std::min(static_cast<int>(fi), g.rows - 2);
-  const int j0 = std::min(static_cast<int>(fj), g.cols - 2);
-  const double s = fi - i0;
-  const double t = fj - j0;
+  if (!within_nodes(fi, fj)) return make(MapStatus::kOutside);
+  const auto [i0, j0, s, t] = cell_of(fi, fj);
 
   auto node_index = [&](int r, int c) {
     return static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c);

@@ -108,15 +108,8 @@ void dispatch_std_layout(const GridView& g, double edge, const NorthEast& c, con
 
 MapSample BilinearMap::sample(double fi, double fj, MapFields fields) const {
   const GridView& g = view();
-  if (!(fi >= -kEdgeCells && fi <= g.rows - 1 + kEdgeCells && fj >= -kEdgeCells && fj <= g.cols - 1 + kEdgeCells)) {
-    return make(MapStatus::kOutside);
-  }
-  fi = std::clamp(fi, 0.0, g.rows - 1.0);
-  fj = std::clamp(fj, 0.0, g.cols - 1.0);
-  const int i0 = std::min(static_cast<int>(fi), g.rows - 2);
-  const int j0 = std::min(static_cast<int>(fj), g.cols - 2);
-  const double s = fi - i0;
-  const double t = fj - j0;
+  if (!within_nodes(fi, fj)) return make(MapStatus::kOutside);
+  const auto [i0, j0, s, t] = cell_of(fi, fj);
   const std::size_t k00 = static_cast<std::size_t>(i0) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(j0);
   const std::size_t k10 = k00 + static_cast<std::size_t>(g.cols);
   const double h00 = g.depth_m[k00];
@@ -125,14 +118,8 @@ MapSample BilinearMap::sample(double fi, double fj, MapFields fields) const {
   const double h11 = g.depth_m[k10 + 1];
   const double d0 = h00 + t * (h01 - h00);
   const double d1 = h10 + t * (h11 - h10);
-  const double depth = d0 + s * (d1 - d0);
-  if (std::isnan(depth)) {
-    return make(MapStatus::kNoData);
-  }
-  MapSample out = make(MapStatus::kOk);
-  if (has(fields, MapFields::kDepth)) {
-    out.depth_m = depth;
-  }
+  MapSample out = with_depth(d0 + s * (d1 - d0), fields);
+  if (!out.ok()) return out;
   if (has(fields, MapFields::kStd)) {
     const double var = bilinear_variance(s, t, g.std_at(k00), g.std_at(k00 + 1), g.std_at(k10), g.std_at(k10 + 1), g.rho);
     out.std_m = std::sqrt(var + g.interp_var_m2);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -121,6 +122,37 @@ class GridMapBase : public Map {
     MapSample s;
     s.status = status;
     return s;
+  }
+
+  /// Whether fractional indices (fi, fj) lie within the node extent, kEdgeCells of round-off allowed.
+  bool within_nodes(double fi, double fj) const {
+    return fi >= -kEdgeCells && fi <= view_.rows - 1 + kEdgeCells && fj >= -kEdgeCells &&
+           fj <= view_.cols - 1 + kEdgeCells;
+  }
+
+  /// The cell (i0, j0)..(i0 + 1, j0 + 1) of a point within the node extent (the last cell for points on the
+  /// far edges) and the point's fractions s (north) and t (east) in it.
+  struct Cell {
+    int i0 = 0, j0 = 0;
+    double s = 0.0, t = 0.0;
+  };
+  Cell cell_of(double fi, double fj) const {
+    fi = std::clamp(fi, 0.0, view_.rows - 1.0);
+    fj = std::clamp(fj, 0.0, view_.cols - 1.0);
+    Cell c;
+    c.i0 = std::min(static_cast<int>(fi), view_.rows - 2);
+    c.j0 = std::min(static_cast<int>(fj), view_.cols - 2);
+    c.s = fi - c.i0;
+    c.t = fj - c.j0;
+    return c;
+  }
+
+  /// kNoData for a NaN depth, else kOk holding the depth when `fields` asks for it.
+  static MapSample with_depth(double depth, MapFields fields) {
+    if (std::isnan(depth)) return make(MapStatus::kNoData);
+    MapSample out = make(MapStatus::kOk);
+    if (has(fields, MapFields::kDepth)) out.depth_m = depth;
+    return out;
   }
 
  private:

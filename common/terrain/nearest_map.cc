@@ -28,20 +28,12 @@ double node_slope(const float* values, std::ptrdiff_t stride, int k, int n, doub
 
 MapSample NearestMap::sample(double fi, double fj, MapFields fields) const {
   const GridView& g = view();
-  if (!(fi >= -kEdgeCells && fi <= g.rows - 1 + kEdgeCells && fj >= -kEdgeCells && fj <= g.cols - 1 + kEdgeCells)) {
-    return make(MapStatus::kOutside);
-  }
+  if (!within_nodes(fi, fj)) return make(MapStatus::kOutside);
   const int i = std::clamp(static_cast<int>(std::lround(fi)), 0, g.rows - 1);
   const int j = std::clamp(static_cast<int>(std::lround(fj)), 0, g.cols - 1);
   const std::size_t k = static_cast<std::size_t>(i) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(j);
-  const double depth = g.depth_m[k];
-  if (std::isnan(depth)) {
-    return make(MapStatus::kNoData);
-  }
-  MapSample out = make(MapStatus::kOk);
-  if (has(fields, MapFields::kDepth)) {
-    out.depth_m = depth;
-  }
+  MapSample out = with_depth(g.depth_m[k], fields);
+  if (!out.ok()) return out;
   if (has(fields, MapFields::kStd)) {
     const double sd = g.std_at(k);
     out.std_m = std::sqrt(sd * sd + g.interp_var_m2);
