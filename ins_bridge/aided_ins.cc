@@ -55,13 +55,13 @@ NavOutput nav_output(SimTime t, const NavState& x, const ErrorCov& P) {
 }
 
 AidedIns::AidedIns(const AidedInsOptions& options, std::uint64_t seed)
-    : options_(options),
+    : EpochNavModel(options.history_s),
+      options_(options),
       noise_(EskfNoise::from(options.imu)),
       imu_errors_(options.imu, seed),
       sensors_(options.dvl, options.depth, options.heading, options.gnss, seed),
       initial_stream_(seed, "ins/initial"),
-      imu_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / options.imu_rate_hz))),
-      history_(options.history_s) {
+      imu_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / options.imu_rate_hz))) {
   if (!(options.imu_rate_hz > 0) || imu_period_ns_ <= 0) throw std::invalid_argument("imu_rate_hz must be > 0");
   if (!(options.gate_probability > 0 && options.gate_probability < 1)) {
     throw std::invalid_argument("gate_probability must be in (0, 1)");
@@ -69,7 +69,7 @@ AidedIns::AidedIns(const AidedInsOptions& options, std::uint64_t seed)
 }
 
 void AidedIns::add_truth(const TruthSample& truth) {
-  if (!started_) {
+  if (history_.empty()) {
     Epoch e;
     e.t = truth.stamp;
     e.x = nav_state_from_truth(truth);
@@ -91,7 +91,6 @@ void AidedIns::add_truth(const TruthSample& truth) {
     if (options_.filter_enabled) apply_measurements(e);
     history_.push(std::move(e));
     last_truth_ = truth;
-    started_ = true;
     return;
   }
   if (truth.stamp <= last_truth_.stamp) return;
@@ -192,16 +191,7 @@ UpdateResult AidedIns::apply_fix(Epoch& e, const PositionFixSample& fix, double 
 }
 
 FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
-  FixMeasurement m;
-  const FixOutcome check = fix_measurement(fix, m);
-  if (check != FixOutcome::kAccepted) {
-    counts_.count(check, 0);
-    return check;
-  }
-  if (!started_ || fix.t > history_.latest().t) {
-    pending_.hold(fix);
-    return FixOutcome::kPending;
-  }
+  if (const auto outcome = screen(fix)) return *outcome;
   return fuse(fix);
 }
 
@@ -221,14 +211,6 @@ FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
   }
   counts_.count(o, last_nis_, dof);
   return o;
-}
-
-bool AidedIns::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
-
-std::optional<NavOutput> AidedIns::nav_at(SimTime t) const {
-  const Epoch* e = history_.find(t);
-  if (!e) return std::nullopt;
-  return output(*e);
 }
 
 std::optional<NavOutput> AidedIns::predict(SimTime t) const {

@@ -18,10 +18,9 @@
 #include <vector>
 
 #include "ins_bridge/aiding_sensors.h"
-#include "ins_bridge/epoch_history.h"
+#include "ins_bridge/epoch_nav_model.h"
 #include "ins_bridge/eskf.h"
 #include "ins_bridge/imu_simulator.h"
-#include "ins_bridge/nav_model.h"
 
 namespace terrlab::ins {
 
@@ -49,19 +48,27 @@ struct AidedInsOptions {
   bool filter_enabled = true;        ///< false: free inertial (no ESKF updates; P still propagated)
 };
 
-class AidedIns final : public NavModel {
+/// A navigation epoch of AidedIns: the IMU increment that led to it, its aiding measurements, the fixes
+/// fused there, and the state and covariance after them.
+struct StrapdownEpoch {
+  SimTime t{0};
+  ImuIncrement imu;
+  std::vector<AidingMeasurement> measurements;
+  std::vector<PositionFixSample> fixes;
+  NavState x;
+  ErrorCov P;
+};
+
+class AidedIns final : public EpochNavModel<StrapdownEpoch> {
  public:
   /// Throws std::invalid_argument for IMU parameters out of range, non-positive rates or history_s.
   AidedIns(const AidedInsOptions& options, std::uint64_t seed);
 
   void add_truth(const TruthSample& truth) override;
   FixOutcome add_fix(const PositionFixSample& fix) override;
-  std::optional<NavOutput> nav_at(SimTime t) const override;
   /// Holds the latest IMU increment's rates (bias-compensated) through the strapdown and the covariance
   /// prediction; before the second epoch, constant velocity.
   std::optional<NavOutput> predict(SimTime t) const override;
-  bool is_epoch(SimTime t) const override;
-  const FixCounts& fix_counts() const override { return counts_; }
 
   /// The latest epoch (throws std::logic_error before the first truth sample).
   const NavState& state() const;
@@ -74,14 +81,7 @@ class AidedIns final : public NavModel {
   double last_nis() const { return last_nis_; }
 
  private:
-  struct Epoch {
-    SimTime t{0};
-    ImuIncrement imu;
-    std::vector<AidingMeasurement> measurements;
-    std::vector<PositionFixSample> fixes;
-    NavState x;
-    ErrorCov P;
-  };
+  using Epoch = StrapdownEpoch;
   void propagate(const Epoch& prev, Epoch& next) const;
   void apply_measurements(Epoch& e) const;
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
@@ -89,7 +89,7 @@ class AidedIns final : public NavModel {
   UpdateResult apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, int* dof = nullptr) const;
   /// Fuses a checked fix at its epoch and counts the outcome.
   FixOutcome fuse(const PositionFixSample& fix);
-  NavOutput output(const Epoch& e) const;
+  NavOutput output(const Epoch& e) const override;
 
   AidedInsOptions options_;
   EskfNoise noise_;
@@ -97,11 +97,7 @@ class AidedIns final : public NavModel {
   AidingSensors sensors_;
   RandomStream initial_stream_;
   std::int64_t imu_period_ns_;
-  EpochHistory<Epoch> history_;
   TruthSample last_truth_;
-  bool started_ = false;
-  PendingFixes pending_;
-  FixCounts counts_;
   double last_nis_ = 0;
 };
 

@@ -17,7 +17,7 @@
 namespace terrlab::ins {
 
 BiasModel::BiasModel(const BiasModelOptions& o, std::uint64_t seed)
-    : options_(o), walk_stream_(seed, "ins/bias/random_walk"), history_(o.history_s) {
+    : EpochNavModel(o.history_s), options_(o), walk_stream_(seed, "ins/bias/random_walk") {
   for (double v : {o.random_walk_m_per_sqrt_s, o.heading_std_rad, o.surge_scale_std, o.depth_std_m, o.initial_std_m}) {
     if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("bias model: standard deviations must be >= 0");
   }
@@ -128,16 +128,7 @@ bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_pr
 }
 
 FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
-  FixMeasurement m;
-  const FixOutcome check = fix_measurement(fix, m);
-  if (check != FixOutcome::kAccepted) {
-    counts_.count(check, 0);
-    return check;
-  }
-  if (history_.empty() || fix.t > history_.latest().t) {
-    pending_.hold(fix);
-    return FixOutcome::kPending;
-  }
+  if (const auto outcome = screen(fix)) return *outcome;
   const auto j = history_.index_of(fix.t);
   if (!j) {
     counts_.count(FixOutcome::kRejectedTooOld, 0);
@@ -153,14 +144,6 @@ FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
   history_.repropagate_after(*j, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); });
   counts_.count(FixOutcome::kAccepted, nis, dof);
   return FixOutcome::kAccepted;
-}
-
-bool BiasModel::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
-
-std::optional<NavOutput> BiasModel::nav_at(SimTime t) const {
-  const Epoch* e = history_.find(t);
-  if (!e) return std::nullopt;
-  return output(*e);
 }
 
 std::optional<NavOutput> BiasModel::predict(SimTime t) const {

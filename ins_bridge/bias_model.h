@@ -18,8 +18,7 @@
 #include <Eigen/Core>
 
 #include "common/core/random_stream.h"
-#include "ins_bridge/epoch_history.h"
-#include "ins_bridge/nav_model.h"
+#include "ins_bridge/epoch_nav_model.h"
 
 namespace terrlab::ins {
 
@@ -36,44 +35,41 @@ struct BiasModelOptions {
   double history_s = 30;
 };
 
-class BiasModel final : public NavModel {
+/// A navigation epoch of BiasModel: the truth it dead-reckons from, the random-walk draw over the interval
+/// before it, the fixes fused there, and the estimate and covariance after them.
+struct DeadReckoningEpoch {
+  SimTime t{0};
+  TruthSample truth;
+  Eigen::Vector2d walk_m = Eigen::Vector2d::Zero();  ///< random-walk draw over the interval
+  std::vector<PositionFixSample> fixes;
+  double lat = 0, lon = 0;        ///< dead-reckoned position
+  double heading_bias_est = 0;    ///< ψ̂
+  double scale_est = 0;           ///< ŝ
+  Eigen::Vector2d v_NE = Eigen::Vector2d::Zero();  ///< dead-reckoned velocity
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();     ///< of e = [δN, δE, ψ_b − ψ̂, s − ŝ]
+};
+
+class BiasModel final : public EpochNavModel<DeadReckoningEpoch> {
  public:
   /// Throws std::invalid_argument for negative standard deviations, a gate outside (0, 1) or history_s <= 0.
   BiasModel(const BiasModelOptions& options, std::uint64_t seed);
 
   void add_truth(const TruthSample& truth) override;
   FixOutcome add_fix(const PositionFixSample& fix) override;
-  std::optional<NavOutput> nav_at(SimTime t) const override;
   /// Dead-reckons the latest velocity (and grows the covariance) up to t.
   std::optional<NavOutput> predict(SimTime t) const override;
-  bool is_epoch(SimTime t) const override;
-  const FixCounts& fix_counts() const override { return counts_; }
   NavOutput latest() const;
 
  private:
-  using Cov4 = Eigen::Matrix4d;
-  struct Epoch {
-    SimTime t{0};
-    TruthSample truth;
-    Eigen::Vector2d walk_m = Eigen::Vector2d::Zero();  ///< random-walk draw over the interval
-    std::vector<PositionFixSample> fixes;
-    double lat = 0, lon = 0;        ///< dead-reckoned position
-    double heading_bias_est = 0;    ///< ψ̂
-    double scale_est = 0;           ///< ŝ
-    Eigen::Vector2d v_NE = Eigen::Vector2d::Zero();  ///< dead-reckoned velocity
-    Cov4 P = Cov4::Zero();
-  };
+  using Epoch = DeadReckoningEpoch;
   void propagate(const Epoch& prev, Epoch& next) const;
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
   bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof = nullptr) const;
-  NavOutput output(const Epoch& e) const;
+  NavOutput output(const Epoch& e) const override;
   Eigen::Vector2d dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est, double scale_est) const;
 
   BiasModelOptions options_;
   RandomStream walk_stream_;
-  EpochHistory<Epoch> history_;
-  PendingFixes pending_;
-  FixCounts counts_;
 };
 
 }  // namespace terrlab::ins

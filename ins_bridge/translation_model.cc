@@ -9,7 +9,7 @@
 
 namespace terrlab::ins {
 
-TranslationModel::TranslationModel(const TranslationOptions& o) : options_(o), history_(o.history_s) {
+TranslationModel::TranslationModel(const TranslationOptions& o) : EpochNavModel(o.history_s), options_(o) {
   for (double v : {o.north_m, o.east_m, o.down_m}) {
     if (!std::isfinite(v)) throw std::invalid_argument("translation model: the translation must be finite");
   }
@@ -46,14 +46,6 @@ NavOutput TranslationModel::translated(const TruthSample& truth) const {
   o.v_N_mps = truth.v_N_mps;
   o.fixes_rejected = counts_.rejected();
   return o;
-}
-
-bool TranslationModel::is_epoch(SimTime t) const { return history_.find(t) != nullptr; }
-
-std::optional<NavOutput> TranslationModel::nav_at(SimTime t) const {
-  const Epoch* e = history_.find(t);
-  if (!e) return std::nullopt;
-  return translated(e->truth);
 }
 
 std::optional<NavOutput> TranslationModel::predict(SimTime t) const {

@@ -8,8 +8,7 @@
 
 #include <cstdint>
 
-#include "ins_bridge/epoch_history.h"
-#include "ins_bridge/nav_model.h"
+#include "ins_bridge/epoch_nav_model.h"
 
 namespace terrlab::ins {
 
@@ -21,7 +20,13 @@ struct TranslationOptions {
   double history_s = 30;
 };
 
-class TranslationModel final : public NavModel {
+/// A navigation epoch of TranslationModel: a truth sample as received.
+struct TruthEpoch {
+  SimTime t{0};
+  TruthSample truth;
+};
+
+class TranslationModel final : public EpochNavModel<TruthEpoch> {
  public:
   /// Throws std::invalid_argument for non-finite values, negative standard deviations or history_s <= 0.
   explicit TranslationModel(const TranslationOptions& options);
@@ -29,23 +34,14 @@ class TranslationModel final : public NavModel {
   void add_truth(const TruthSample& truth) override;
   /// Counted as rejected: there is no filter to fuse it into.
   FixOutcome add_fix(const PositionFixSample& fix) override;
-  std::optional<NavOutput> nav_at(SimTime t) const override;
   /// The latest truth moved on by its velocity to t, then translated.
   std::optional<NavOutput> predict(SimTime t) const override;
-  bool is_epoch(SimTime t) const override;
-  const FixCounts& fix_counts() const override { return counts_; }
 
  private:
-  /// A navigation epoch: a truth sample as received.
-  struct Epoch {
-    SimTime t{0};
-    TruthSample truth;
-  };
+  NavOutput output(const TruthEpoch& e) const override { return translated(e.truth); }
   NavOutput translated(const TruthSample& truth) const;
 
   TranslationOptions options_;
-  EpochHistory<Epoch> history_;
-  FixCounts counts_;
 };
 
 }  // namespace terrlab::ins

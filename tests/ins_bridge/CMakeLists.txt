@@ -13,6 +13,7 @@ terrlab_test(ins_depth_formula_test SOURCES depth_formula_test.cc DEPS terrlab_d
 terrlab_test(ins_imu_errors_test SOURCES imu_errors_test.cc DEPS terrlab_ins LABELS ins_bridge)
 terrlab_test(ins_bias_model_test SOURCES bias_model_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_epoch_history_test SOURCES epoch_history_test.cc DEPS terrlab_ins LABELS ins_bridge)
+terrlab_test(ins_epoch_nav_model_test SOURCES epoch_nav_model_test.cc DEPS terrlab_ins LABELS ins_bridge)
 terrlab_test(ins_translation_model_test SOURCES translation_model_test.cc DEPS terrlab_ins_test_trajectory LABELS ins_bridge)
 terrlab_test(ins_external_nav_test SOURCES external_nav_test.cc DEPS terrlab_ins LABELS ins_bridge)
 terrlab_test(ins_config_test SOURCES ins_config_test.cc DEPS terrlab_ins LABELS ins_bridge)
