@@ -52,21 +52,42 @@ std::vector<NorthEast> centres(int n) {
   return c;
 }
 
-template <class M>
-void offsets_benchmark(benchmark::State& state, bool per_node_std) {
-  const M map(bench_grid(per_node_std), MapErrorModel{0.3, 0.0});
-  const int side = static_cast<int>(state.range(0));
-  // PMF window: side x side cells at 2.5 m (the DTM is at 2 m), around each centre.
-  const OffsetGrid og{-1.25 * side, -1.25 * side, 2.5, 2.5, side, side};
+/// PMF window: side x side cells at 2.5 m (the DTM is at 2 m), around each centre.
+OffsetGrid pmf_window(int side) { return OffsetGrid{-1.25 * side, -1.25 * side, 2.5, 2.5, side, side}; }
+
+/// query_offsets of `og` around successive centres, items = lattice points.
+void run_offsets(benchmark::State& state, const Map& map, const OffsetGrid& og, MapFields fields) {
   const std::vector<NorthEast> cs = centres(256);
   MapSamples out;
   std::size_t k = 0;
   for (auto _ : state) {
-    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kAll, out);
+    map.query_offsets(cs[k++ % cs.size()], og, fields, out);
     benchmark::DoNotOptimize(out.depth_m.data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+}
+
+/// query_batch of 16384 random points within +- half_m of the centre, items = points.
+void run_scattered(benchmark::State& state, const Map& map, double half_m) {
+  std::mt19937_64 rng(10);
+  std::vector<NorthEast> points(16384);
+  for (auto& p : points) {
+    p = {-half_m + 2 * half_m * static_cast<double>(rng() >> 11) * 0x1.0p-53,
+         -half_m + 2 * half_m * static_cast<double>(rng() >> 11) * 0x1.0p-53};
+  }
+  MapSamples out;
+  for (auto _ : state) {
+    map.query_batch(points, MapFields::kAll, out);
+    benchmark::DoNotOptimize(out.depth_m.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(points.size()));
+}
+
+template <class M>
+void offsets_benchmark(benchmark::State& state, bool per_node_std) {
+  const M map(bench_grid(per_node_std), MapErrorModel{0.3, 0.0});
+  run_offsets(state, map, pmf_window(static_cast<int>(state.range(0))), MapFields::kAll);
 }
 
 void BM_BilinearOffsets_UniformStd(benchmark::State& s) { offsets_benchmark<BilinearMap>(s, false); }
@@ -79,19 +100,7 @@ BENCHMARK(BM_NearestOffsets)->Arg(128);
 BENCHMARK(BM_BicubicOffsets)->Arg(128);
 
 void BM_BilinearScatteredBatch(benchmark::State& state) {
-  const BilinearMap map(bench_grid(false), MapErrorModel{0.3, 0.0});
-  std::mt19937_64 rng(10);
-  std::vector<NorthEast> points(16384);
-  for (auto& p : points) {
-    p = {-1990.0 + 3980.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53,
-         -1990.0 + 3980.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53};
-  }
-  MapSamples out;
-  for (auto _ : state) {
-    map.query_batch(points, MapFields::kAll, out);
-    benchmark::DoNotOptimize(out.depth_m.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(points.size()));
+  run_scattered(state, BilinearMap(bench_grid(false), MapErrorModel{0.3, 0.0}), 1990.0);
 }
 BENCHMARK(BM_BilinearScatteredBatch);
 
@@ -134,67 +143,23 @@ const Map& native_bench_map() {
 }
 
 void BM_NativeBilinearOffsets(benchmark::State& state) {
-  const Map& map = native_bench_map();
-  const int side = static_cast<int>(state.range(0));
-  const OffsetGrid og{-1.25 * side, -1.25 * side, 2.5, 2.5, side, side};
-  const std::vector<NorthEast> cs = centres(256);
-  MapSamples out;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kAll, out);
-    benchmark::DoNotOptimize(out.depth_m.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+  run_offsets(state, native_bench_map(), pmf_window(static_cast<int>(state.range(0))), MapFields::kAll);
 }
 BENCHMARK(BM_NativeBilinearOffsets)->Arg(128);
 
 void BM_NativeBilinearOffsetsDepthStd(benchmark::State& state) {
   // What the PMF's lattice lookup asks (depth and std, no gradient).
-  const Map& map = native_bench_map();
-  const OffsetGrid og{-160.0, -160.0, 2.5, 2.5, 128, 128};
-  const std::vector<NorthEast> cs = centres(256);
-  MapSamples out;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kDepth | MapFields::kStd, out);
-    benchmark::DoNotOptimize(out.depth_m.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+  run_offsets(state, native_bench_map(), pmf_window(128), MapFields::kDepth | MapFields::kStd);
 }
 BENCHMARK(BM_NativeBilinearOffsetsDepthStd);
 
 void BM_BilinearOffsetsDepthStd(benchmark::State& state) {
-  const BilinearMap map(bench_grid(false), MapErrorModel{0.3, 0.0});
-  const OffsetGrid og{-160.0, -160.0, 2.5, 2.5, 128, 128};
-  const std::vector<NorthEast> cs = centres(256);
-  MapSamples out;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    map.query_offsets(cs[k++ % cs.size()], og, MapFields::kDepth | MapFields::kStd, out);
-    benchmark::DoNotOptimize(out.depth_m.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(og.size()));
+  run_offsets(state, BilinearMap(bench_grid(false), MapErrorModel{0.3, 0.0}), pmf_window(128),
+              MapFields::kDepth | MapFields::kStd);
 }
 BENCHMARK(BM_BilinearOffsetsDepthStd);
 
-void BM_NativeBilinearScatteredBatch(benchmark::State& state) {
-  const Map& map = native_bench_map();
-  std::mt19937_64 rng(10);
-  std::vector<NorthEast> points(16384);
-  for (auto& p : points) {
-    p = {-1900.0 + 3800.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53,
-         -1900.0 + 3800.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53};
-  }
-  MapSamples out;
-  for (auto _ : state) {
-    map.query_batch(points, MapFields::kAll, out);
-    benchmark::DoNotOptimize(out.depth_m.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(points.size()));
-}
+void BM_NativeBilinearScatteredBatch(benchmark::State& state) { run_scattered(state, native_bench_map(), 1900.0); }
 BENCHMARK(BM_NativeBilinearScatteredBatch);
 
 }  // namespace
