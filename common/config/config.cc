@@ -1,6 +1,7 @@
 #include "common/config/config.h"
 
 #include "common/config/key_table.h"
+#include "common/core/text_file.h"
 
 #include <algorithm>
 #include <charconv>
@@ -489,15 +490,13 @@ Document Document::from_file(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) {
     throw Error(file.string() + ": cannot read file: is a directory");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  const std::optional<std::string> text = read_text_file(file);
+  if (!text) {
     throw Error(file.string() + ": cannot read file: " +
                 (std::filesystem::exists(file, ec) ? "permission denied or I/O error"
                                                    : "no such file"));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_string(text.str(), file.string());
+  return from_string(*text, file.string());
 }
 
 void Document::set(const std::string& assignment) {
@@ -684,33 +683,32 @@ void read_list(const State& st, const Path& path, const YAML::Node& n, std::vect
 }
 }  // namespace
 
-void Section::read(std::string_view key, int& value, const Check& given, bool required) {
-  const Check& check = check_for(key, KeyType::kInt, given);
+template <class T>
+void Section::read_number_key(std::string_view key, KeyType type, T& value, const Check& given, bool required) {
+  const Check& check = check_for(key, type, given);
   no_choices(check, key);
   if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
-  record(key, encode_integer(value));
+  if constexpr (std::is_integral_v<T>) {
+    record(key, encode_integer(value));
+  } else {
+    record(key, encode(value));
+  }
+}
+
+void Section::read(std::string_view key, int& value, const Check& given, bool required) {
+  read_number_key(key, KeyType::kInt, value, given, required);
 }
 
 void Section::read(std::string_view key, std::int64_t& value, const Check& given, bool required) {
-  const Check& check = check_for(key, KeyType::kInt64, given);
-  no_choices(check, key);
-  if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
-  record(key, encode_integer(value));
+  read_number_key(key, KeyType::kInt64, value, given, required);
 }
 
-void Section::read(std::string_view key, std::uint64_t& value, const Check& given,
-                   bool required) {
-  const Check& check = check_for(key, KeyType::kUint64, given);
-  no_choices(check, key);
-  if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
-  record(key, encode_integer(value));
+void Section::read(std::string_view key, std::uint64_t& value, const Check& given, bool required) {
+  read_number_key(key, KeyType::kUint64, value, given, required);
 }
 
 void Section::read(std::string_view key, double& value, const Check& given, bool required) {
-  const Check& check = check_for(key, KeyType::kNumber, given);
-  no_choices(check, key);
-  if (auto n = take(key, required)) read_number(*state_, child(key), *n, value, check);
-  record(key, encode(value));
+  read_number_key(key, KeyType::kNumber, value, given, required);
 }
 
 void Section::read(std::string_view key, std::string& value, const Check& given, bool required) {
@@ -725,28 +723,29 @@ void Section::read(std::string_view key, std::string& value, const Check& given,
   record(key, encode(value));
 }
 
-void Section::read(std::string_view key, std::vector<double>& value, const Check& given,
-                   bool required) {
-  const Check& check = check_for(key, KeyType::kNumbers, given);
-  no_choices(check, key);
+template <class T>
+void Section::read_list_key(std::string_view key, KeyType type, std::vector<T>& value, const Check& given,
+                            bool required) {
+  const Check& check = check_for(key, type, given);
+  if constexpr (std::is_same_v<T, std::string>) {
+    no_bounds(check, key);
+  } else {
+    no_choices(check, key);
+  }
   if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
   record(key, encode_list(value));
 }
 
-void Section::read(std::string_view key, std::vector<std::string>& value, const Check& given,
-                   bool required) {
-  const Check& check = check_for(key, KeyType::kStrings, given);
-  no_bounds(check, key);
-  if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
-  record(key, encode_list(value));
+void Section::read(std::string_view key, std::vector<double>& value, const Check& given, bool required) {
+  read_list_key(key, KeyType::kNumbers, value, given, required);
 }
 
-void Section::read(std::string_view key, std::vector<int>& value, const Check& given,
-                   bool required) {
-  const Check& check = check_for(key, KeyType::kInts, given);
-  no_choices(check, key);
-  if (auto n = take(key, required)) read_list(*state_, child(key), *n, value, check);
-  record(key, encode_list(value));
+void Section::read(std::string_view key, std::vector<std::string>& value, const Check& given, bool required) {
+  read_list_key(key, KeyType::kStrings, value, given, required);
+}
+
+void Section::read(std::string_view key, std::vector<int>& value, const Check& given, bool required) {
+  read_list_key(key, KeyType::kInts, value, given, required);
 }
 
 Section Section::with_keys(const KeyTable& table) const {

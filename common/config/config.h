@@ -187,6 +187,12 @@ class Section {
   void read(std::string_view key, std::vector<std::string>& value, const Check& check,
             bool required);
   void read(std::string_view key, std::vector<int>& value, const Check& check, bool required);
+  /// What the numeric reads share: the declared type, no choices, the value checked and recorded.
+  template <class T>
+  void read_number_key(std::string_view key, KeyType type, T& value, const Check& given, bool required);
+  /// The same for the list reads (numbers, integers, strings).
+  template <class T>
+  void read_list_key(std::string_view key, KeyType type, std::vector<T>& value, const Check& given, bool required);
 
   /// Marks `key` as asked for and returns its value node when present and not null.
   std::optional<YAML::Node> take(std::string_view key, bool required);
