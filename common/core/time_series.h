@@ -73,6 +73,14 @@ auto value_at(const Samples& samples, SimTime t, StampOf stamp_of, Interpolate i
 inline double lerp(double a, double b, double u) { return a + u * (b - a); }
 /// A longitude between a and b the short way across ±π: a + u wrap(b - a), not wrapped itself.
 double lerp_longitude(double a_rad, double b_rad, double u);
+/// The geodetic position a fraction u of the way from a to b: out's lat_rad and depth_m by lerp, its
+/// lon_rad by lerp_longitude (any sample and result types with those three fields).
+template <class Out, class Sample>
+void set_position_between(Out& out, const Sample& a, const Sample& b, double u) {
+  out.lat_rad = lerp(a.lat_rad, b.lat_rad, u);
+  out.lon_rad = lerp_longitude(a.lon_rad, b.lon_rad, u);
+  out.depth_m = lerp(a.depth_m, b.depth_m, u);
+}
 /// An angle between a and b the short way, wrapped to (-π, π].
 double lerp_angle(double a_rad, double b_rad, double u);
 /// Roll, pitch and heading each by lerp_angle: for the small steps between navigation epochs (any
