@@ -35,17 +35,40 @@ std::vector<TruthSample> truth_series(const std::vector<msg::VehicleTruth>& trut
   return out;
 }
 
+namespace {
+
+/// The position and stamp every estimate message has; the caller sets the covariance.
+template <class Message>
+eval::EstimateSample estimate_of(const Message& m) {
+  eval::EstimateSample e;
+  e.t_ns = m.header().stamp_ns();
+  e.lat_rad = m.lat_rad();
+  e.lon_rad = m.lon_rad();
+  e.depth_m = m.depth_m();
+  return e;
+}
+
+}  // namespace
+
 std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::PositionFix>& fixes) {
   std::vector<eval::EstimateSample> out;
   out.reserve(fixes.size());
   for (const auto& f : fixes) {
-    eval::EstimateSample e;
-    e.t_ns = f.header().stamp_ns();
-    e.lat_rad = f.lat_rad();
-    e.lon_rad = f.lon_rad();
-    e.depth_m = f.depth_m();
+    eval::EstimateSample e = estimate_of(f);
     const auto& c = f.cov_NED_m2();
     e.cov_NE_m2 << c[0], c[1], c[3], c[4];
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::NavSolution>& nav) {
+  std::vector<eval::EstimateSample> out;
+  out.reserve(nav.size());
+  for (const auto& s : nav) {
+    eval::EstimateSample e = estimate_of(s);
+    const auto& c = s.cov_NE_m2();
+    e.cov_NE_m2 << c[0], c[1], c[2], c[3];
     out.push_back(e);
   }
   return out;

@@ -28,8 +28,9 @@ struct RecordedRun {
 /// Throws what dds::for_each_recorded_sample throws (naming the file).
 RecordedRun read_recorded_run(const std::filesystem::path& record);
 
-/// The truth track and an estimator's fixes as the evaluation compares them.
+/// The truth track, an estimator's fixes and the navigation solution as the evaluation compares them.
 std::vector<TruthSample> truth_series(const std::vector<msg::VehicleTruth>& truth);
 std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::PositionFix>& fixes);
+std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::NavSolution>& nav);
 
 }  // namespace terrlab::runner

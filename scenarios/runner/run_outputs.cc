@@ -203,17 +203,7 @@ void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
     }
   }
   {
-    std::vector<eval::EstimateSample> est;
-    for (const auto& s : nav) {
-      eval::EstimateSample e;
-      e.t_ns = s.header().stamp_ns();
-      e.lat_rad = s.lat_rad();
-      e.lon_rad = s.lon_rad();
-      e.depth_m = s.depth_m();
-      e.cov_NE_m2 << s.cov_NE_m2()[0], s.cov_NE_m2()[1], s.cov_NE_m2()[2], s.cov_NE_m2()[3];
-      est.push_back(e);
-    }
-    const auto errors = eval::errors_against_truth(truth_track, est);
+    const auto errors = eval::errors_against_truth(truth_track, estimate_samples(nav));
     Csv csv(run_dir / "nav.csv",
             "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,north_std_m,east_std_m,depth_std_m,cov_nn_m2,"
             "cov_ne_m2,cov_ee_m2,fixes_accepted,fixes_rejected,north_error_m,east_error_m,horizontal_error_m,nees");
