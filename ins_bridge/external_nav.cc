@@ -9,6 +9,7 @@
 
 #include "common/core/csv_table.h"
 #include "common/core/rotations.h"
+#include "common/core/text_file.h"
 
 namespace terrlab::ins {
 namespace {
@@ -105,11 +106,9 @@ std::vector<NavOutput> parse_external_nav_csv(const std::string& text, const std
 }
 
 std::vector<NavOutput> read_external_nav_csv(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ExternalNavError(file.string() + ": cannot open the navigation CSV");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_external_nav_csv(s.str(), file.string());
+  const std::optional<std::string> text = read_text_file(file);
+  if (!text) throw ExternalNavError(file.string() + ": cannot open the navigation CSV");
+  return parse_external_nav_csv(*text, file.string());
 }
 
 }  // namespace terrlab::ins

@@ -9,6 +9,7 @@ terrlab_library(terrlab_core
     random_stream.cc
     rotations.cc
     sim_time.cc
+    text_file.cc
     time_series.cc
     truth_sample.cc
     wgs84.cc

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/core/text_file.h"
+
 namespace terrlab {
 std::string trim_blanks(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -70,11 +72,9 @@ CsvTable parse_csv_table(const std::string& text, const std::string& name, const
 }
 
 CsvTable read_csv_table(const std::filesystem::path& file, const std::vector<std::string>& required) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CsvError(file.string() + ": cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_csv_table(s.str(), file.string(), required);
+  const std::optional<std::string> text = read_text_file(file);
+  if (!text) throw CsvError(file.string() + ": cannot open the file");
+  return parse_csv_table(*text, file.string(), required);
 }
 
 }  // namespace terrlab

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "common/config/config.h"
+#include "common/core/text_file.h"
 #include "common/dds/security.h"
 #include "common/dds/topics.h"
 #include "common/process/run_process.h"
@@ -34,12 +35,7 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string read_text(const fs::path& f) {
-  std::ifstream in(f);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& f) { return read_text_file(f).value_or(""); }
 
 void write_text(const fs::path& f, const std::string& text) {
   std::ofstream out(f);

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "common/core/text_file.h"
+
 namespace terrlab::runner {
 
 namespace fs = std::filesystem;
@@ -14,12 +16,8 @@ using nlohmann::ordered_json;
 
 namespace {
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+/// A /proc file's text, empty when the process is gone.
+std::string slurp(const fs::path& file) { return read_text_file(file).value_or(""); }
 
 uint64_t status_field(const std::string& status, const std::string& key) {
   const auto at = status.find(key + ":");
