@@ -73,6 +73,19 @@ Channel parse_channel(ByteSource& src) {
   return c;
 }
 
+/// A Message record's body: channel, sequence, both times and the rest as the data.
+Message parse_message(ByteSource& src) {
+  Message m;
+  m.channel_id = src.u16();
+  m.sequence = src.u32();
+  m.log_time_ns = src.u64();
+  m.publish_time_ns = src.u64();
+  const std::size_t n = src.remaining();
+  const std::byte* d = src.take(n);
+  m.data.assign(d, d + n);
+  return m;
+}
+
 std::map<uint16_t, uint64_t> parse_u16_u64_map(ByteSource& src) {
   const uint32_t n = src.u32();
   const uint64_t base = src.abs_pos();
@@ -256,14 +269,7 @@ void Reader::linear_scan(File& in, bool file_complete) {
       case Op::kMessage: {
         const auto body = in.read(body_at, len);
         ByteSource src(body.data(), body.size(), body_at, &path_);
-        Message m;
-        m.channel_id = src.u16();
-        m.sequence = src.u32();
-        m.log_time_ns = src.u64();
-        m.publish_time_ns = src.u64();
-        const std::size_t n = src.remaining();
-        const std::byte* d = src.take(n);
-        m.data.assign(d, d + n);
+        Message m = parse_message(src);
         if (channels_.count(m.channel_id) == 0) in.fail(pos, "message on unknown channel id " + std::to_string(m.channel_id));
         if (loose == kNone) {
           loose = blocks_.size();
@@ -334,14 +340,7 @@ void Reader::parse_chunk(const std::vector<std::byte>& content, uint64_t content
         if (defs) defs->add_channel(parse_channel(body), rec_at);
         break;
       case Op::kMessage: {
-        Message m;
-        m.channel_id = body.u16();
-        m.sequence = body.u32();
-        m.log_time_ns = body.u64();
-        m.publish_time_ns = body.u64();
-        const std::size_t n = body.remaining();
-        const std::byte* d = body.take(n);
-        m.data.assign(d, d + n);
+        Message m = parse_message(body);
         if (known.count(m.channel_id) == 0) {
           throw Error(error_at(path_, rec_at, "message on unknown channel id " + std::to_string(m.channel_id)));
         }

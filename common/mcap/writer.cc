@@ -12,6 +12,27 @@ namespace {
 
 std::string errno_text() { return std::strerror(errno); }
 
+/// A Schema record, the same in a chunk and in the summary.
+void put_schema(ByteSink& sink, const Schema& s) {
+  const std::size_t rec = sink.begin_record(Op::kSchema);
+  sink.u16(s.id);
+  sink.str(s.name);
+  sink.str(s.encoding);
+  sink.str(s.data);
+  sink.end_record(rec);
+}
+
+/// A Channel record, the same in a chunk and in the summary.
+void put_channel(ByteSink& sink, const Channel& c) {
+  const std::size_t rec = sink.begin_record(Op::kChannel);
+  sink.u16(c.id);
+  sink.u16(c.schema_id);
+  sink.str(c.topic);
+  sink.str(c.message_encoding);
+  sink.string_map(c.metadata);
+  sink.end_record(rec);
+}
+
 }  // namespace
 
 Writer::Writer(const std::filesystem::path& file, WriterOptions options)
@@ -69,12 +90,7 @@ uint16_t Writer::add_schema(const std::string& name, const std::string& encoding
   schemas_[id] = Schema{id, name, encoding, data};
   // Definitions live in the chunk stream so a linear reader meets them before the messages using them.
   ByteSink sink(chunk_);
-  const std::size_t rec = sink.begin_record(Op::kSchema);
-  sink.u16(id);
-  sink.str(name);
-  sink.str(encoding);
-  sink.str(data);
-  sink.end_record(rec);
+  put_schema(sink, schemas_[id]);
   return id;
 }
 
@@ -89,13 +105,7 @@ uint16_t Writer::add_channel(uint16_t schema_id, const std::string& topic, const
   channels_[id] = Channel{id, schema_id, topic, message_encoding, metadata};
   channel_counts_[id] = 0;
   ByteSink sink(chunk_);
-  const std::size_t rec = sink.begin_record(Op::kChannel);
-  sink.u16(id);
-  sink.u16(schema_id);
-  sink.str(topic);
-  sink.str(message_encoding);
-  sink.string_map(metadata);
-  sink.end_record(rec);
+  put_channel(sink, channels_[id]);
   return id;
 }
 
@@ -237,26 +247,11 @@ void Writer::finish() {
   };
 
   std::size_t g = group_begin();
-  for (const auto& [id, s] : schemas_) {
-    const std::size_t r = sink.begin_record(Op::kSchema);
-    sink.u16(id);
-    sink.str(s.name);
-    sink.str(s.encoding);
-    sink.str(s.data);
-    sink.end_record(r);
-  }
+  for (const auto& [id, s] : schemas_) put_schema(sink, s);
   group_end(Op::kSchema, g);
 
   g = group_begin();
-  for (const auto& [id, c] : channels_) {
-    const std::size_t r = sink.begin_record(Op::kChannel);
-    sink.u16(id);
-    sink.u16(c.schema_id);
-    sink.str(c.topic);
-    sink.str(c.message_encoding);
-    sink.string_map(c.metadata);
-    sink.end_record(r);
-  }
+  for (const auto& [id, c] : channels_) put_channel(sink, c);
   group_end(Op::kChannel, g);
 
   g = group_begin();
