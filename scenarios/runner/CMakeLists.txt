@@ -6,6 +6,7 @@ terrlab_library(terrlab_runner
     scenario_keys.cc
     keys_command.cc
     process_group.cc
+    stack_dump.cc
     progress.cc
     recorder.cc
     run_command.cc

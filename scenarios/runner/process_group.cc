@@ -1,5 +1,7 @@
 #include "scenarios/runner/process_group.h"
 
+#include "scenarios/runner/stack_dump.h"
+
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
@@ -33,18 +35,18 @@ bool pin_threads(pid_t pid, const std::vector<int>& cpus) {
   return ok;
 }
 
-std::string log_ending(const std::filesystem::path& log_file, int lines) {
+std::string log_ending(const std::filesystem::path& log_file, int lines, std::streamoff bytes) {
   std::ifstream in(log_file, std::ios::binary);
   if (!in) return {};
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  in.seekg(std::max<std::streamoff>(0, size - 4096));
+  in.seekg(std::max<std::streamoff>(0, size - bytes));
   std::vector<std::string> rows;
   for (std::string row; std::getline(in, row);) {
     if (!row.empty() && row.back() == '\r') row.pop_back();
     rows.push_back(std::move(row));
   }
-  if (size > 4096 && !rows.empty()) rows.erase(rows.begin());  // the first row is cut
+  if (size > bytes && !rows.empty()) rows.erase(rows.begin());  // the first row is cut
   while (!rows.empty() && rows.back().empty()) rows.pop_back();
   if (rows.empty()) return {};
   std::string out = "; it ends:";
@@ -74,7 +76,8 @@ pid_t ProcessGroup::spawn(const ChildSpec& spec) {
   argv.push_back(nullptr);
   int log_fd = -1;
   if (!spec.log_file.empty()) {
-    log_fd = ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int mode = spec.append_to_log ? O_APPEND : O_TRUNC;
+    log_fd = ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | mode | O_CLOEXEC, 0644);
     if (log_fd < 0) {
       throw std::runtime_error("participant '" + spec.name + "': cannot open log " + spec.log_file.string() + ": " +
                                std::strerror(errno));
@@ -140,7 +143,7 @@ std::optional<pid_t> ProcessGroup::pid_of(const std::string& name) const {
   return std::nullopt;
 }
 
-std::vector<ChildExit> ProcessGroup::shutdown(std::chrono::milliseconds grace) {
+std::vector<ChildExit> ProcessGroup::shutdown(std::chrono::milliseconds grace, bool dump_stacks_of_hung) {
   using Clock = std::chrono::steady_clock;
   std::vector<ChildExit> out;
   auto wait_until = [&](Clock::time_point deadline) {
@@ -151,6 +154,11 @@ std::vector<ChildExit> ProcessGroup::shutdown(std::chrono::milliseconds grace) {
     }
   };
   wait_until(Clock::now() + grace);
+  if (dump_stacks_of_hung) {
+    for (const auto& c : children_) {
+      if (!c.done) dump_stacks(c.pid, c.spec.name, c.spec.log_file, grace);
+    }
+  }
   if (running() > 0) {
     signal_all(SIGTERM);
     wait_until(Clock::now() + std::chrono::milliseconds(2000));

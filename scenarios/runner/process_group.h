@@ -19,6 +19,7 @@ struct ChildSpec {
   std::filesystem::path log_file;   ///< stdout and stderr; empty: inherit
   /// When set, the child and everything it starts run on these CPUs only (sched_setaffinity).
   std::vector<int> cpus;
+  bool append_to_log = false;  ///< add to log_file instead of starting it anew
 };
 
 /// How a child ended.
@@ -30,10 +31,10 @@ struct ChildExit {
   std::string describe() const;  ///< "exited with status 3" / "killed by signal 9 (Killed)"
 };
 
-/// "; it ends:" and the last `lines` lines of a child's log (from its last 4 KB), one per line indented by
+/// "; it ends:" and the last `lines` lines of a child's log (from its last `bytes`), one per line indented by
 /// two spaces; empty when the log is missing or empty. A failure message ends with it, so that what a
 /// crashed child wrote last (its crash report, an error) reaches the user without opening the log.
-std::string log_ending(const std::filesystem::path& log_file, int lines = 12);
+std::string log_ending(const std::filesystem::path& log_file, int lines = 12, std::streamoff bytes = 4096);
 
 /// Moves every thread of process pid onto these CPUs (threads it starts later inherit it). False when pid is
 /// gone or the kernel refused.
@@ -51,7 +52,9 @@ class ProcessGroup {
   /// Reaps children that ended since the last call (non-blocking).
   std::vector<ChildExit> reap();
   /// Waits up to grace for every child to end, then SIGTERMs, then SIGKILLs the rest. Returns all exits.
-  std::vector<ChildExit> shutdown(std::chrono::milliseconds grace);
+  /// With dump_stacks_of_hung, a child still running after grace first gets its threads' stacks written to
+  /// its log (dump_stacks), so that a hang nobody expected leaves its evidence.
+  std::vector<ChildExit> shutdown(std::chrono::milliseconds grace, bool dump_stacks_of_hung = false);
   /// Sends a signal to every running child's process group.
   void signal_all(int sig);
   std::size_t running() const;

@@ -386,11 +386,14 @@ int run_scenario(const RunOptions& options) {
   // A participant that reported FINISHED still tears down its DDS participant; under load that took more
   // than the 3 s once given (nav_pf killed 3 s after its last line, at load 6; cause not found). It gets
   // run.finish_timeout_s, as for FINISHED itself.
-  for (const auto& e : children.shutdown(std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000)))) {
+  // A participant still running after that is a hang nobody expected when the run went well: its stacks go to
+  // its log before it is killed.
+  const auto finish_grace = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
+  for (const auto& e : children.shutdown(finish_grace, exit_code == kOk)) {
     if (exit_code == kOk && (e.signaled || e.code != 0)) {
       failure = "participant '" + e.name + "' " + e.describe() + " while finishing; see " +
                 (out_dir / "logs" / (e.name + ".log")).string() +
-                log_ending(out_dir / "logs" / (e.name + ".log"));
+                log_ending(out_dir / "logs" / (e.name + ".log"), 150, 24000);  // a hang's stacks included
       exit_code = kRunFailed;
     }
   }

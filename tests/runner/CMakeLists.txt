@@ -5,3 +5,4 @@ terrlab_test(pcrb_outputs_test SOURCES pcrb_outputs_test.cc DEPS terrlab_runner 
 terrlab_test(scenario_keys_test SOURCES scenario_keys_test.cc DEPS terrlab_runner LABELS runner)
 terrlab_test(trajectory_duration_test SOURCES trajectory_duration_test.cc DEPS terrlab_runner LABELS runner)
 terrlab_test(log_ending_test SOURCES log_ending_test.cc DEPS terrlab_runner LABELS runner)
+terrlab_test(stack_dump_test SOURCES stack_dump_test.cc DEPS terrlab_runner LABELS runner)
