@@ -1,9 +1,10 @@
-# common/core: crash reports, numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
+# common/core: crash reports and exit deadlines, numeric CSV tables, simulation time, rotations and frames, WGS84 geodesy, seeded random streams.
 # Pure: Eigen and GeographicLib only.
 terrlab_library(terrlab_core
   SOURCES
     beam_cone.cc
     crash_report.cc
+    exit_deadline.cc
     csv_table.cc
     random_stream.cc
     rotations.cc

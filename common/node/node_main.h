@@ -30,7 +30,9 @@
 ///   1  the run failed: the participant could not be made, a step threw (reported as a FAILED status
 ///      naming the node), or the metrics file could not be written;
 ///   2  bad invocation or configuration: command line, --config missing or invalid, or setup failed
-///      (a file it names unreadable, a model that cannot be built) -- before the node joins the run.
+///      (a file it names unreadable, a model that cannot be built) -- before the node joins the run;
+///   3  the run ended and the metrics were written, but the DDS teardown after it had not returned
+///      kTeardownDeadlineS later: the node logged its threads' stacks and left without it (exit_deadline.h).
 /// Every failure is logged as one line "<name>: <what>".
 #include <cstddef>
 #include <exception>
@@ -43,6 +45,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/core/exit_deadline.h"
 #include "common/dds/lockstep_participant.h"
 #include "common/dds/node_options.h"
 #include "common/node/node_file.h"
@@ -50,7 +53,12 @@
 
 namespace terrlab::node {
 
-enum ExitCode : int { kFinished = 0, kRunFailed = 1, kBadConfig = 2 };
+enum ExitCode : int { kFinished = 0, kRunFailed = 1, kBadConfig = 2,
+                     kFinishedTeardownAbandoned = core::kExitTeardownAbandoned };
+
+/// How long a node's teardown may take after its last output (the runner waits run.finish_timeout_s, 10 s by
+/// default, for the whole exit).
+constexpr double kTeardownDeadlineS = 5.0;
 
 namespace detail {
 
@@ -139,6 +147,7 @@ int node_main(int argc, char** argv) {
       wiring.write(out);
     });
     detail::write_metrics(options, adapter->finish());
+    core::arm_exit_deadline(options.participant.name.c_str(), kTeardownDeadlineS, kFinishedTeardownAbandoned);
     return kFinished;
   } catch (const std::exception& e) {
     return detail::fail(options, e, kRunFailed);

@@ -18,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/config/config.h"
+#include "common/core/exit_deadline.h"
 #include "common/dds/coordinator.h"
 #include "common/dds/discovery.h"
 #include "common/dds/domain_lock.h"
@@ -390,6 +391,11 @@ int run_scenario(const RunOptions& options) {
   // its log before it is killed.
   const auto finish_grace = std::chrono::milliseconds(static_cast<int64_t>(sc.run.finish_timeout_s * 1000));
   for (const auto& e : children.shutdown(finish_grace, exit_code == kOk)) {
+    if (!e.signaled && e.code == core::kExitTeardownAbandoned) {
+      spdlog::warn("participant '{}' finished its run, but its DDS teardown hung; it left without it (its threads' "
+                   "stacks are in {})", e.name, (out_dir / "logs" / (e.name + ".log")).string());
+      continue;
+    }
     if (exit_code == kOk && (e.signaled || e.code != 0)) {
       failure = "participant '" + e.name + "' " + e.describe() + " while finishing; see " +
                 (out_dir / "logs" / (e.name + ".log")).string() +
