@@ -106,7 +106,7 @@ int UntypedReader::matched_writers() const {
 
 uint32_t UntypedReader::received(const std::string& source) const {
   auto it = received_.find(source);
-  return it == received_.end() ? 0 : it->second;
+  return it == received_.end() ? 0 : std::min(it->second.next_seq, it->second.count);
 }
 
 bool UntypedReader::has_all(const std::vector<msg::WriterCount>& counts, std::string* missing) const {

@@ -78,7 +78,9 @@ class UntypedReader {
   bool wait_for_data(std::chrono::nanoseconds timeout);
   uint64_t rejected() const { return rejected_; }
   int matched_writers() const;
-  /// Samples received so far from a source (max seq + 1; reliable delivery keeps each writer in order).
+  /// Samples received so far from a source: max seq + 1, unless fewer samples than that arrived (a writer
+  /// whose KEEP_LAST history replaced a sample before this reader had it): then the number that arrived, so
+  /// that has_all keeps waiting and the loss is named instead of hidden.
   uint32_t received(const std::string& source) const;
   /// True when, for every count of this reader's topic, that many samples of the source have arrived;
   /// otherwise `missing` says which.
@@ -91,9 +93,14 @@ class UntypedReader {
   void reject(const void* sample, const std::string& why);
   void note_received(const msg::Header& h) {
     auto& n = received_[h.source()];
-    n = std::max(n, h.seq() + 1);
+    n.next_seq = std::max(n.next_seq, h.seq() + 1);
+    ++n.count;
   }
-  std::map<std::string, uint32_t> received_;
+  struct Received {
+    uint32_t next_seq = 0;  ///< max seq + 1
+    uint32_t count = 0;     ///< samples that arrived
+  };
+  std::map<std::string, Received> received_;
 
   Participant& participant_;
   const TopicInfo& topic_;

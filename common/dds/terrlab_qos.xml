@@ -79,11 +79,13 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- Durable topics (SensorInfo, ScenarioConfig, ParticipantStatus): late joiners get the last sample
-         of every writer. -->
+    <!-- Durable topics (SensorInfo, ScenarioConfig, ParticipantStatus): late joiners get the last 64 samples
+         of every writer -- every sensor's SensorInfo (one writer writes them all at step 0), every state of a
+         participant. A depth of 1 lost a sensor's SensorInfo under load: the second write replaced the first
+         in the history before a reader had it (multihost_test, discovery server, load 23). -->
     <data_writer profile_name="terrlab_durable_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
       </topic>
       <qos>
         <reliability>

@@ -4,3 +4,4 @@ terrlab_test(lockstep_input_test SOURCES lockstep_input_test.cc DEPS terrlab_dds
 terrlab_test(discovery_test SOURCES discovery_test.cc DEPS terrlab_dds LABELS dds)
 terrlab_test(realtime_pacer_test SOURCES realtime_pacer_test.cc DEPS terrlab_dds LABELS dds)
 terrlab_test(wire_bytes_test SOURCES wire_bytes_test.cc DEPS terrlab_dds LABELS dds)
+terrlab_test(durable_topics_test SOURCES durable_topics_test.cc DEPS terrlab_dds LABELS dds)
