@@ -9,6 +9,10 @@ terrlab_library(terrlab_runner
     progress.cc
     recorder.cc
     run_command.cc
+    run_prepare.cc
+    run_launch.cc
+    run_coordinate.cc
+    run_finish.cc
     run_profile.cc
     replay_command.cc
     recording_source.cc

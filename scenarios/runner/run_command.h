@@ -1,6 +1,7 @@
 #pragma once
 /// `terrlab run`: load and validate the scenario, write the resolved scenario.yaml, start every participant,
-/// coordinate the lockstep run while recording it, shut everything down, write metrics.json.
+/// coordinate the lockstep run while recording it, shut everything down, write metrics.json (in stages:
+/// run_stages.h).
 #include <filesystem>
 #include <optional>
 #include <string>
