@@ -82,108 +82,144 @@ std::vector<Ping> read_pings(const std::string& file, std::size_t beams) {
   return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"TerrLab example: a real DVL's pings into the lockstep (BathyPing + SensorInfo)"};
+/// The command line: where the pings come from and what the SensorInfo says of the sensor.
+struct DvlOptions {
   terrlab::dds::NodeOptions node;
-  terrlab::dds::add_node_options(app, node);
   std::string csv, sensor = "dvl";
   double altitude_m = 0, rate_hz = 2, duration_s = 1e9;
   double beam_angle_deg = 25, rotation_deg = 45, beam_width_deg = 4, range_std_pct = 0.5, angle_std_pct = 5;
   std::vector<double> lever_arm_m = {0, 0, 0};
-  auto* csv_opt = app.add_option("--csv", csv, "ping log: time_s,range_1_m,...,range_4_m")->check(CLI::ExistingFile);
-  app.add_option("--altitude-m", altitude_m, "no --csv: flat-seabed pings this far below")->excludes(csv_opt)->check(CLI::Range(0.1, 6000.0));
-  app.add_option("--rate-hz", rate_hz, "no --csv: ping rate")->check(CLI::Range(0.01, 100.0));
-  app.add_option("--duration-s", duration_s, "no --csv: stop generating after this")->check(CLI::PositiveNumber);
-  app.add_option("--sensor", sensor, "the scenario's sensor name (BathyPing.sensor)");
-  app.add_option("--beam-angle-deg", beam_angle_deg, "Janus beam angle from the sensor z axis")->check(CLI::Range(0.0, 60.0));
-  app.add_option("--rotation-deg", rotation_deg, "azimuth of the first beam about z")->check(CLI::Range(-180.0, 180.0));
-  app.add_option("--beam-width-deg", beam_width_deg, "full beam width")->check(CLI::Range(0.0, 60.0));
-  app.add_option("--range-std-pct", range_std_pct, "range noise, percent of range")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--angle-std-pct", angle_std_pct, "beam angle noise, percent of the beam width")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--lever-arm-m", lever_arm_m, "sensor position in the body frame (x fwd, y stbd, z down)")->expected(3);
-  CLI11_PARSE(app, argc, argv);
-  terrlab::dds::start_node(node);
-  if (csv.empty() && altitude_m <= 0) {
-    spdlog::error("{}: give --csv FILE (a ping log) or --altitude-m A (generated flat-seabed pings)", node.participant.name);
-    return 2;
+};
+
+constexpr std::size_t kBeams = 4;
+
+void add_options(CLI::App& app, DvlOptions& o) {
+  terrlab::dds::add_node_options(app, o.node);
+  auto* csv_opt = app.add_option("--csv", o.csv, "ping log: time_s,range_1_m,...,range_4_m")->check(CLI::ExistingFile);
+  app.add_option("--altitude-m", o.altitude_m, "no --csv: flat-seabed pings this far below")->excludes(csv_opt)->check(CLI::Range(0.1, 6000.0));
+  app.add_option("--rate-hz", o.rate_hz, "no --csv: ping rate")->check(CLI::Range(0.01, 100.0));
+  app.add_option("--duration-s", o.duration_s, "no --csv: stop generating after this")->check(CLI::PositiveNumber);
+  app.add_option("--sensor", o.sensor, "the scenario's sensor name (BathyPing.sensor)");
+  app.add_option("--beam-angle-deg", o.beam_angle_deg, "Janus beam angle from the sensor z axis")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--rotation-deg", o.rotation_deg, "azimuth of the first beam about z")->check(CLI::Range(-180.0, 180.0));
+  app.add_option("--beam-width-deg", o.beam_width_deg, "full beam width")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--range-std-pct", o.range_std_pct, "range noise, percent of range")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--angle-std-pct", o.angle_std_pct, "beam angle noise, percent of the beam width")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--lever-arm-m", o.lever_arm_m, "sensor position in the body frame (x fwd, y stbd, z down)")->expected(3);
+}
+
+/// SensorInfo, published once at step 0 (TRANSIENT_LOCAL).
+terrlab::msg::SensorInfo sensor_info(const DvlOptions& o) {
+  terrlab::msg::SensorInfo info;
+  info.header().stamp_ns(0);
+  info.sensor(o.sensor);
+  info.type(terrlab::msg::SensorType::DVL);
+  info.beam_count(kBeams);
+  info.p_B_S_m(terrlab::msg::Vector3());
+  info.p_B_S_m().x(o.lever_arm_m[0]);
+  info.p_B_S_m().y(o.lever_arm_m[1]);
+  info.p_B_S_m().z(o.lever_arm_m[2]);
+  info.beam_width_rad(o.beam_width_deg * kDegToRad);
+  info.rays_per_beam(1);
+  info.rate_hz(o.rate_hz);
+  info.max_range_m(200);
+  info.range_std_pct(o.range_std_pct);
+  info.angle_std_pct(o.angle_std_pct);
+  info.error_model("generic");
+  return info;
+}
+
+/// One ping as a BathyPing with its exact stamp: the 4 Janus beams.
+terrlab::msg::BathyPing bathy_ping(const DvlOptions& o, const Ping& p) {
+  terrlab::msg::BathyPing out;
+  out.header().stamp_ns(p.stamp_ns);
+  out.sensor(o.sensor);
+  out.geometry(terrlab::msg::BeamGeometry::RANGE_B);  // [range_m, azimuth_rad, zenith_rad] in the body frame
+  for (std::size_t b = 0; b < kBeams; ++b) {
+    terrlab::msg::Beam beam;
+    const double azimuth = (o.rotation_deg + 90.0 * static_cast<double>(b)) * kDegToRad;
+    beam.triple({p.ranges_m[b], std::remainder(azimuth, 2 * M_PI), o.beam_angle_deg * kDegToRad});
+    beam.valid(p.ranges_m[b] > 0);
+    out.beams().push_back(beam);
+  }
+  return out;
+}
+
+/// Generated (no --csv): ping j at j / rate_hz, each beam's slant range to a flat seabed; made step by step.
+class FlatSeabedPings {
+ public:
+  explicit FlatSeabedPings(const DvlOptions& o)
+      : o_(o), slant_m_(o.altitude_m / std::cos(o.beam_angle_deg * kDegToRad)) {}
+  /// Appends the pings stamped up to t_ns not made yet.
+  void generate_until(int64_t t_ns, std::vector<Ping>& pings) {
+    for (;;) {
+      const double t_s = static_cast<double>(generated_) / o_.rate_hz;
+      const int64_t stamp = std::llround(1e9 * t_s);
+      if (t_s > o_.duration_s || stamp > t_ns) return;
+      pings.push_back({stamp, std::vector<double>(kBeams, slant_m_)});
+      ++generated_;
+    }
   }
 
-  constexpr std::size_t kBeams = 4;
+ private:
+  const DvlOptions& o_;
+  double slant_m_;
+  int64_t generated_ = 0;
+};
+
+/// Joins the lockstep and publishes every ping in the step that covers its stamp; returns how many.
+std::size_t publish_pings(const DvlOptions& o, std::vector<Ping>& pings) {
+  FlatSeabedPings generated(o);
+  terrlab::dds::Participant participant(o.node.participant);
+  terrlab::dds::LockstepParticipant lockstep(
+      participant, {"external_dvl", std::chrono::milliseconds(10000), std::chrono::milliseconds(600000), &terrlab::dds::stop_requested()});
+  auto& info_out = lockstep.publish<terrlab::msg::SensorInfo>();
+  auto& ping_out = lockstep.publish<terrlab::msg::BathyPing>();
+  std::size_t next = 0, published = 0;
+  lockstep.run([&](const terrlab::dds::StepContext& step) {
+    if (step.step == 0) {
+      auto info = sensor_info(o);
+      info_out.write(info);  // the Writer fills header.source and header.seq
+    }
+    if (o.csv.empty()) generated.generate_until(step.t.count(), pings);
+    // Every ping stamped in (t_prev, t] (step 0: at t = 0), with its exact stamp.
+    while (next < pings.size() && pings[next].stamp_ns <= step.t.count()) {
+      auto ping = bathy_ping(o, pings[next++]);
+      ping_out.write(ping);
+      ++published;
+    }
+    if (o.csv.empty()) {  // a generated ping is not needed once published
+      pings.clear();
+      next = 0;
+    }
+  });
+  return published;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"TerrLab example: a real DVL's pings into the lockstep (BathyPing + SensorInfo)"};
+  DvlOptions o;
+  add_options(app, o);
+  CLI11_PARSE(app, argc, argv);
+  terrlab::dds::start_node(o.node);
+  if (o.csv.empty() && o.altitude_m <= 0) {
+    spdlog::error("{}: give --csv FILE (a ping log) or --altitude-m A (generated flat-seabed pings)", o.node.participant.name);
+    return 2;
+  }
   std::vector<Ping> pings;
   try {
-    if (!csv.empty()) pings = read_pings(csv, kBeams);
+    if (!o.csv.empty()) pings = read_pings(o.csv, kBeams);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  // Generated (no --csv): ping j at j / rate_hz, each beam's slant range to a flat seabed; made step by step.
-  const double slant_m = altitude_m / std::cos(beam_angle_deg * kDegToRad);
-  int64_t generated = 0;
-  auto generate_until = [&](int64_t t_ns) {
-    for (;;) {
-      const double t_s = static_cast<double>(generated) / rate_hz;
-      const int64_t stamp = std::llround(1e9 * t_s);
-      if (t_s > duration_s || stamp > t_ns) return;
-      pings.push_back({stamp, std::vector<double>(kBeams, slant_m)});
-      ++generated;
-    }
-  };
-
   try {
-    terrlab::dds::Participant participant(node.participant);
-    terrlab::dds::LockstepParticipant lockstep(
-        participant, {"external_dvl", std::chrono::milliseconds(10000), std::chrono::milliseconds(600000), &terrlab::dds::stop_requested()});
-    auto& info_out = lockstep.publish<terrlab::msg::SensorInfo>();
-    auto& ping_out = lockstep.publish<terrlab::msg::BathyPing>();
-    std::size_t next = 0, published = 0;
-    lockstep.run([&](const terrlab::dds::StepContext& step) {
-      if (step.step == 0) {
-        terrlab::msg::SensorInfo info;
-        info.header().stamp_ns(0);
-        info.sensor(sensor);
-        info.type(terrlab::msg::SensorType::DVL);
-        info.beam_count(kBeams);
-        info.p_B_S_m(terrlab::msg::Vector3());
-        info.p_B_S_m().x(lever_arm_m[0]);
-        info.p_B_S_m().y(lever_arm_m[1]);
-        info.p_B_S_m().z(lever_arm_m[2]);
-        info.beam_width_rad(beam_width_deg * kDegToRad);
-        info.rays_per_beam(1);
-        info.rate_hz(rate_hz);
-        info.max_range_m(200);
-        info.range_std_pct(range_std_pct);
-        info.angle_std_pct(angle_std_pct);
-        info.error_model("generic");
-        info_out.write(info);
-      }
-      if (csv.empty()) generate_until(step.t.count());
-      // Every ping stamped in (t_prev, t] (step 0: at t = 0), with its exact stamp.
-      while (next < pings.size() && pings[next].stamp_ns <= step.t.count()) {
-        const Ping& p = pings[next++];
-        terrlab::msg::BathyPing out;
-        out.header().stamp_ns(p.stamp_ns);
-        out.sensor(sensor);
-        out.geometry(terrlab::msg::BeamGeometry::RANGE_B);  // [range_m, azimuth_rad, zenith_rad] in the body frame
-        for (std::size_t b = 0; b < kBeams; ++b) {
-          terrlab::msg::Beam beam;
-          const double azimuth = (rotation_deg + 90.0 * static_cast<double>(b)) * kDegToRad;
-          beam.triple({p.ranges_m[b], std::remainder(azimuth, 2 * M_PI), beam_angle_deg * kDegToRad});
-          beam.valid(p.ranges_m[b] > 0);
-          out.beams().push_back(beam);
-        }
-        ping_out.write(out);
-        ++published;
-      }
-      if (csv.empty()) {  // a generated ping is not needed once published
-        pings.clear();
-        next = 0;
-      }
-    });
-    spdlog::info("{}: published {} pings of sensor '{}'", node.participant.name, published, sensor);
+    const std::size_t published = publish_pings(o, pings);
+    spdlog::info("{}: published {} pings of sensor '{}'", o.node.participant.name, published, o.sensor);
   } catch (const std::exception& e) {
-    spdlog::error("{}: {}", node.participant.name, e.what());
+    spdlog::error("{}: {}", o.node.participant.name, e.what());
     return 1;
   }
   return 0;

@@ -19,6 +19,7 @@ terrlab_library(terrlab_runner
     evaluation.cc
     ensemble_nees.cc
     run_outputs.cc
+    evaluate_command.cc
     pcrb_outputs.cc
     report_data.cc
     recorded_samples.cc

@@ -160,110 +160,151 @@ void restrict_to_owner(const fs::path& f) {
   fs::permissions(f, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
 }
 
+/// Who needs files: the participants the scenario starts (and the coordinator), then --participants.
+std::vector<std::string> participant_names(const CertsOptions& options) {
+  std::vector<std::string> names;
+  auto add_name = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  if (options.scenario) {
+    try {
+      const Scenario sc = load_scenario(*options.scenario, {}, false);
+      add_name("terrlab");
+      for (const auto& p : sc.participants) add_name(p.name);
+    } catch (const config::Error& e) {
+      throw BadInput(e.what());
+    }
+  }
+  for (const auto& n : options.participants) {
+    if (n.empty() || n.find_first_of("/ \t") != std::string::npos) throw BadInput("--participants: bad name '" + n + "'");
+    add_name(n);
+  }
+  if (names.empty()) throw BadInput("certs: give --participants a,b,... or --scenario FILE");
+  return names;
+}
+
+/// The files of the folder: the CA's, the governance, and those of every participant.
+struct CertFiles {
+  fs::path dir;
+  fs::path ca_cert, ca_key, governance;
+  bool new_ca = false;  ///< no CA yet: one is made (and a new governance with it)
+};
+
+CertFiles cert_files(const fs::path& dir) {
+  CertFiles f;
+  f.dir = dir;
+  f.ca_cert = dds::SecurityFiles::in(dir, "x").identity_ca;
+  f.ca_key = dir / "ca.key.pem";
+  f.governance = dds::SecurityFiles::in(dir, "x").governance;
+  f.new_ca = !fs::exists(f.ca_cert) || !fs::exists(f.ca_key);
+  if (f.new_ca && (fs::exists(f.ca_cert) || fs::exists(f.ca_key))) {
+    throw BadInput(dir.string() + " holds only half a CA (ca.cert.pem and ca.key.pem go together); remove it or use another folder");
+  }
+  return f;
+}
+
+/// Nothing is overwritten without --force; a new CA makes an old governance useless, so it counts too.
+void refuse_overwrites(const CertFiles& files, const std::vector<std::string>& names) {
+  std::vector<fs::path> targets;
+  for (const auto& n : names) {
+    const auto f = dds::SecurityFiles::in(files.dir, n);
+    targets.insert(targets.end(), {f.identity_certificate, f.private_key, f.permissions, files.dir / (n + ".permissions.xml")});
+  }
+  if (files.new_ca) targets.insert(targets.end(), {files.governance, files.dir / "governance.xml"});
+  for (const auto& t : targets) {
+    if (fs::exists(t)) throw BadInput(t.string() + " exists; not overwritten (--force re-issues it)");
+  }
+}
+
+/// What openssl signs with: the scratch folder's configuration, the CA, the validity.
+struct Signer {
+  const Openssl& openssl;
+  const Scratch& scratch;
+  fs::path cnf;
+  const CertFiles& files;
+  std::string days, not_before, not_after;
+
+  void sign(const fs::path& xml, const fs::path& p7s) const {
+    openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", files.ca_cert.string(),
+             "-inkey", files.ca_key.string()});
+  }
+};
+
+void make_ca(const Signer& s) {
+  s.openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", s.files.ca_key.string()});
+  restrict_to_owner(s.files.ca_key);
+  s.openssl({"req", "-config", s.cnf.string(), "-x509", "-new", "-sha256", "-key", s.files.ca_key.string(), "-days",
+             s.days, "-subj", "/O=TerrLab/CN=TerrLab CA", "-extensions", "v3_ca", "-out", s.files.ca_cert.string()});
+}
+
+/// A participant's key, its certificate signed by the CA and its signed permissions.
+void make_participant(const Signer& s, const std::string& n, const std::vector<std::string>& granted) {
+  const auto f = dds::SecurityFiles::in(s.files.dir, n);
+  const fs::path csr = s.scratch.dir / (n + ".csr");
+  s.openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", f.private_key.string()});
+  restrict_to_owner(f.private_key);
+  s.openssl({"req", "-config", s.cnf.string(), "-new", "-sha256", "-key", f.private_key.string(), "-subj",
+             openssl_subject(n), "-out", csr.string()});
+  s.openssl({"x509", "-req", "-sha256", "-in", csr.string(), "-CA", s.files.ca_cert.string(), "-CAkey",
+             s.files.ca_key.string(), "-CAcreateserial", "-CAserial", (s.scratch.dir / "ca.srl").string(), "-days",
+             s.days, "-extfile", s.cnf.string(), "-extensions", "v3_participant", "-out",
+             f.identity_certificate.string()});
+  const TopicGrant grant = grant_for(n, granted);
+  const fs::path xml = s.files.dir / (n + ".permissions.xml");
+  write_text(xml, permissions_xml(n, grant, s.not_before, s.not_after));
+  s.sign(xml, f.permissions);
+  std::string pub;
+  for (const auto& t : grant.publish) pub += (pub.empty() ? "" : ", ") + t;
+  std::cout << "made " << n << ": certificate, key, permissions (publishes " << pub << ")\n";
+}
+
+/// Makes what is missing (or everything, with --force) in options.dir.
+void make_files(const CertsOptions& options, std::vector<std::string> names) {
+  const auto grants = parse_grants(options.grants);
+  for (const auto& [name, topics] : grants) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw BadInput("--grant " + name + "=...: '" + name + "' is not among the participants");
+    }
+  }
+  const fs::path dir = fs::absolute(options.dir).lexically_normal();
+  fs::create_directories(dir);
+  if (std::find(names.begin(), names.end(), "terrlab") == names.end() &&
+      !dds::SecurityFiles::in(dir, "terrlab").missing().empty()) {
+    names.insert(names.begin(), "terrlab");  // the coordinator takes part in every run
+  }
+  const CertFiles files = cert_files(dir);
+  if (!options.force) refuse_overwrites(files, names);
+  Scratch scratch;
+  const Openssl openssl(scratch.dir);
+  const fs::path cnf = scratch.dir / "openssl.cnf";
+  write_text(cnf, kOpensslConfig);
+  const auto now = std::chrono::system_clock::now();
+  // A day of slack before now: hosts' clocks differ.
+  const Signer signer{openssl, scratch, cnf, files, std::to_string(options.days), utc(now - std::chrono::hours(24)),
+                      utc(now + std::chrono::hours(24) * options.days)};
+  if (files.new_ca) {
+    make_ca(signer);
+    std::cout << "made CA " << files.ca_cert.string() << "\n";
+  } else {
+    std::cout << "using the CA in " << files.ca_cert.string() << "\n";
+  }
+  if (files.new_ca || !fs::exists(files.governance)) {
+    write_text(dir / "governance.xml", governance_xml());
+    signer.sign(dir / "governance.xml", files.governance);
+    std::cout << "made " << files.governance.string() << "\n";
+  }
+  for (const auto& n : names) {
+    const auto g = grants.find(n);
+    make_participant(signer, n, g == grants.end() ? std::vector<std::string>{} : g->second);
+  }
+  std::cout << "scenario key: security: {enabled: true, dir: " << dir.string() << "}\n";
+}
+
 }  // namespace
 
 int make_certs(const CertsOptions& options) {
   try {
-    // Who needs files.
-    std::vector<std::string> names;
-    auto add_name = [&](const std::string& n) {
-      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-    };
-    if (options.scenario) {
-      try {
-        const Scenario sc = load_scenario(*options.scenario, {}, false);
-        add_name("terrlab");
-        for (const auto& p : sc.participants) add_name(p.name);
-      } catch (const config::Error& e) {
-        throw BadInput(e.what());
-      }
-    }
-    for (const auto& n : options.participants) {
-      if (n.empty() || n.find_first_of("/ \t") != std::string::npos) throw BadInput("--participants: bad name '" + n + "'");
-      add_name(n);
-    }
-    if (names.empty()) throw BadInput("certs: give --participants a,b,... or --scenario FILE");
-    const auto grants = parse_grants(options.grants);
-    for (const auto& [name, topics] : grants) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        throw BadInput("--grant " + name + "=...: '" + name + "' is not among the participants");
-      }
-    }
-
-    const fs::path dir = fs::absolute(options.dir).lexically_normal();
-    fs::create_directories(dir);
-    if (std::find(names.begin(), names.end(), "terrlab") == names.end() &&
-        !dds::SecurityFiles::in(dir, "terrlab").missing().empty()) {
-      names.insert(names.begin(), "terrlab");  // the coordinator takes part in every run
-    }
-    const auto ca_cert = dds::SecurityFiles::in(dir, "x").identity_ca;
-    const fs::path ca_key = dir / "ca.key.pem";
-    const fs::path governance = dds::SecurityFiles::in(dir, "x").governance;
-    const bool new_ca = !fs::exists(ca_cert) || !fs::exists(ca_key);
-    if (new_ca && (fs::exists(ca_cert) || fs::exists(ca_key))) {
-      throw BadInput(dir.string() + " holds only half a CA (ca.cert.pem and ca.key.pem go together); remove it or use another folder");
-    }
-    // Nothing is overwritten without --force; a new CA makes an old governance useless, so it counts too.
-    std::vector<fs::path> targets;
-    for (const auto& n : names) {
-      const auto f = dds::SecurityFiles::in(dir, n);
-      targets.insert(targets.end(), {f.identity_certificate, f.private_key, f.permissions, dir / (n + ".permissions.xml")});
-    }
-    if (new_ca) targets.insert(targets.end(), {governance, dir / "governance.xml"});
-    if (!options.force) {
-      for (const auto& t : targets) {
-        if (fs::exists(t)) throw BadInput(t.string() + " exists; not overwritten (--force re-issues it)");
-      }
-    }
-
-    Scratch scratch;
-    const Openssl openssl(scratch.dir);
-    const fs::path cnf = scratch.dir / "openssl.cnf";
-    write_text(cnf, kOpensslConfig);
-    const auto now = std::chrono::system_clock::now();
-    // A day of slack before now: hosts' clocks differ.
-    const std::string not_before = utc(now - std::chrono::hours(24));
-    const std::string not_after = utc(now + std::chrono::hours(24) * options.days);
-    const std::string days = std::to_string(options.days);
-
-    if (new_ca) {
-      openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", ca_key.string()});
-      restrict_to_owner(ca_key);
-      openssl({"req", "-config", cnf.string(), "-x509", "-new", "-sha256", "-key", ca_key.string(), "-days", days,
-               "-subj", "/O=TerrLab/CN=TerrLab CA", "-extensions", "v3_ca", "-out", ca_cert.string()});
-      std::cout << "made CA " << ca_cert.string() << "\n";
-    } else {
-      std::cout << "using the CA in " << ca_cert.string() << "\n";
-    }
-    auto sign = [&](const fs::path& xml, const fs::path& p7s) {
-      openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca_cert.string(), "-inkey",
-               ca_key.string()});
-    };
-    if (new_ca || !fs::exists(governance)) {
-      write_text(dir / "governance.xml", governance_xml());
-      sign(dir / "governance.xml", governance);
-      std::cout << "made " << governance.string() << "\n";
-    }
-    for (const auto& n : names) {
-      const auto f = dds::SecurityFiles::in(dir, n);
-      const fs::path csr = scratch.dir / (n + ".csr");
-      openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", f.private_key.string()});
-      restrict_to_owner(f.private_key);
-      openssl({"req", "-config", cnf.string(), "-new", "-sha256", "-key", f.private_key.string(), "-subj",
-               openssl_subject(n), "-out", csr.string()});
-      openssl({"x509", "-req", "-sha256", "-in", csr.string(), "-CA", ca_cert.string(), "-CAkey", ca_key.string(),
-               "-CAcreateserial", "-CAserial", (scratch.dir / "ca.srl").string(), "-days", days, "-extfile",
-               cnf.string(), "-extensions", "v3_participant", "-out", f.identity_certificate.string()});
-      const auto g = grants.find(n);
-      const TopicGrant grant = grant_for(n, g == grants.end() ? std::vector<std::string>{} : g->second);
-      const fs::path xml = dir / (n + ".permissions.xml");
-      write_text(xml, permissions_xml(n, grant, not_before, not_after));
-      sign(xml, f.permissions);
-      std::string pub;
-      for (const auto& t : grant.publish) pub += (pub.empty() ? "" : ", ") + t;
-      std::cout << "made " << n << ": certificate, key, permissions (publishes " << pub << ")\n";
-    }
-    std::cout << "scenario key: security: {enabled: true, dir: " << dir.string() << "}\n";
+    make_files(options, participant_names(options));
     return kOk;
   } catch (const BadInput& e) {
     std::cerr << "terrlab certs: " << e.what() << "\n";

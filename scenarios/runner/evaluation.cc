@@ -63,15 +63,10 @@ double percentile(const std::vector<double>& sorted, double p) {
 }
 }  // namespace
 
-EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const EvaluationConfig& config) {
-  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-  EstimateMetrics m;
-  m.fixes = errors.size();
-  m.rms_horizontal_error_m = m.cep50_m = m.cep95_m = m.final_horizontal_error_m = kNan;
-  m.rms_after_burn_in_m = m.mean_north_error_m = m.mean_east_error_m = kNan;
-  m.nees_mean = m.nees_within_95_pct = m.nees_below_band_pct = m.nees_above_band_pct = m.nees_over_999_pct = kNan;
-  if (errors.empty()) return m;
+namespace {
 
+/// Over every epoch: the RMS, the final error, CEP50/95, epochs with a singular covariance.
+void summarize_accuracy(const std::vector<ErrorSample>& errors, EstimateMetrics& m) {
   std::vector<double> h;
   double sum_sq = 0;
   for (const auto& e : errors) {
@@ -84,9 +79,11 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const Evaluati
   std::sort(h.begin(), h.end());
   m.cep50_m = percentile(h, 0.50);
   m.cep95_m = percentile(h, 0.95);
+}
 
-  // After burn-in: accuracy, bias and per-epoch consistency.
-  const auto burn_in_ns = static_cast<int64_t>(std::llround(config.burn_in_s * 1e9));
+/// After burn-in: accuracy, bias and per-epoch consistency.
+void summarize_after_burn_in(const std::vector<ErrorSample>& errors, double burn_in_s, EstimateMetrics& m) {
+  const auto burn_in_ns = static_cast<int64_t>(std::llround(burn_in_s * 1e9));
   double sq = 0, north = 0, east = 0, nees_sum = 0;
   std::size_t nees_n = 0, inside = 0, below = 0, above = 0, over = 0;
   for (const auto& e : errors) {
@@ -121,9 +118,11 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const Evaluati
     m.nees_above_band_pct = 100.0 * static_cast<double>(above) / n;
     m.nees_over_999_pct = 100.0 * static_cast<double>(over) / n;
   }
+}
 
-  // Convergence: the first epoch that opens converged_hold_s of epochs all claiming a small covariance
-  // and all consistent with the truth.
+/// Convergence: the first epoch that opens converged_hold_s of epochs all claiming a small covariance
+/// and all consistent with the truth.
+std::optional<double> convergence_time_s(const std::vector<ErrorSample>& errors, const EvaluationConfig& config) {
   const auto hold_ns = static_cast<int64_t>(std::llround(config.converged_hold_s * 1e9));
   std::optional<int64_t> since;
   for (const auto& e : errors) {
@@ -133,17 +132,18 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const Evaluati
       continue;
     }
     if (!since) since = e.t_ns;
-    if (e.t_ns - *since >= hold_ns) {
-      m.convergence_time_s = static_cast<double>(*since) * 1e-9;
-      break;
-    }
+    if (e.t_ns - *since >= hold_ns) return static_cast<double>(*since) * 1e-9;
   }
+  return std::nullopt;
+}
 
-  // Divergence events: claimed converged while more than divergence_sigma off, for divergence_hold_s.
+/// Divergence events: claimed converged while more than divergence_sigma off, for divergence_hold_s.
+uint64_t divergence_events(const std::vector<ErrorSample>& errors, const EvaluationConfig& config) {
   const auto div_hold_ns = static_cast<int64_t>(std::llround(config.divergence_hold_s * 1e9));
   const double div_nees = config.divergence_sigma * config.divergence_sigma;
   std::optional<int64_t> bad_since;
   bool counted = false;
+  uint64_t events = 0;
   for (const auto& e : errors) {
     const bool bad = e.sigma_major_m < config.converged_sigma_m && std::isfinite(e.nees) && e.nees > div_nees;
     if (!bad) {
@@ -153,10 +153,27 @@ EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const Evaluati
     }
     if (!bad_since) bad_since = e.t_ns;
     if (!counted && e.t_ns - *bad_since >= div_hold_ns) {
-      ++m.divergence_events;
+      ++events;
       counted = true;
     }
   }
+  return events;
+}
+
+}  // namespace
+
+EstimateMetrics summarize(const std::vector<ErrorSample>& errors, const EvaluationConfig& config) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  EstimateMetrics m;
+  m.fixes = errors.size();
+  m.rms_horizontal_error_m = m.cep50_m = m.cep95_m = m.final_horizontal_error_m = kNan;
+  m.rms_after_burn_in_m = m.mean_north_error_m = m.mean_east_error_m = kNan;
+  m.nees_mean = m.nees_within_95_pct = m.nees_below_band_pct = m.nees_above_band_pct = m.nees_over_999_pct = kNan;
+  if (errors.empty()) return m;
+  summarize_accuracy(errors, m);
+  summarize_after_burn_in(errors, config.burn_in_s, m);
+  m.convergence_time_s = convergence_time_s(errors, config);
+  m.divergence_events = divergence_events(errors, config);
   return m;
 }
 

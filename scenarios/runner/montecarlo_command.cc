@@ -10,6 +10,7 @@
 
 #include <sched.h>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -19,7 +20,7 @@
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/report_command.h"
 #include "scenarios/runner/run_command.h"
-#include "scenarios/runner/run_outputs.h"
+#include "scenarios/runner/evaluate_command.h"
 
 namespace terrlab::runner {
 
@@ -231,6 +232,136 @@ std::string campaign_key(const MonteCarloOptions& o) {
   return fmt::format("{:016x}-runs{}-first{}", h, o.runs, o.first_seed);
 }
 
+/// This shard's seeds: run indices i with i % N == K - 1 (every seed when unsharded).
+std::vector<uint64_t> shard_seeds(const MonteCarloOptions& options, const Shard& shard) {
+  std::vector<uint64_t> seeds;
+  for (int i = 0; i < options.runs; ++i) {
+    if (i % shard.count == shard.index - 1) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
+  }
+  return seeds;
+}
+
+/// The CPUs this process may run on.
+std::vector<int> allowed_cpus() {
+  std::vector<int> allowed;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    for (int c = 0; c < CPU_SETSIZE; ++c) {
+      if (CPU_ISSET(c, &set)) allowed.push_back(c);
+    }
+  }
+  return allowed;
+}
+
+/// The runs of a campaign, --jobs at a time, each a `terrlab run` child of this process.
+struct CampaignRuns {
+  std::vector<uint64_t> seeds;              ///< this shard's
+  std::string exe;                          ///< the terrlab executable
+  std::vector<int> allowed;                 ///< CPUs; with pinning, job slot s runs on allowed[s % size]
+  bool pin = false;
+  ProcessGroup children;
+  std::vector<fs::path> metrics;            ///< metrics.json of every run that wrote one
+  std::map<std::string, uint64_t> seed_of;  ///< by run name (run-<seed>)
+  std::vector<bool> slot_busy;
+  std::map<std::string, std::size_t> slot_of;
+  int next = 0, done = 0, failed = 0;
+  int total() const { return static_cast<int>(seeds.size()); }
+};
+
+std::vector<std::string> run_arguments(const MonteCarloOptions& options, uint64_t seed, const fs::path& dir) {
+  std::vector<std::string> args = {"run", options.scenario.string(), "--seed", std::to_string(seed), "--out",
+                                   dir.string(), "--transport", options.transport, "--set", "output.report=false"};
+  for (const auto& s : options.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+/// Starts runs until --jobs are running or none is left. False (every run stopped, said why) when one cannot
+/// be started.
+bool start_runs(const MonteCarloOptions& options, CampaignRuns& c) {
+  while (c.next < c.total() && static_cast<int>(c.children.running()) < options.jobs) {
+    const uint64_t seed = c.seeds[static_cast<std::size_t>(c.next)];
+    const fs::path dir = options.out_dir / ("run-" + std::to_string(seed));
+    fs::create_directories(dir);
+    std::vector<std::string> args = run_arguments(options, seed, dir);
+    const std::string name = "run-" + std::to_string(seed);
+    const auto slot = static_cast<std::size_t>(std::find(c.slot_busy.begin(), c.slot_busy.end(), false) - c.slot_busy.begin());
+    if (c.pin) {
+      args.push_back("--cpu");
+      args.push_back(std::to_string(c.allowed[slot % c.allowed.size()]));
+    }
+    try {
+      c.children.spawn({name, c.exe, args, dir / "terrlab.log", {}});
+    } catch (const std::exception& e) {
+      // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
+      c.children.shutdown(std::chrono::milliseconds(3000));
+      std::cerr << "terrlab montecarlo: cannot start " << name << ": " << e.what() << "; " << c.done << " of "
+                << c.total() << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
+      return false;
+    }
+    c.seed_of[name] = seed;
+    c.slot_busy[slot] = true;
+    c.slot_of[name] = slot;
+    ++c.next;
+  }
+  return true;
+}
+
+/// Takes in the runs that ended: a failed one is named with the end of its log.
+void reap_runs(const MonteCarloOptions& options, CampaignRuns& c) {
+  for (const auto& e : c.children.reap()) {
+    ++c.done;
+    c.slot_busy[c.slot_of[e.name]] = false;
+    const fs::path dir = options.out_dir / e.name;
+    if (e.signaled || e.code != 0) {
+      ++c.failed;
+      spdlog::warn("montecarlo: {} {}; see {}{}", e.name, e.describe(), (dir / "terrlab.log").string(),
+                   log_ending(dir / "terrlab.log"));
+    }
+    if (fs::exists(dir / "metrics.json")) c.metrics.push_back(dir / "metrics.json");
+    spdlog::info("montecarlo: {} of {} runs done", c.done, c.total());
+  }
+}
+
+/// Every run of the shard, --jobs at a time. kOk when all ended (failed or not), else the exit code.
+int run_all(const MonteCarloOptions& options, CampaignRuns& c) {
+  while (c.done < c.total()) {
+    if (interrupted()) {
+      c.children.shutdown(std::chrono::milliseconds(3000));
+      std::cerr << "terrlab montecarlo: interrupted after " << c.done << " of " << c.total() << " runs\n";
+      return kInterrupted;
+    }
+    if (!start_runs(options, c)) return kRunFailed;
+    reap_runs(options, c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return kOk;
+}
+
+/// shard.json: what `montecarlo merge` checks and needs of this shard.
+void write_shard(const MonteCarloOptions& options, const Shard& shard, const CampaignRuns& c,
+                 const ordered_json& throughput) {
+  ordered_json j;
+  j["campaign"] = campaign_key(options);
+  j["scenario"] = fs::absolute(options.scenario).string();
+  j["sets"] = options.sets;
+  j["runs"] = options.runs;
+  j["first_seed"] = options.first_seed;
+  j["shard"] = {shard.index, shard.count};
+  j["seeds"] = c.seeds;
+  j["failed_runs"] = c.failed;
+  j["divergence_threshold_m"] = options.divergence_threshold_m;
+  j["throughput"] = throughput;
+  std::ofstream out(options.out_dir / "shard.json");
+  out << j.dump(2) << "\n";
+  spdlog::info("montecarlo: shard {}/{} done ({} runs, {:.0f} runs/h); when every shard is done: terrlab montecarlo merge "
+               "SHARD_DIR... --out CAMPAIGN_DIR",
+               shard.index, shard.count, c.total(), throughput["runs_per_hour"].get<double>());
+}
+
 }  // namespace
 
 std::string summarize_campaign(const std::vector<fs::path>& metrics_files, double divergence_threshold_m,
@@ -246,113 +377,31 @@ int run_montecarlo(const MonteCarloOptions& options) {
     std::cerr << "terrlab montecarlo: " << e.what() << "\n";
     return kBadInput;
   }
-  // This shard's seeds: run indices i with i % N == K - 1 (every seed when unsharded).
-  std::vector<uint64_t> seeds;
-  for (int i = 0; i < options.runs; ++i) {
-    if (i % shard.count == shard.index - 1) seeds.push_back(options.first_seed + static_cast<uint64_t>(i));
-  }
-  const int total = static_cast<int>(seeds.size());
+  CampaignRuns c;
+  c.seeds = shard_seeds(options, shard);
+  const int total = c.total();
   fs::create_directories(options.out_dir);
   install_interrupt_handlers();
   const auto wall_start = std::chrono::steady_clock::now();
-  ProcessGroup children;
-  const std::string exe = self_exe();  // resolved once: a rebuild during the campaign leaves /proc/self/exe "(deleted)"
-  std::vector<fs::path> metrics;
-  int next = 0, done = 0, failed = 0;
-  std::map<std::string, uint64_t> seed_of;
-  // Job slots; with pinning, slot s runs on the s-th CPU of those allowed (round robin).
-  std::vector<int> allowed;
-  {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof(set), &set) == 0) {
-      for (int c = 0; c < CPU_SETSIZE; ++c) {
-        if (CPU_ISSET(c, &set)) allowed.push_back(c);
-      }
-    }
-  }
-  const bool pin = options.pin && options.jobs >= 2 && allowed.size() >= 2;
-  std::vector<bool> slot_busy(static_cast<std::size_t>(options.jobs), false);
-  std::map<std::string, std::size_t> slot_of;
-  while (done < total) {
-    if (interrupted()) {
-      children.shutdown(std::chrono::milliseconds(3000));
-      std::cerr << "terrlab montecarlo: interrupted after " << done << " of " << total << " runs\n";
-      return kInterrupted;
-    }
-    while (next < total && static_cast<int>(children.running()) < options.jobs) {
-      const uint64_t seed = seeds[static_cast<std::size_t>(next)];
-      const fs::path dir = options.out_dir / ("run-" + std::to_string(seed));
-      fs::create_directories(dir);
-      std::vector<std::string> args = {"run", options.scenario.string(), "--seed", std::to_string(seed), "--out",
-                                       dir.string(), "--transport", options.transport, "--set", "output.report=false"};
-      for (const auto& s : options.sets) {
-        args.push_back("--set");
-        args.push_back(s);
-      }
-      const std::string name = "run-" + std::to_string(seed);
-      const auto slot = static_cast<std::size_t>(std::find(slot_busy.begin(), slot_busy.end(), false) - slot_busy.begin());
-      if (pin) {
-        args.push_back("--cpu");
-        args.push_back(std::to_string(allowed[slot % allowed.size()]));
-      }
-      try {
-        children.spawn({name, exe, args, dir / "terrlab.log", {}});
-      } catch (const std::exception& e) {
-        // e.g. the terrlab binary was rebuilt under a running campaign: stop, keep what is done.
-        children.shutdown(std::chrono::milliseconds(3000));
-        std::cerr << "terrlab montecarlo: cannot start " << name << ": " << e.what() << "; " << done << " of "
-                  << total << " runs were done, their folders stay in " << options.out_dir.string() << "\n";
-        return kRunFailed;
-      }
-      seed_of[name] = seed;
-      slot_busy[slot] = true;
-      slot_of[name] = slot;
-      ++next;
-    }
-    for (const auto& e : children.reap()) {
-      ++done;
-      slot_busy[slot_of[e.name]] = false;
-      const fs::path dir = options.out_dir / e.name;
-      if (e.signaled || e.code != 0) {
-        ++failed;
-        spdlog::warn("montecarlo: {} {}; see {}{}", e.name, e.describe(), (dir / "terrlab.log").string(),
-                     log_ending(dir / "terrlab.log"));
-      }
-      if (fs::exists(dir / "metrics.json")) metrics.push_back(dir / "metrics.json");
-      spdlog::info("montecarlo: {} of {} runs done", done, total);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  c.exe = self_exe();  // resolved once: a rebuild during the campaign leaves /proc/self/exe "(deleted)"
+  c.allowed = allowed_cpus();
+  c.pin = options.pin && options.jobs >= 2 && c.allowed.size() >= 2;
+  c.slot_busy.assign(static_cast<std::size_t>(options.jobs), false);
+  if (const int code = run_all(options, c); code != kOk) return code;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  std::sort(metrics.begin(), metrics.end(), [&](const fs::path& a, const fs::path& b) {
-    return seed_of[a.parent_path().filename().string()] < seed_of[b.parent_path().filename().string()];
+  std::sort(c.metrics.begin(), c.metrics.end(), [&](const fs::path& a, const fs::path& b) {
+    return c.seed_of[a.parent_path().filename().string()] < c.seed_of[b.parent_path().filename().string()];
   });
   ordered_json throughput;
   throughput["jobs"] = options.jobs;
-  throughput["pinned"] = pin;
+  throughput["pinned"] = c.pin;
   throughput["wall_s"] = wall_s;
   throughput["runs_per_hour"] = wall_s > 0 ? 3600.0 * total / wall_s : 0.0;
   if (!options.shard.empty()) {
-    ordered_json j;
-    j["campaign"] = campaign_key(options);
-    j["scenario"] = fs::absolute(options.scenario).string();
-    j["sets"] = options.sets;
-    j["runs"] = options.runs;
-    j["first_seed"] = options.first_seed;
-    j["shard"] = {shard.index, shard.count};
-    j["seeds"] = seeds;
-    j["failed_runs"] = failed;
-    j["divergence_threshold_m"] = options.divergence_threshold_m;
-    j["throughput"] = throughput;
-    std::ofstream out(options.out_dir / "shard.json");
-    out << j.dump(2) << "\n";
-    spdlog::info("montecarlo: shard {}/{} done ({} runs, {:.0f} runs/h); when every shard is done: terrlab montecarlo merge "
-                 "SHARD_DIR... --out CAMPAIGN_DIR",
-                 shard.index, shard.count, total, throughput["runs_per_hour"].get<double>());
+    write_shard(options, shard, c, throughput);
   } else {
     try {
-      write_campaign(options.out_dir, metrics, options.divergence_threshold_m, throughput);
+      write_campaign(options.out_dir, c.metrics, options.divergence_threshold_m, throughput);
     } catch (const std::exception& e) {
       std::cerr << "terrlab montecarlo: " << e.what() << "\n";
       return kRunFailed;
@@ -361,8 +410,8 @@ int run_montecarlo(const MonteCarloOptions& options) {
                  throughput["runs_per_hour"].get<double>(), options.jobs);
     if (make_report(options.out_dir) != 0) return kRunFailed;
   }
-  if (failed > 0) {
-    std::cerr << "terrlab montecarlo: " << failed << " of " << total << " runs failed; the summary covers the rest\n";
+  if (c.failed > 0) {
+    std::cerr << "terrlab montecarlo: " << c.failed << " of " << total << " runs failed; the summary covers the rest\n";
     return kRunFailed;
   }
   return kOk;
@@ -469,6 +518,72 @@ int summarize_campaign_dir(const fs::path& dir, bool reevaluate, double divergen
     return kRunFailed;
   }
   return make_report(dir) == 0 ? kOk : kRunFailed;
+}
+
+namespace {
+
+/// `montecarlo merge DIR... --out DIR`.
+CLI::App* add_merge_command(CLI::App& montecarlo, int& exit_code) {
+  struct Args {
+    std::vector<fs::path> dirs;
+    fs::path out;
+    double divergence_m = 50.0;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = montecarlo.add_subcommand("merge", "build the campaign from the folders of its shards (montecarlo --shard K/N)");
+  cmd->add_option("dirs", args->dirs, "every shard's folder")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", args->out, "the campaign folder to make")->required();
+  cmd->add_option("--divergence-m", args->divergence_m, "final error above which a run counts as diverged");
+  cmd->callback([args, &exit_code] { exit_code = merge_shards(args->dirs, args->out, args->divergence_m); });
+  return cmd;
+}
+
+}  // namespace
+
+void add_montecarlo_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    MonteCarloOptions mc;
+    std::string pin = "auto";
+  };
+  auto args = std::make_shared<Args>();
+  MonteCarloOptions& mc = args->mc;
+  auto* cmd = app.add_subcommand("montecarlo", "run a scenario over many seeds and summarise the campaign");
+  cmd->add_option("scenario", mc.scenario, "scenario YAML file")->check(CLI::ExistingFile);
+  cmd->add_option("--runs", mc.runs, "number of runs (seeds first_seed ...)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--jobs", mc.jobs, "runs at a time")->check(CLI::Range(1, 64));
+  cmd->add_option("--first-seed", mc.first_seed, "seed of the first run");
+  cmd->add_option("--out", mc.out_dir, "campaign folder (with --shard: this shard's folder)");
+  cmd->add_option("--pin", args->pin, "auto: with --jobs >= 2 each run on a CPU of its own; off: let the kernel spread them")
+      ->check(CLI::IsMember({"auto", "off"}));
+  cmd->add_option("--shard", mc.shard, "K/N: run only slice K of N of the seeds (then: montecarlo merge)");
+  cmd->add_option("--set", mc.sets, "override a key in every run")->take_all();
+  cmd->add_option("--transport", mc.transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  cmd->add_option("--divergence-m", mc.divergence_threshold_m, "final error above which a run counts as diverged");
+  CLI::App* merge = add_merge_command(*cmd, exit_code);
+  cmd->callback([args, merge, &exit_code] {
+    if (merge->parsed()) return;
+    if (args->mc.scenario.empty() || args->mc.out_dir.empty()) {
+      std::cerr << "terrlab montecarlo: a scenario and --out are required (or: terrlab montecarlo merge DIR... --out DIR)\n";
+      exit_code = kBadInput;
+      return;
+    }
+    args->mc.pin = args->pin == "auto";
+    exit_code = run_montecarlo(args->mc);
+  });
+}
+
+void add_campaign_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    fs::path dir;
+    bool evaluate = false;
+    double divergence_m = 50.0;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("campaign", "summarise a Monte Carlo folder anew (campaign.json, campaign.html)");
+  cmd->add_option("dir", args->dir, "the campaign folder (its run-<seed>/ folders)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_flag("--evaluate", args->evaluate, "recompute every run's metrics from its record.mcap first");
+  cmd->add_option("--divergence-m", args->divergence_m, "final error above which a run counts as diverged");
+  cmd->callback([args, &exit_code] { exit_code = summarize_campaign_dir(args->dir, args->evaluate, args->divergence_m); });
 }
 
 }  // namespace terrlab::runner

@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace terrlab::runner {
 
 struct MonteCarloOptions {
@@ -48,5 +52,10 @@ int summarize_campaign_dir(const std::filesystem::path& dir, bool reevaluate, do
 /// ensemble NEES); with out_dir, the per-epoch ensemble series go to out_dir/ensemble_<navigator>.csv.
 std::string summarize_campaign(const std::vector<std::filesystem::path>& metrics_files, double divergence_threshold_m,
                                const std::filesystem::path& out_dir = {});
+
+/// Adds `montecarlo` (with `montecarlo merge`) to app; when it runs it sets exit_code. exit_code must outlive app.
+void add_montecarlo_command(CLI::App& app, int& exit_code);
+/// Adds `campaign DIR` to app; when it runs it sets exit_code. exit_code must outlive app.
+void add_campaign_command(CLI::App& app, int& exit_code);
 
 }  // namespace terrlab::runner

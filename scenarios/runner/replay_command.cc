@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include "common/dds/coordinator.h"
@@ -86,6 +87,28 @@ int replay_recording(const ReplayOptions& options) {
   }
   spdlog::info("replay finished: {} samples republished", source->samples());
   return kOk;
+}
+
+void add_replay_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    ReplayOptions replay;
+    std::string transport = "shm";
+  };
+  auto args = std::make_shared<Args>();
+  ReplayOptions& replay = args->replay;
+  auto* cmd = app.add_subcommand("replay", "republish a recording in lockstep");
+  cmd->add_option("file", replay.file, "record.mcap")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--topics", replay.topics, "data topics to republish (default: all)")->delimiter(',');
+  cmd->add_option("--expect", replay.expect, "participants that must join the lockstep")->delimiter(',');
+  cmd->add_option("--out", replay.out_dir, "record the replayed run into this folder");
+  cmd->add_option("--domain", replay.domain, "DDS domain")->check(CLI::Range(0, 232));
+  cmd->add_option("--transport", args->transport, "shm or udp")->check(CLI::IsMember({"shm", "udp"}));
+  cmd->add_option("--ready-timeout-s", replay.ready_timeout_s, "wait this long for --expect participants");
+  cmd->add_option("--step-timeout-s", replay.step_timeout_s, "per-step acknowledgement timeout");
+  cmd->callback([args, &exit_code] {
+    args->replay.transport = dds::parse_transport(args->transport);
+    exit_code = replay_recording(args->replay);
+  });
 }
 
 }  // namespace terrlab::runner

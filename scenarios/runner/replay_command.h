@@ -9,6 +9,10 @@
 
 #include "common/dds/participant.h"
 
+namespace CLI {
+class App;
+}
+
 namespace terrlab::runner {
 
 struct ReplayOptions {
@@ -23,5 +27,8 @@ struct ReplayOptions {
 };
 
 int replay_recording(const ReplayOptions& options);
+
+/// Adds `replay` to app; when it runs it sets exit_code (replay_recording's result). exit_code must outlive app.
+void add_replay_command(CLI::App& app, int& exit_code);
 
 }  // namespace terrlab::runner

@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <memory>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace terrlab::runner {
 
@@ -39,6 +42,13 @@ int make_report(const fs::path& run_dir) {
     return 1;
   }
   return 0;
+}
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  auto run_dir = std::make_shared<fs::path>();
+  auto* cmd = app.add_subcommand("report", "regenerate report.html and its plots from a run folder");
+  cmd->add_option("run_dir", *run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  cmd->callback([run_dir, &exit_code] { exit_code = make_report(*run_dir); });
 }
 
 }  // namespace terrlab::runner

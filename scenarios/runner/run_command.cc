@@ -9,6 +9,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
 #include "scenarios/runner/run_stages.h"
 
 namespace terrlab::runner {
@@ -65,6 +67,30 @@ int run_scenario(const RunOptions& options) {
   }
   launched.discovery_server.reset();  // it ends with the stepping, before the participants are stopped
   return finish_run(run, launched, profile, outcome);
+}
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    RunOptions run;
+    std::string transport = "shm";
+  };
+  auto args = std::make_shared<Args>();
+  RunOptions& run = args->run;
+  auto* cmd = app.add_subcommand("run", "run a scenario (closed loop, recorded)");
+  cmd->add_option("scenario", run.scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--seed", run.seed, "override the scenario seed");
+  cmd->add_option("--out", run.out_dir, "output folder (default: the scenario's output.dir)");
+  cmd->add_option("--set", run.sets, "override a key: --set a.b.0.c=VALUE (VALUE is YAML)")->take_all();
+  cmd->add_option("--domain", run.domain, "DDS domain (default: a free one per run)")->check(CLI::Range(0, 232));
+  cmd->add_option("--transport", args->transport, "shm (shared memory + UDP) or udp")->check(CLI::IsMember({"shm", "udp"}));
+  cmd->add_option("--cpu", run.cpus, "step on these CPUs (terrlab and every participant, moved there once all are ready)")
+      ->delimiter(',');
+  cmd->add_flag("--profile", run.profile, "write profile.json and profile.md: CPU, context switches, samples and bytes per topic, time per phase, per step");
+  cmd->add_flag("--realtime", run.realtime, "pace the steps against the wall clock (hardware in the loop); late steps are counted");
+  cmd->callback([args, &exit_code] {
+    args->run.transport = dds::parse_transport(args->transport);
+    exit_code = run_scenario(args->run);
+  });
 }
 
 }  // namespace terrlab::runner

@@ -9,6 +9,10 @@
 
 #include "common/dds/participant.h"
 
+namespace CLI {
+class App;
+}
+
 namespace terrlab::runner {
 
 struct RunOptions {
@@ -29,6 +33,9 @@ struct RunOptions {
 enum ExitCode : int { kOk = 0, kRunFailed = 1, kBadInput = 2, kInterrupted = 130 };
 
 int run_scenario(const RunOptions& options);
+
+/// Adds `run` to app; when it runs it sets exit_code (run_scenario's result). exit_code must outlive app.
+void add_run_command(CLI::App& app, int& exit_code);
 
 /// Installs SIGINT/SIGTERM handlers that set interrupted().
 void install_interrupt_handlers();

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <iostream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -136,212 +135,213 @@ class Csv {
   fs::path file_;
 };
 
+void write_truth_csv(const fs::path& file, const std::vector<msg::VehicleTruth>& truth) {
+  Csv csv(file,
+          "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,v_north_mps,v_east_mps,v_down_mps,altitude_m,"
+          "altitude_valid,seabed_contact");
+  for (const auto& s : truth) {
+    csv.row() << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
+              << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ','
+              << num(s.heading_rad()) << ',' << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ','
+              << num(s.v_N_mps().z()) << ',' << num(s.altitude_m()) << ',' << (s.altitude_valid() ? 1 : 0) << ','
+              << (s.seabed_contact() ? 1 : 0) << '\n';
+  }
+  csv.check();
+}
+
+/// metrics.json's `run` object: how the run went, the samples recorded per topic, the referee's rules.
+ordered_json run_json(const RunInfo& info, const std::map<std::string, uint64_t>& messages) {
+  ordered_json run;
+  run["scenario"] = info.scenario;
+  run["seed"] = info.seed;
+  run["ok"] = info.ok;
+  run["failure"] = info.failure;
+  run["sim_duration_s"] = info.sim_duration_s;
+  run["wall_s"] = info.wall_s;
+  run["rtf"] = info.wall_s > 0 ? info.sim_duration_s / info.wall_s : 0.0;
+  run["steps"] = info.steps;
+  run["rejected_samples"] = info.rejected_samples;
+  if (info.realtime_late_steps) {
+    run["realtime_late_steps"] = *info.realtime_late_steps;
+    run["realtime_worst_late_ms"] = info.realtime_worst_late_ms;
+  }
+  run["messages"] = messages;
+  run["evaluation"] = to_json(info.evaluation);
+  return run;
+}
+
+/// What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed
+/// contacts, skipped pings, ...), under their names.
+ordered_json component_metrics(const fs::path& config_dir) {
+  ordered_json components = ordered_json::object();
+  if (!fs::is_directory(config_dir)) return components;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(config_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 13 && name.compare(name.size() - 13, 13, ".metrics.json") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    const std::string name = f.filename().string();
+    try {
+      components[name.substr(0, name.size() - 13)] = ordered_json::parse(in);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(f.string() + ": not valid JSON: " + e.what());
+    }
+  }
+  return components;
+}
+
+/// The navigation's errors against the truth, one per NavSolution inside the truth's time span.
+std::vector<eval::ErrorSample> nav_errors(const std::vector<eval::TruthSample>& truth_track,
+                                          const std::vector<msg::NavSolution>& nav) {
+  std::vector<eval::EstimateSample> est;
+  for (const auto& s : nav) {
+    eval::EstimateSample e;
+    e.t_ns = s.header().stamp_ns();
+    e.lat_rad = s.lat_rad();
+    e.lon_rad = s.lon_rad();
+    e.depth_m = s.depth_m();
+    e.cov_NE_m2 << s.cov_NE_m2()[0], s.cov_NE_m2()[1], s.cov_NE_m2()[2], s.cov_NE_m2()[3];
+    est.push_back(e);
+  }
+  return eval::errors_against_truth(truth_track, est);
+}
+
+void write_nav_csv(const fs::path& file, const std::vector<msg::NavSolution>& nav,
+                   const std::vector<eval::ErrorSample>& errors) {
+  Csv csv(file,
+          "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,north_std_m,east_std_m,depth_std_m,cov_nn_m2,"
+          "cov_ne_m2,cov_ee_m2,fixes_accepted,fixes_rejected,north_error_m,east_error_m,horizontal_error_m,nees");
+  std::size_t k = 0;
+  for (const auto& s : nav) {
+    auto& r = csv.row();
+    r << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
+      << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
+      << num(s.north_std_m()) << ',' << num(s.east_std_m()) << ',' << num(s.depth_std_m()) << ','
+      << num(s.cov_NE_m2()[0]) << ',' << num(s.cov_NE_m2()[1]) << ',' << num(s.cov_NE_m2()[3]) << ','
+      << s.fixes_accepted() << ',' << s.fixes_rejected();
+    if (k < errors.size() && errors[k].t_ns == s.header().stamp_ns()) {
+      r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
+        << num(errors[k].nees) << '\n';
+      ++k;
+    } else {
+      r << ",,,,\n";  // outside the truth's time span
+    }
+  }
+  csv.check();
+}
+
+/// metrics.json's `ins` object (nav not empty): the referee's figures, the heading error, the fix bookkeeping.
+ordered_json ins_json(const std::vector<msg::NavSolution>& nav, const std::vector<msg::VehicleTruth>& truth,
+                      const std::vector<eval::ErrorSample>& errors, const ordered_json& components,
+                      const eval::EvaluationConfig& evaluation) {
+  auto j = to_json(eval::summarize(errors, evaluation));
+  const double heading = heading_rms_deg(nav, truth, evaluation.burn_in_s);
+  j["heading_rms_after_burn_in_deg"] = std::isfinite(heading) ? ordered_json(heading) : ordered_json(nullptr);
+  j["final_fixes_accepted"] = nav.back().fixes_accepted();
+  j["final_fixes_rejected"] = nav.back().fixes_rejected();
+  add_fix_bookkeeping(components, j);
+  return j;
+}
+
+void write_fix_csv(const fs::path& file, const std::vector<msg::PositionFix>& fixes,
+                   const std::vector<eval::ErrorSample>& errors) {
+  Csv csv(file,
+          "t_s,lat_deg,lon_deg,depth_m,cov_nn_m2,cov_ne_m2,cov_ee_m2,cov_dd_m2,depth_bias_m,depth_bias_std_m,status,"
+          "beams_used,north_error_m,east_error_m,horizontal_error_m,nees,mass_outside_main_mode,multimodal");
+  std::size_t k = 0;
+  for (const auto& f : fixes) {
+    auto& r = csv.row();
+    r << t_s(f.header().stamp_ns()) << ',' << num(f.lat_rad() * kDeg) << ',' << num(f.lon_rad() * kDeg) << ','
+      << num(f.depth_m()) << ',' << num(f.cov_NED_m2()[0]) << ',' << num(f.cov_NED_m2()[1]) << ','
+      << num(f.cov_NED_m2()[4]) << ',' << num(f.cov_NED_m2()[8]) << ',' << num(f.depth_bias_m()) << ','
+      << num(f.depth_bias_std_m()) << ',' << status_name(f.status()) << ',' << f.beams_used();
+    if (k < errors.size() && errors[k].t_ns == f.header().stamp_ns()) {
+      r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
+        << num(errors[k].nees);
+      ++k;
+    } else {
+      r << ",,,,";
+    }
+    r << ',' << num(f.mass_outside_main_mode()) << ',' << (f.multimodal() ? 1 : 0) << '\n';
+  }
+  csv.check();
+}
+
+const char* kind_name(const std::vector<msg::PositionFix>& fixes) {
+  if (fixes.empty()) return "none";
+  switch (fixes.back().kind()) {
+    case msg::FixKind::RECURSIVE: return "recursive";
+    case msg::FixKind::INDEPENDENT: return "independent";
+    case msg::FixKind::FEEDBACK: return "feedback";
+    default: return "posterior";
+  }
+}
+
+/// One estimator's object in metrics.json's `estimators`: the referee's figures and what an aided INS could
+/// take of it.
+ordered_json estimator_json(const std::string& name, const std::vector<msg::PositionFix>& fixes,
+                            const std::vector<eval::ErrorSample>& errors, const ordered_json& components,
+                            const eval::EvaluationConfig& evaluation) {
+  auto j = to_json(eval::summarize(errors, evaluation));
+  uint64_t diverged = 0;
+  for (const auto& f : fixes) diverged += f.status() == msg::FixStatus::DIVERGED ? 1 : 0;
+  j["diverged_fixes"] = diverged;
+  // What an aided INS could take of this estimator (issue 14): fixes flagged multimodal, fixes carrying
+  // new information (recursive estimators), and the filter's restarts after losing track.
+  uint64_t multimodal = 0, with_information = 0;
+  for (const auto& f : fixes) {
+    multimodal += f.multimodal() ? 1 : 0;
+    const auto& Y = f.inc_info_NE_per_m2();
+    with_information += (Y[0] != 0 || Y[3] != 0) ? 1 : 0;
+  }
+  j["kind"] = kind_name(fixes);
+  j["multimodal_fixes"] = multimodal;
+  j["fixes_with_information"] = with_information;
+  j["reinitialisations"] = fixes.empty() ? 0u : fixes.back().reinitialisations();
+  // Beams that entered an applied update, per sensor, as the estimator's node counted them (issue 15);
+  // null when no node reported them (a recording without its config/ folder).
+  j["beams_used"] = nullptr;
+  for (const auto& [component, c] : components.items()) {
+    if (c.contains("terrain_nav") && c["terrain_nav"].value("estimator", std::string()) == name &&
+        c["terrain_nav"].contains("beams_used")) {
+      j["beams_used"] = c["terrain_nav"]["beams_used"];
+    }
+  }
+  return j;
+}
+
+void write_metrics(const fs::path& file, const ordered_json& metrics) {
+  std::ofstream out(file);
+  out << metrics.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
 }  // namespace
 
 void write_run_outputs(const fs::path& run_dir, const RunInfo& info) {
-  const fs::path record = run_dir / "record.mcap";
-  RecordedRun rec = read_recorded_run(record);
-  const auto& truth = rec.truth;
-  const auto& nav = rec.nav;
-  const auto& fixes = rec.fixes;
-  const auto& messages = rec.messages;
-  const std::vector<eval::TruthSample> truth_track = truth_series(truth);
-  std::map<std::string, std::vector<eval::ErrorSample>> errors_of;  // by estimator, for the PCRB
-  {
-    Csv csv(run_dir / "truth.csv",
-            "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,v_north_mps,v_east_mps,v_down_mps,altitude_m,"
-            "altitude_valid,seabed_contact");
-    for (const auto& s : truth) {
-      csv.row() << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
-                << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ','
-                << num(s.heading_rad()) << ',' << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ','
-                << num(s.v_N_mps().z()) << ',' << num(s.altitude_m()) << ',' << (s.altitude_valid() ? 1 : 0) << ','
-                << (s.seabed_contact() ? 1 : 0) << '\n';
-    }
-    csv.check();
-  }
-
+  const RecordedRun rec = read_recorded_run(run_dir / "record.mcap");
+  const std::vector<eval::TruthSample> truth_track = truth_series(rec.truth);
+  write_truth_csv(run_dir / "truth.csv", rec.truth);
   ordered_json metrics;
-  {
-    ordered_json run;
-    run["scenario"] = info.scenario;
-    run["seed"] = info.seed;
-    run["ok"] = info.ok;
-    run["failure"] = info.failure;
-    run["sim_duration_s"] = info.sim_duration_s;
-    run["wall_s"] = info.wall_s;
-    run["rtf"] = info.wall_s > 0 ? info.sim_duration_s / info.wall_s : 0.0;
-    run["steps"] = info.steps;
-    run["rejected_samples"] = info.rejected_samples;
-    if (info.realtime_late_steps) {
-      run["realtime_late_steps"] = *info.realtime_late_steps;
-      run["realtime_worst_late_ms"] = info.realtime_worst_late_ms;
-    }
-    run["messages"] = messages;
-    run["evaluation"] = to_json(info.evaluation);
-    metrics["run"] = run;
-  }
-
-  // What the participants report of themselves (config/<name>.metrics.json: cross-track error, seabed
-  // contacts, skipped pings, ...), under their names.
-  ordered_json components = ordered_json::object();
-  if (fs::is_directory(run_dir / "config")) {
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(run_dir / "config")) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > 13 && name.compare(name.size() - 13, 13, ".metrics.json") == 0) files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      std::ifstream in(f);
-      const std::string name = f.filename().string();
-      try {
-        components[name.substr(0, name.size() - 13)] = ordered_json::parse(in);
-      } catch (const std::exception& e) {
-        throw std::runtime_error(f.string() + ": not valid JSON: " + e.what());
-      }
-    }
-  }
-  {
-    std::vector<eval::EstimateSample> est;
-    for (const auto& s : nav) {
-      eval::EstimateSample e;
-      e.t_ns = s.header().stamp_ns();
-      e.lat_rad = s.lat_rad();
-      e.lon_rad = s.lon_rad();
-      e.depth_m = s.depth_m();
-      e.cov_NE_m2 << s.cov_NE_m2()[0], s.cov_NE_m2()[1], s.cov_NE_m2()[2], s.cov_NE_m2()[3];
-      est.push_back(e);
-    }
-    const auto errors = eval::errors_against_truth(truth_track, est);
-    Csv csv(run_dir / "nav.csv",
-            "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,north_std_m,east_std_m,depth_std_m,cov_nn_m2,"
-            "cov_ne_m2,cov_ee_m2,fixes_accepted,fixes_rejected,north_error_m,east_error_m,horizontal_error_m,nees");
-    std::size_t k = 0;
-    for (const auto& s : nav) {
-      auto& r = csv.row();
-      r << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
-        << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
-        << num(s.north_std_m()) << ',' << num(s.east_std_m()) << ',' << num(s.depth_std_m()) << ','
-        << num(s.cov_NE_m2()[0]) << ',' << num(s.cov_NE_m2()[1]) << ',' << num(s.cov_NE_m2()[3]) << ','
-        << s.fixes_accepted() << ',' << s.fixes_rejected();
-      if (k < errors.size() && errors[k].t_ns == s.header().stamp_ns()) {
-        r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
-          << num(errors[k].nees) << '\n';
-        ++k;
-      } else {
-        r << ",,,,\n";  // outside the truth's time span
-      }
-    }
-    csv.check();
-    if (!nav.empty()) {
-      auto j = to_json(eval::summarize(errors, info.evaluation));
-      const double heading = heading_rms_deg(nav, truth, info.evaluation.burn_in_s);
-      j["heading_rms_after_burn_in_deg"] = std::isfinite(heading) ? ordered_json(heading) : ordered_json(nullptr);
-      j["final_fixes_accepted"] = nav.back().fixes_accepted();
-      j["final_fixes_rejected"] = nav.back().fixes_rejected();
-      add_fix_bookkeeping(components, j);
-      metrics["ins"] = j;
-    }
-  }
-
+  metrics["run"] = run_json(info, rec.messages);
+  const ordered_json components = component_metrics(run_dir / "config");
+  const auto errors = nav_errors(truth_track, rec.nav);
+  write_nav_csv(run_dir / "nav.csv", rec.nav, errors);
+  if (!rec.nav.empty()) metrics["ins"] = ins_json(rec.nav, rec.truth, errors, components, info.evaluation);
+  std::map<std::string, std::vector<eval::ErrorSample>> errors_of;  // by estimator, for the PCRB
   ordered_json estimators = ordered_json::object();
-  for (const auto& [name, list] : fixes) {
-    const auto& errors = errors_of[name] = eval::errors_against_truth(truth_track, estimate_samples(list));
-    Csv csv(run_dir / ("fix_" + name + ".csv"),
-            "t_s,lat_deg,lon_deg,depth_m,cov_nn_m2,cov_ne_m2,cov_ee_m2,cov_dd_m2,depth_bias_m,depth_bias_std_m,status,"
-            "beams_used,north_error_m,east_error_m,horizontal_error_m,nees,mass_outside_main_mode,multimodal");
-    std::size_t k = 0;
-    for (const auto& f : list) {
-      auto& r = csv.row();
-      r << t_s(f.header().stamp_ns()) << ',' << num(f.lat_rad() * kDeg) << ',' << num(f.lon_rad() * kDeg) << ','
-        << num(f.depth_m()) << ',' << num(f.cov_NED_m2()[0]) << ',' << num(f.cov_NED_m2()[1]) << ','
-        << num(f.cov_NED_m2()[4]) << ',' << num(f.cov_NED_m2()[8]) << ',' << num(f.depth_bias_m()) << ','
-        << num(f.depth_bias_std_m()) << ',' << status_name(f.status()) << ',' << f.beams_used();
-      if (k < errors.size() && errors[k].t_ns == f.header().stamp_ns()) {
-        r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
-          << num(errors[k].nees);
-        ++k;
-      } else {
-        r << ",,,,";
-      }
-      r << ',' << num(f.mass_outside_main_mode()) << ',' << (f.multimodal() ? 1 : 0) << '\n';
-    }
-    csv.check();
-    auto j = to_json(eval::summarize(errors, info.evaluation));
-    uint64_t diverged = 0;
-    for (const auto& f : list) diverged += f.status() == msg::FixStatus::DIVERGED ? 1 : 0;
-    j["diverged_fixes"] = diverged;
-    // What an aided INS could take of this estimator (issue 14): fixes flagged multimodal, fixes carrying
-    // new information (recursive estimators), and the filter's restarts after losing track.
-    uint64_t multimodal = 0, with_information = 0;
-    for (const auto& f : list) {
-      multimodal += f.multimodal() ? 1 : 0;
-      const auto& Y = f.inc_info_NE_per_m2();
-      with_information += (Y[0] != 0 || Y[3] != 0) ? 1 : 0;
-    }
-    j["kind"] = list.empty() ? "none"
-                : list.back().kind() == msg::FixKind::RECURSIVE ? "recursive"
-                : list.back().kind() == msg::FixKind::INDEPENDENT ? "independent"
-                : list.back().kind() == msg::FixKind::FEEDBACK ? "feedback" : "posterior";
-    j["multimodal_fixes"] = multimodal;
-    j["fixes_with_information"] = with_information;
-    j["reinitialisations"] = list.empty() ? 0u : list.back().reinitialisations();
-    // Beams that entered an applied update, per sensor, as the estimator's node counted them (issue 15);
-    // null when no node reported them (a recording without its config/ folder).
-    j["beams_used"] = nullptr;
-    for (const auto& [component, c] : components.items()) {
-      if (c.contains("terrain_nav") && c["terrain_nav"].value("estimator", std::string()) == name &&
-          c["terrain_nav"].contains("beams_used")) {
-        j["beams_used"] = c["terrain_nav"]["beams_used"];
-      }
-    }
-    estimators[name] = j;
+  for (const auto& [name, fixes] : rec.fixes) {
+    errors_of[name] = eval::errors_against_truth(truth_track, estimate_samples(fixes));
+    write_fix_csv(run_dir / ("fix_" + name + ".csv"), fixes, errors_of[name]);
+    estimators[name] = estimator_json(name, fixes, errors_of[name], components, info.evaluation);
   }
   add_pcrb(run_dir, rec, truth_track, errors_of, info.evaluation.burn_in_s, estimators);
   metrics["estimators"] = estimators;
-
   if (!components.empty()) metrics["components"] = components;
-
-  std::ofstream out(run_dir / "metrics.json");
-  out << metrics.dump(2) << '\n';
-  if (!out) throw std::runtime_error("cannot write " + (run_dir / "metrics.json").string());
-}
-
-int evaluate_run(const fs::path& run_dir) {
-  RunInfo info;
-  try {
-    std::ifstream in(run_dir / "metrics.json");
-    if (in) {
-      const auto old = nlohmann::json::parse(in);
-      const auto& run = old.at("run");
-      info.scenario = run.value("scenario", "");
-      info.seed = run.value("seed", uint64_t{0});
-      info.ok = run.value("ok", false);
-      info.failure = run.value("failure", "");
-      info.sim_duration_s = run.value("sim_duration_s", 0.0);
-      info.wall_s = run.value("wall_s", 0.0);
-      info.steps = run.value("steps", uint64_t{0});
-      info.rejected_samples = run.value("rejected_samples", uint64_t{0});
-      if (run.contains("evaluation")) {
-        const auto& ev = run.at("evaluation");
-        info.evaluation.burn_in_s = ev.value("burn_in_s", info.evaluation.burn_in_s);
-        info.evaluation.converged_sigma_m = ev.value("converged_sigma_m", info.evaluation.converged_sigma_m);
-        info.evaluation.converged_hold_s = ev.value("converged_hold_s", info.evaluation.converged_hold_s);
-        info.evaluation.divergence_sigma = ev.value("divergence_sigma", info.evaluation.divergence_sigma);
-        info.evaluation.divergence_hold_s = ev.value("divergence_hold_s", info.evaluation.divergence_hold_s);
-      }
-      if (run.contains("realtime_late_steps")) {
-        info.realtime_late_steps = run.at("realtime_late_steps").get<uint64_t>();
-        info.realtime_worst_late_ms = run.value("realtime_worst_late_ms", 0.0);
-      }
-    }
-    write_run_outputs(run_dir, info);
-  } catch (const std::exception& e) {
-    std::cerr << "terrlab evaluate: " << run_dir.string() << ": " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  write_metrics(run_dir / "metrics.json", metrics);
 }
 
 }  // namespace terrlab::runner

@@ -30,8 +30,4 @@ struct RunInfo {
 /// estimators). Throws std::runtime_error naming the file on an unreadable recording.
 void write_run_outputs(const std::filesystem::path& run_dir, const RunInfo& info);
 
-/// `terrlab evaluate RUN_DIR`: recomputes the CSV files and metrics.json, keeping metrics.json's run section
-/// (with its evaluation settings).
-int evaluate_run(const std::filesystem::path& run_dir);
-
 }  // namespace terrlab::runner
