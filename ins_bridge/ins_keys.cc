@@ -97,7 +97,7 @@ const config::KeyTable& ins_keys() {
       Key::of<double>("translation.attitude_std_deg", "deg").def("0.0974028").check(Check::range(0, 180))
           .doc("the declared roll, pitch and heading sigma (the attitude is the truth's)"),
       Key::map("external").doc("model external: where the navigation comes from (exactly one of csv, participant)"),
-      Key::of<std::string>("external.csv").def("\"\"")
+      Key::of<std::string>("external.csv").def("\"\"").file()
           .doc("a navigation log that ins_bridge replays (external_nav.h; relative to the scenario)"),
       Key::of<std::string>("external.participant")
           .doc("a real INS: that lockstep participant (not started by terrlab) publishes NavSolution"),

@@ -11,7 +11,7 @@ const config::KeyTable& vehicle_keys() {
   static const config::KeyTable table("vehicle", {
       Key::of<std::string>("model").def("remus100")
           .doc("the vehicle file <model>.yaml in $TERRLAB_VEHICLE_DIR, beside terrlab (vehicles/) or the source tree"),
-      Key::of<std::string>("file").doc("an explicit vehicle file instead (relative to the YAML file it is read from)"),
+      Key::of<std::string>("file").file().doc("an explicit vehicle file instead (relative to the YAML file it is read from)"),
       Key::map("start").doc("the initial state"),
       Key::of<double>("start.lat_deg", "deg").check(Check::range(-89, 89))
           .doc("geodetic start, with lon_deg (instead of north_m/east_m)"),
@@ -65,9 +65,9 @@ const config::KeyTable& vehicle_keys() {
           .doc("integration rate; 1e9 / rate_hz must be a whole number of ns"),
       Key::map("trajectory")
           .doc("the true motion read from files instead of the dynamics (trajectory_file.h); no waypoints or lawnmower"),
-      Key::of<std::string>("trajectory.position_csv").required()
+      Key::of<std::string>("trajectory.position_csv").required().file()
           .doc("columns time_s, lat_deg, lon_deg, depth_m (relative to the YAML file)"),
-      Key::of<std::string>("trajectory.attitude_csv").required()
+      Key::of<std::string>("trajectory.attitude_csv").required().file()
           .doc("columns time_s, roll_deg, pitch_deg, heading_deg (relative to the YAML file)"),
       Key::of<double>("trajectory.start_time_s", "s").check(Check::range(-1e12, 1e12))
           .doc("trajectory time of simulation time 0 (absent: where both files have begun)"),

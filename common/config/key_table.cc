@@ -101,6 +101,11 @@ Key& Key::keys(const KeyTable& table) {
   return *this;
 }
 
+Key& Key::file() {
+  names_file_ = true;
+  return *this;
+}
+
 Key& Key::doc(std::string line) {
   doc_ = std::move(line);
   return *this;
@@ -132,6 +137,9 @@ KeyTable::KeyTable(std::string name, std::vector<Key> keys) : name_(std::move(na
     if (!c.one_of.empty() && !textual(k.type())) fail(k, "choices on a non-string key");
     if (k.linked() != nullptr && k.type() != KeyType::kMap && k.type() != KeyType::kList) {
       fail(k, "only a map or a list can have its keys in another table");
+    }
+    if (k.names_file() && k.type() != KeyType::kString && k.type() != KeyType::kStrings && k.type() != KeyType::kYaml) {
+      fail(k, "a file key holds a string, a list of strings or YAML");
     }
   }
   for (const Key& k : keys_) {

@@ -14,6 +14,10 @@
 /// Paths are relative to the table's root and dotted: "error.range_std_pct"; "[]" marks the elements of a
 /// list ("guidance.waypoints[].north_m"), "<name>" those of a map keyed by names
 /// ("decimation.sensors.<name>.memory_s"). Every key's parent (map, list or names) is declared before it.
+///
+/// A key whose value names files (Key::file) says so in its table; the runner makes those values absolute
+/// against the scenario's folder when it writes a participant's --config file (scenarios/runner/components.cc),
+/// so the file in the run folder means what the scenario meant.
 
 #include <cstdint>
 #include <map>
@@ -100,6 +104,9 @@ class Key {
   Key& when(std::string path, std::string value);
   /// The content of this map or list is declared by `table` (its paths relative to this key).
   Key& keys(const KeyTable& table);
+  /// The value is a file path, relative to the scenario file's folder when not absolute (a string key, a list
+  /// of strings, or a YAML key holding either: "path|[path]").
+  Key& file();
   Key& doc(std::string line);
 
   const std::string& path() const { return path_; }
@@ -111,6 +118,7 @@ class Key {
   const Check& value_check() const { return check_; }
   const std::vector<KeyCondition>& conditions() const { return when_; }
   const KeyTable* linked() const { return linked_; }
+  bool names_file() const { return names_file_; }  ///< declared with file()
   const std::string& doc_line() const { return doc_; }
 
  private:
@@ -125,6 +133,7 @@ class Key {
   Check check_;
   std::vector<KeyCondition> when_;
   const KeyTable* linked_ = nullptr;
+  bool names_file_ = false;
   std::string doc_;
 };
 
@@ -133,7 +142,8 @@ class KeyTable {
  public:
   /// `name` says whose keys these are in messages ("sensors[]"). Throws std::logic_error for a key declared
   /// twice, a key whose parent is not a declared map/list/names, a condition on an undeclared key, a check that
-  /// does not fit the type, a link on a value key, or a key without a doc line.
+  /// does not fit the type, a link on a value key, a file() key that cannot hold a path, or a key without a doc
+  /// line.
   KeyTable(std::string name, std::vector<Key> keys);
   KeyTable(const KeyTable&) = delete;
   KeyTable& operator=(const KeyTable&) = delete;

@@ -17,7 +17,7 @@ const config::KeyTable& terrain_keys() {
       Key::map("truth.origin").doc("the frame origin (absent: 36.8, -121.82 for synthetic; the raster centre for file)"),
       Key::of<double>("truth.origin.lat_deg", "deg").required().check(Check::range(-89.0, 89.0)).doc("latitude"),
       Key::of<double>("truth.origin.lon_deg", "deg").required().check(Check::range(-180.0, 180.0)).doc("longitude"),
-      Key::yaml("truth.path", paths).required().when("truth.source", "file")
+      Key::yaml("truth.path", paths).required().file().when("truth.source", "file")
           .doc("one raster or a list; '*' and '?' in file names; finer layers win (raster_layers.h)"),
       Key::of<double>("truth.spacing_m", "m").def_note("native").check(positive)
           .when("truth.source", "file").doc("grid spacing of the truth (absent: the raster's native ground spacing)"),
@@ -28,7 +28,7 @@ const config::KeyTable& terrain_keys() {
           .when("truth.source", "file").when("truth.nodata", "land").doc("height of the land above the datum"),
       Key::map("truth.background").when("truth.source", "file").when("truth.nodata", "fill")
           .doc("a coarser raster (any CRS) under the survey, used first to fill it"),
-      Key::yaml("truth.background.path", paths).required().doc("its raster(s)"),
+      Key::yaml("truth.background.path", paths).required().file().doc("its raster(s)"),
       Key::map("truth.synthetic").when("truth.source", "synthetic").doc("the synthetic relief (synthetic_seabed.h)"),
       Key::of<double>(synthetic + "size_north_m", "m").def("4000").check(size_m).doc("extent north, centred on the origin"),
       Key::of<double>(synthetic + "size_east_m", "m").def("4000").check(size_m).doc("extent east"),
@@ -95,7 +95,7 @@ const config::KeyTable& terrain_keys() {
       Key::map("dtm").doc("the DTM the filters carry: made from the truth, or a survey read as is"),
       Key::of<std::string>("dtm.from").def("truth").check(Check::choices({"truth", "file"}))
           .doc("truth: resampled with node noise (the DTM simulator); file: a survey"),
-      Key::yaml("dtm.path", paths).required().when("dtm.from", "file").doc("the survey: one raster or a list"),
+      Key::yaml("dtm.path", paths).required().file().when("dtm.from", "file").doc("the survey: one raster or a list"),
       Key::of<double>("dtm.spacing_m", "m").def_note("10 or native").check(positive)
           .doc("DTM node spacing (from truth: 10; from file: the raster's native spacing)"),
       Key::of<double>("dtm.node_std_m", "m").def("0.5").check(non_negative)
@@ -107,7 +107,7 @@ const config::KeyTable& terrain_keys() {
       Key::of<std::string>("dtm.grid").def_note("native").check(Check::choices({"native", "resampled"})).when("dtm.from", "file")
           .doc("native: a projected one-layer survey in its own cells (native_grid.h), resampled with spacing_m"),
       Key::map("dtm.background").doc("fills the DTM's holes inside its footprint from a coarser DTM"),
-      Key::yaml("dtm.background.path", paths).required().doc("its raster(s)"),
+      Key::yaml("dtm.background.path", paths).required().file().doc("its raster(s)"),
       Key::of<double>("dtm.background.node_std_m", "m").def("2").check(non_negative).doc("its node std"),
   });
   return table;

@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
+#include "common/config/key_table.h"
 #include "common/terrain/terrain_config.h"
 #include "ins_bridge/ins_config.h"
 #include "sensor_sim/sensor_config.h"
 #include "terrain_nav/estimator_config.h"
 #include "vehicle_sim/land_crossing.h"
 #include "vehicle_sim/trajectory_file.h"
+#include "scenarios/runner/scenario_keys.h"
 #include "vehicle_sim/vehicle_config.h"
 
 namespace terrlab::runner {
@@ -22,12 +25,26 @@ namespace {
 
 /// Relative paths in the sections the participants get are made absolute here, so their --config files
 /// (in the run folder) mean the same as the scenario.
-/// Makes a relative path (or list of paths) at node[keys...] absolute against dir.
+/// Makes a relative path (or list of paths) at node[keys...] absolute against dir; a key "x[]" walks every
+/// element of the list x, "<name>" every value of a mapping (common/config/key_table.h's paths).
 /// (yaml-cpp: `a = b` overwrites what a refers to; reset() rebinds, which is what a walk needs.)
-void absolutize(YAML::Node node, const std::vector<std::string>& keys, const fs::path& dir) {
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (!node.IsMap() || !node[keys[i]]) return;
-    node.reset(node[keys[i]]);
+void absolutize(YAML::Node node, const std::vector<std::string>& keys, std::size_t from, const fs::path& dir) {
+  for (std::size_t i = from; i + 1 < keys.size(); ++i) {
+    const std::string& key = keys[i];
+    if (key == "<name>" || (key.size() > 2 && key.compare(key.size() - 2, 2, "[]") == 0)) {
+      YAML::Node container = node;
+      if (key != "<name>") {
+        if (!node.IsMap() || !node[key.substr(0, key.size() - 2)]) return;
+        container.reset(node[key.substr(0, key.size() - 2)]);
+      }
+      if (!container.IsSequence() && !container.IsMap()) return;
+      for (auto element : container) {
+        absolutize(container.IsMap() ? YAML::Node(element.second) : YAML::Node(element), keys, i + 1, dir);
+      }
+      return;
+    }
+    if (!node.IsMap() || !node[key]) return;
+    node.reset(node[key]);
   }
   if (!node.IsMap() || !node[keys.back()]) return;
   YAML::Node leaf = node[keys.back()];
@@ -40,18 +57,31 @@ void absolutize(YAML::Node node, const std::vector<std::string>& keys, const fs:
   }
 }
 
+/// The keys the components declare as files (Key::file), each as its path from the scenario's root split at
+/// the dots: {"terrain", "truth", "path"}, {"vehicle", "trajectory", "position_csv"}, ...
+const std::vector<std::vector<std::string>>& file_keys() {
+  static const std::vector<std::vector<std::string>> keys = [] {
+    std::vector<std::vector<std::string>> out;
+    for (const config::KeyRow& row : config::flatten(scenario_keys())) {
+      if (!row.key->names_file()) continue;
+      std::vector<std::string> parts;
+      std::stringstream path(row.path);
+      for (std::string part; std::getline(path, part, '.');) parts.push_back(part);
+      out.push_back(parts);
+    }
+    return out;
+  }();
+  return keys;
+}
+
+/// resolved[key] for a participant's --config file, with the section's file keys made absolute.
 YAML::Node section_copy(const YAML::Node& resolved, const char* key, const fs::path& dir) {
   YAML::Node copy = resolved[key] ? YAML::Clone(resolved[key]) : YAML::Node(YAML::NodeType::Map);
   YAML::Node holder;
   holder[key] = copy;
-  absolutize(holder, {key, "truth", "path"}, dir);
-  absolutize(holder, {key, "dtm", "path"}, dir);
-  absolutize(holder, {key, "truth", "background", "path"}, dir);
-  absolutize(holder, {key, "dtm", "background", "path"}, dir);
-  absolutize(holder, {key, "file"}, dir);
-  absolutize(holder, {key, "external", "csv"}, dir);
-  absolutize(holder, {key, "trajectory", "position_csv"}, dir);
-  absolutize(holder, {key, "trajectory", "attitude_csv"}, dir);
+  for (const auto& keys : file_keys()) {
+    if (config::section_of(keys.front()) == key) absolutize(holder, keys, 0, dir);
+  }
   return holder[key];
 }
 
@@ -134,6 +164,9 @@ std::vector<ParticipantSpec> component_participants(const YAML::Node& resolved, 
       const auto name = entry["name"].as<std::string>();
       auto p = spec("nav_" + name, "terrain_nav", {"terrain", "sensors", "ins"});
       p.config["estimator"] = YAML::Clone(entry);
+      for (const auto& keys : file_keys()) {  // an entry of navigation: its keys after "navigation[]"
+        if (config::section_of(keys.front()) == "navigation") absolutize(p.config["estimator"], keys, 1, scenario_dir);
+      }
       out.push_back(p);
     }
   }
