@@ -47,135 +47,166 @@ fs::path plot_script() {
   return fs::path(TERRLAB_SENSOR_PLOT_SOURCE_FILE);
 }
 
+/// The terrain section and seed a run's filters got, and the DTM built from them exactly as the filters build it.
+struct RunTerrain {
+  fs::path config_file;
+  terrain::TerrainConfig config;
+  std::shared_ptr<const terrain::Grid> truth;
+  std::shared_ptr<const terrain::Map> map;  ///< the DTM
+};
+
+RunTerrain run_terrain(const ResidualsOptions& options) {
+  RunTerrain t;
+  t.config_file = options.config_file.value_or(options.run_dir / "config" / "sensor_sim.yaml");
+  if (!options.config_file && !fs::exists(t.config_file)) t.config_file = options.run_dir / "scenario.yaml";
+  auto doc = config::Document::from_file(t.config_file);
+  auto root = doc.root();
+  std::uint64_t seed = 0;
+  if (root.has("scenario")) {
+    root.section("scenario").get("seed", seed);
+  } else {
+    root.get("seed", seed);
+  }
+  if (!root.has("terrain")) throw std::runtime_error(t.config_file.string() + ": no terrain: section");
+  const fs::path base = options.base_dir.value_or(fs::absolute(t.config_file).parent_path());
+  t.config = terrain::read_terrain_config(root.section("terrain"), base);
+  t.truth = terrain::build_truth(t.config, seed);
+  const auto dtm = terrain::build_dtm(t.config, *t.truth, seed);
+  t.map = terrain::build_dtm_map(t.config, dtm);
+  return t;
+}
+
+/// The recording: truth, sensor descriptions, pings (in log-time order).
+struct RecordedPings {
+  TruthTrack track;
+  std::map<std::string, Eigen::Vector3d> lever_arm;  ///< p_B_S by sensor
+  std::vector<msg::BathyPing> pings;
+};
+
+RecordedPings read_pings(const fs::path& record) {
+  RecordedPings r;
+  mcap::Reader reader(record);
+  std::map<uint16_t, const dds::TopicInfo*> topic_of;
+  for (const auto& [id, ch] : reader.channels()) {
+    try {
+      topic_of[id] = &dds::topic_info(ch.topic);
+    } catch (const std::out_of_range&) {
+    }
+  }
+  std::vector<TruthSample> truth;
+  reader.for_each_message([&](const mcap::Message& m) {
+    const auto it = topic_of.find(m.channel_id);
+    if (it == topic_of.end()) return;
+    const dds::TopicInfo& topic = *it->second;
+    if (topic.name == "VehicleTruth") {
+      truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size()))));
+    } else if (topic.name == "SensorInfo") {
+      const auto s = std::static_pointer_cast<msg::SensorInfo>(dds::deserialize(topic, m.data.data(), m.data.size()));
+      r.lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());
+    } else if (topic.name == "BathyPing") {
+      r.pings.push_back(*std::static_pointer_cast<msg::BathyPing>(dds::deserialize(topic, m.data.data(), m.data.size())));
+    }
+  });
+  std::stable_sort(truth.begin(), truth.end(), [](const TruthSample& a, const TruthSample& b) { return a.stamp < b.stamp; });
+  for (const auto& t : truth) r.track.add(t);
+  return r;
+}
+
+struct PerSensor {
+  std::size_t pings = 0, invalid = 0, off_map = 0, no_truth = 0;
+  std::map<std::size_t, std::vector<double>> by_beam;
+  std::vector<double> all;
+};
+
+/// Every valid beam of one ping put on the seabed from the true pose and compared with the DTM there.
+void add_ping(const msg::BathyPing& p, const RecordedPings& rec, const RunTerrain& terrain, PerSensor& ps,
+              std::vector<BeamRow>& rows) {
+  ++ps.pings;
+  const auto state = rec.track.at(SimTime(p.header().stamp_ns()));
+  if (!state) {
+    ++ps.no_truth;
+    return;
+  }
+  const terrain::NorthEast ne = terrain.truth->frame().to_local(terrain::GeoPoint{state->lat_rad, state->lon_rad});
+  VehiclePose pose;
+  pose.p_N_B_m = Eigen::Vector3d(ne.north_m, ne.east_m, state->depth_m);
+  pose.R_N_B = state->q_N_B.toRotationMatrix();
+  const auto arm = rec.lever_arm.find(p.sensor());
+  const Eigen::Vector3d p_B_S = arm == rec.lever_arm.end() ? Eigen::Vector3d::Zero() : arm->second;
+  const OutputGeometry geometry = p.geometry() == msg::BeamGeometry::RANGE_B ? OutputGeometry::kRangeB : OutputGeometry::kVectorBm;
+  for (std::size_t b = 0; b < p.beams().size(); ++b) {
+    const auto& beam = p.beams()[b];
+    if (!beam.valid()) {
+      ++ps.invalid;
+      continue;
+    }
+    const Eigen::Vector3d foot = footprint_N(geometry, beam.triple(), pose, p_B_S);
+    // The DTM shares the truth's frame (terrain_config.h), so N/E mean the same in both.
+    const terrain::MapSample s = terrain.map->query(terrain::NorthEast{foot.x(), foot.y()}, terrain::MapFields::kDepth);
+    if (!s.ok()) {
+      ++ps.off_map;
+      continue;
+    }
+    const double r = foot.z() - s.depth_m;
+    ps.by_beam[b].push_back(r);
+    ps.all.push_back(r);
+    rows.push_back({p.sensor(), b, p.header().stamp_ns(), foot, r});
+  }
+}
+
+/// sensor_residuals.json's content.
+nlohmann::json residuals_json(const ResidualsOptions& options, const RunTerrain& terrain,
+                              const std::map<std::string, PerSensor>& sensors) {
+  nlohmann::json out;
+  out["run_dir"] = fs::absolute(options.run_dir).string();
+  out["config"] = fs::absolute(terrain.config_file).string();
+  out["residual"] = "measured footprint depth - DTM depth (m), footprint from the true pose (eq. 1)";
+  out["dtm"] = {{"interpolation", terrain::to_string(terrain.config.dtm.interpolation)},
+                {"node_std_m", terrain.config.dtm.node_std_m}};
+  for (auto& [name, ps] : sensors) {
+    nlohmann::json js;
+    js["pings"] = ps.pings;
+    js["invalid_beams"] = ps.invalid;
+    js["off_map_beams"] = ps.off_map;
+    js["pings_without_truth"] = ps.no_truth;
+    js["all"] = to_json(residual_stats(ps.all));
+    nlohmann::json beams = nlohmann::json::array();
+    for (auto& [b, v] : ps.by_beam) {
+      nlohmann::json jb = to_json(residual_stats(v));
+      jb["beam"] = b;
+      beams.push_back(jb);
+    }
+    js["beams"] = beams;
+    out["sensors"][name] = js;
+  }
+  return out;
+}
+
+void write_rows_csv(const fs::path& file, const std::vector<BeamRow>& rows) {
+  std::ofstream csv(file);
+  csv << "sensor,beam,stamp_ns,north_m,east_m,depth_m,residual_m\n" << std::setprecision(10);
+  for (const BeamRow& r : rows) {
+    csv << r.sensor << ',' << r.beam << ',' << r.stamp_ns << ',' << r.foot_N.x() << ',' << r.foot_N.y() << ','
+        << r.foot_N.z() << ',' << r.residual_m << '\n';
+  }
+  if (!csv) throw std::runtime_error("cannot write " + file.string());
+}
+
 }  // namespace
 
 int run_residuals(const ResidualsOptions& options) {
   try {
     const fs::path record = options.run_dir / "record.mcap";
     if (!fs::exists(record)) throw std::runtime_error("no recording " + record.string());
-    fs::path config_file = options.config_file.value_or(options.run_dir / "config" / "sensor_sim.yaml");
-    if (!options.config_file && !fs::exists(config_file)) config_file = options.run_dir / "scenario.yaml";
-    auto doc = config::Document::from_file(config_file);
-    auto root = doc.root();
-    std::uint64_t seed = 0;
-    if (root.has("scenario")) {
-      root.section("scenario").get("seed", seed);
-    } else {
-      root.get("seed", seed);
-    }
-    if (!root.has("terrain")) throw std::runtime_error(config_file.string() + ": no terrain: section");
-    const fs::path base = options.base_dir.value_or(fs::absolute(config_file).parent_path());
-    const auto terrain_config = terrain::read_terrain_config(root.section("terrain"), base);
-    const auto truth_grid = terrain::build_truth(terrain_config, seed);
-    const auto dtm = terrain::build_dtm(terrain_config, *truth_grid, seed);
-    const auto map = terrain::build_dtm_map(terrain_config, dtm);
-
-    // The recording: truth, sensor descriptions, pings (in log-time order).
-    TruthTrack track;
-    std::map<std::string, Eigen::Vector3d> lever_arm;
-    std::vector<msg::BathyPing> pings;
-    {
-      mcap::Reader reader(record);
-      std::map<uint16_t, const dds::TopicInfo*> topic_of;
-      for (const auto& [id, ch] : reader.channels()) {
-        try {
-          topic_of[id] = &dds::topic_info(ch.topic);
-        } catch (const std::out_of_range&) {
-        }
-      }
-      std::vector<TruthSample> truth;
-      reader.for_each_message([&](const mcap::Message& m) {
-        const auto it = topic_of.find(m.channel_id);
-        if (it == topic_of.end()) return;
-        const dds::TopicInfo& topic = *it->second;
-        if (topic.name == "VehicleTruth") {
-          truth.push_back(from_message(*std::static_pointer_cast<msg::VehicleTruth>(dds::deserialize(topic, m.data.data(), m.data.size()))));
-        } else if (topic.name == "SensorInfo") {
-          const auto s = std::static_pointer_cast<msg::SensorInfo>(dds::deserialize(topic, m.data.data(), m.data.size()));
-          lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());
-        } else if (topic.name == "BathyPing") {
-          pings.push_back(*std::static_pointer_cast<msg::BathyPing>(dds::deserialize(topic, m.data.data(), m.data.size())));
-        }
-      });
-      std::stable_sort(truth.begin(), truth.end(), [](const TruthSample& a, const TruthSample& b) { return a.stamp < b.stamp; });
-      for (const auto& t : truth) track.add(t);
-    }
-
-    struct PerSensor {
-      std::size_t pings = 0, invalid = 0, off_map = 0, no_truth = 0;
-      std::map<std::size_t, std::vector<double>> by_beam;
-      std::vector<double> all;
-    };
+    const RunTerrain terrain = run_terrain(options);
+    const RecordedPings rec = read_pings(record);
     std::map<std::string, PerSensor> sensors;
     std::vector<BeamRow> rows;
-    for (const auto& p : pings) {
-      PerSensor& ps = sensors[p.sensor()];
-      ++ps.pings;
-      const auto state = track.at(SimTime(p.header().stamp_ns()));
-      if (!state) {
-        ++ps.no_truth;
-        continue;
-      }
-      const terrain::NorthEast ne = truth_grid->frame().to_local(terrain::GeoPoint{state->lat_rad, state->lon_rad});
-      VehiclePose pose;
-      pose.p_N_B_m = Eigen::Vector3d(ne.north_m, ne.east_m, state->depth_m);
-      pose.R_N_B = state->q_N_B.toRotationMatrix();
-      const auto arm = lever_arm.find(p.sensor());
-      const Eigen::Vector3d p_B_S = arm == lever_arm.end() ? Eigen::Vector3d::Zero() : arm->second;
-      const OutputGeometry geometry = p.geometry() == msg::BeamGeometry::RANGE_B ? OutputGeometry::kRangeB : OutputGeometry::kVectorBm;
-      for (std::size_t b = 0; b < p.beams().size(); ++b) {
-        const auto& beam = p.beams()[b];
-        if (!beam.valid()) {
-          ++ps.invalid;
-          continue;
-        }
-        const Eigen::Vector3d foot = footprint_N(geometry, beam.triple(), pose, p_B_S);
-        // The DTM shares the truth's frame (terrain_config.h), so N/E mean the same in both.
-        const terrain::MapSample s = map->query(terrain::NorthEast{foot.x(), foot.y()}, terrain::MapFields::kDepth);
-        if (!s.ok()) {
-          ++ps.off_map;
-          continue;
-        }
-        const double r = foot.z() - s.depth_m;
-        ps.by_beam[b].push_back(r);
-        ps.all.push_back(r);
-        rows.push_back({p.sensor(), b, p.header().stamp_ns(), foot, r});
-      }
-    }
-
-    nlohmann::json out;
-    out["run_dir"] = fs::absolute(options.run_dir).string();
-    out["config"] = fs::absolute(config_file).string();
-    out["residual"] = "measured footprint depth - DTM depth (m), footprint from the true pose (eq. 1)";
-    out["dtm"] = {{"interpolation", terrain::to_string(terrain_config.dtm.interpolation)},
-                  {"node_std_m", terrain_config.dtm.node_std_m}};
-    for (auto& [name, ps] : sensors) {
-      nlohmann::json js;
-      js["pings"] = ps.pings;
-      js["invalid_beams"] = ps.invalid;
-      js["off_map_beams"] = ps.off_map;
-      js["pings_without_truth"] = ps.no_truth;
-      js["all"] = to_json(residual_stats(ps.all));
-      nlohmann::json beams = nlohmann::json::array();
-      for (auto& [b, v] : ps.by_beam) {
-        nlohmann::json jb = to_json(residual_stats(v));
-        jb["beam"] = b;
-        beams.push_back(jb);
-      }
-      js["beams"] = beams;
-      out["sensors"][name] = js;
-    }
+    for (const auto& p : rec.pings) add_ping(p, rec, terrain, sensors[p.sensor()], rows);
+    const nlohmann::json out = residuals_json(options, terrain, sensors);
     const fs::path json_file = options.run_dir / "sensor_residuals.json";
     std::ofstream(json_file) << out.dump(2) << "\n";
-    {
-      std::ofstream csv(options.run_dir / "sensor_residuals.csv");
-      csv << "sensor,beam,stamp_ns,north_m,east_m,depth_m,residual_m\n" << std::setprecision(10);
-      for (const BeamRow& r : rows) {
-        csv << r.sensor << ',' << r.beam << ',' << r.stamp_ns << ',' << r.foot_N.x() << ',' << r.foot_N.y() << ','
-            << r.foot_N.z() << ',' << r.residual_m << '\n';
-      }
-      if (!csv) throw std::runtime_error("cannot write " + (options.run_dir / "sensor_residuals.csv").string());
-    }
+    write_rows_csv(options.run_dir / "sensor_residuals.csv", rows);
     if (options.plot && fs::exists("/usr/bin/python3")) {
       const std::string cmd = "/usr/bin/python3 '" + plot_script().string() + "' '" + json_file.string() + "' '" +
                               (options.run_dir / "sensor_residuals.png").string() + "' >/dev/null 2>&1";
