@@ -20,9 +20,4 @@ terrlab_library(terrlab_ins
     strapdown.cc
   DEPS terrlab_core terrlab_config Eigen3::Eigen Boost::headers)
 
-# `terrlab depth ...`, wired into the terrlab command by the runner.
-terrlab_library(terrlab_depth_command
-  SOURCES depth_command.cc
-  DEPS terrlab_ins CLI11::CLI11)
-
 add_subdirectory(node)

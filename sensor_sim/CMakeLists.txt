@@ -22,18 +22,5 @@ terrlab_library(terrlab_sensor
 
 add_subdirectory(node)
 
-# `terrlab sensor residuals RUN_DIR`: the sensor evaluation tool, for the terrlab executable to link
-# (add_sensor_command in sensor_sim/tools/residuals_command.h).
-terrlab_library(terrlab_sensor_command
-  SOURCES
-    tools/residuals_command.cc
-  DEPS
-    terrlab_sensor_messages
-    terrlab_mcap
-    CLI11::CLI11
-  PRIVATE_DEPS
-    nlohmann_json::nlohmann_json
-)
-target_compile_definitions(terrlab_sensor_command PRIVATE
-  TERRLAB_SENSOR_PLOT_SOURCE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_sensor_residuals.py")
+# The plot script of `terrlab sensor residuals` (scenarios/runner/commands/residuals_command.h), beside terrlab.
 configure_file(tools/plot_sensor_residuals.py ${CMAKE_BINARY_DIR}/bin/plot_sensor_residuals.py COPYONLY)

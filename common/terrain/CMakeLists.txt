@@ -30,12 +30,3 @@ terrlab_library(terrlab_terrain
   PRIVATE_DEPS
     GDAL::GDAL
 )
-
-# The `terrlab map info|query` subcommand, linked into the terrlab executable by scenarios/runner.
-terrlab_library(terrlab_map_command
-  SOURCES
-    ../../scenarios/runner/map_command.cc
-  DEPS
-    terrlab_terrain
-    CLI11::CLI11
-)

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/core/rotations.h"
-#include "ins_bridge/depth_command.h"
+#include "scenarios/runner/commands/depth_command.h"
 #include "ins_bridge/depth_formula.h"
 
 namespace terrlab::ins {

@@ -18,7 +18,7 @@
 #include "common/core/random_stream.h"
 #include "common/core/wgs84.h"
 #include "scenarios/runner/evaluation.h"
-#include "scenarios/runner/montecarlo_command.h"
+#include "scenarios/runner/commands/montecarlo_command.h"
 
 namespace terrlab::eval {
 namespace {

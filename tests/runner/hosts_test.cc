@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "common/config/config.h"
-#include "scenarios/runner/node_command.h"
+#include "scenarios/runner/commands/node_command.h"
 #include "scenarios/runner/scenario.h"
 #include "terrlab_msgs/scenario_config.h"
 

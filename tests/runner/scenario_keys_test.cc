@@ -22,7 +22,7 @@
 
 #include "common/config/config.h"
 #include "common/config/key_table.h"
-#include "scenarios/runner/keys_command.h"
+#include "scenarios/runner/commands/keys_command.h"
 #include "scenarios/runner/scenario.h"
 #include "scenarios/runner/scenario_keys.h"
 

@@ -1,7 +1,7 @@
 // Test-only driver for `terrlab sensor residuals ...`: the same subcommand the terrlab executable links.
 #include <CLI/CLI.hpp>
 
-#include "sensor_sim/tools/residuals_command.h"
+#include "scenarios/runner/commands/residuals_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"sensor_residuals_cli: test driver for the terrlab sensor subcommand"};

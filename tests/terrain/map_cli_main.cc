@@ -1,7 +1,7 @@
 // Test-only driver for `terrlab map ...`: the same subcommand the terrlab executable links.
 #include <CLI/CLI.hpp>
 
-#include "scenarios/runner/map_command.h"
+#include "scenarios/runner/commands/map_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"terrain_map_cli: test driver for the terrlab map subcommand"};

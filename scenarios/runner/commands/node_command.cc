@@ -1,4 +1,4 @@
-#include "scenarios/runner/node_command.h"
+#include "scenarios/runner/commands/node_command.h"
 
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dds/endpoints.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 #include "terrlab_msgs/scenario_config.h"
 
 namespace terrlab::runner {

@@ -5,17 +5,17 @@
 #include <spdlog/spdlog.h>
 
 #include "common/core/crash_report.h"
-#include "ins_bridge/depth_command.h"
-#include "sensor_sim/tools/residuals_command.h"
-#include "scenarios/runner/certs_command.h"
-#include "scenarios/runner/evaluate_command.h"
-#include "scenarios/runner/keys_command.h"
-#include "scenarios/runner/map_command.h"
-#include "scenarios/runner/montecarlo_command.h"
-#include "scenarios/runner/node_command.h"
-#include "scenarios/runner/replay_command.h"
-#include "scenarios/runner/report_command.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/depth_command.h"
+#include "scenarios/runner/commands/residuals_command.h"
+#include "scenarios/runner/commands/certs_command.h"
+#include "scenarios/runner/commands/evaluate_command.h"
+#include "scenarios/runner/commands/keys_command.h"
+#include "scenarios/runner/commands/map_command.h"
+#include "scenarios/runner/commands/montecarlo_command.h"
+#include "scenarios/runner/commands/node_command.h"
+#include "scenarios/runner/commands/replay_command.h"
+#include "scenarios/runner/commands/report_command.h"
+#include "scenarios/runner/commands/run_command.h"
 
 using namespace terrlab::runner;
 

@@ -1,4 +1,4 @@
-#include "scenarios/runner/keys_command.h"
+#include "scenarios/runner/commands/keys_command.h"
 
 #include <algorithm>
 #include <iostream>

@@ -1,4 +1,4 @@
-#include "ins_bridge/depth_command.h"
+#include "scenarios/runner/commands/depth_command.h"
 
 #include <cmath>
 #include <cstdio>

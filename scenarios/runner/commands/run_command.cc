@@ -1,5 +1,5 @@
 /// `terrlab run`: the stages of run_stages.h in order, and what the other commands share with it.
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenarios/runner/run_stages.h"
+#include "scenarios/runner/commands/run_stages.h"
 
 namespace terrlab::runner {
 

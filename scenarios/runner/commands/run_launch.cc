@@ -3,7 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "scenarios/runner/run_stages.h"
+#include "scenarios/runner/commands/run_stages.h"
 
 namespace terrlab::runner {
 

@@ -23,7 +23,7 @@ void add_depth_command(CLI::App& app, int& exit_code);
 }  // namespace terrlab::ins
 
 namespace terrlab::runner {
-/// The terrlab command (scenarios/runner/main.cc, `using namespace terrlab::runner`) wires the
+/// The terrlab command (scenarios/runner/commands/main.cc, `using namespace terrlab::runner`) wires the
 /// subcommand by this name.
 using terrlab::ins::add_depth_command;
 }  // namespace terrlab::runner

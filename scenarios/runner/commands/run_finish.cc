@@ -5,10 +5,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include "scenarios/runner/report_command.h"
+#include "scenarios/runner/commands/report_command.h"
 #include "scenarios/runner/report_data.h"
 #include "scenarios/runner/run_outputs.h"
-#include "scenarios/runner/run_stages.h"
+#include "scenarios/runner/commands/run_stages.h"
 
 namespace terrlab::runner {
 

@@ -1,4 +1,4 @@
-#include "scenarios/runner/montecarlo_command.h"
+#include "scenarios/runner/commands/montecarlo_command.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,9 +18,9 @@
 #include "scenarios/runner/ensemble_nees.h"
 #include "scenarios/runner/evaluation.h"
 #include "scenarios/runner/process_group.h"
-#include "scenarios/runner/report_command.h"
-#include "scenarios/runner/run_command.h"
-#include "scenarios/runner/evaluate_command.h"
+#include "scenarios/runner/commands/report_command.h"
+#include "scenarios/runner/commands/run_command.h"
+#include "scenarios/runner/commands/evaluate_command.h"
 
 namespace terrlab::runner {
 

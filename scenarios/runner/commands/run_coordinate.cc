@@ -7,7 +7,7 @@
 #include "common/dds/coordinator.h"
 #include "scenarios/runner/progress.h"
 #include "scenarios/runner/recorder.h"
-#include "scenarios/runner/run_stages.h"
+#include "scenarios/runner/commands/run_stages.h"
 
 namespace terrlab::runner {
 

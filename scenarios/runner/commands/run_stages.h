@@ -26,7 +26,7 @@
 #include "common/dds/domain_lock.h"
 #include "scenarios/runner/process_group.h"
 #include "scenarios/runner/recording_source.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 #include "scenarios/runner/run_profile.h"
 #include "scenarios/runner/scenario.h"
 #include "terrlab_msgs/scenario_config.h"

@@ -1,4 +1,4 @@
-#include "scenarios/runner/certs_command.h"
+#include "scenarios/runner/commands/certs_command.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -20,7 +20,7 @@
 #include "common/config/config.h"
 #include "common/dds/security.h"
 #include "common/dds/topics.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 #include "scenarios/runner/scenario.h"
 #include "scenarios/runner/security_documents.h"
 

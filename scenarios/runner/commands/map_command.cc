@@ -1,4 +1,4 @@
-#include "scenarios/runner/map_command.h"
+#include "scenarios/runner/commands/map_command.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scenarios/runner/report_command.h"
+#include "scenarios/runner/commands/report_command.h"
 
 #include <sys/wait.h>
 #include <unistd.h>

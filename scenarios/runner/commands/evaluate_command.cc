@@ -1,4 +1,4 @@
-#include "scenarios/runner/evaluate_command.h"
+#include "scenarios/runner/commands/evaluate_command.h"
 
 #include <fstream>
 #include <iostream>

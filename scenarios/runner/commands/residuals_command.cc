@@ -1,4 +1,4 @@
-#include "sensor_sim/tools/residuals_command.h"
+#include "scenarios/runner/commands/residuals_command.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "scenarios/runner/replay_command.h"
+#include "scenarios/runner/commands/replay_command.h"
 
 #include <iostream>
 #include <map>
@@ -12,7 +12,7 @@
 #include "common/dds/domain_lock.h"
 #include "scenarios/runner/recorder.h"
 #include "scenarios/runner/recording_source.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 
 namespace terrlab::runner {
 
