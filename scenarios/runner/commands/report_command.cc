@@ -1,9 +1,12 @@
-#include "scenarios/runner/report_command.h"
+#include "scenarios/runner/commands/report_command.h"
 
 #include <unistd.h>
 
 #include <iostream>
+#include <memory>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "common/process/run_process.h"
 
@@ -34,6 +37,13 @@ int make_report(const fs::path& run_dir) {
     return 1;
   }
   return 0;
+}
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  auto run_dir = std::make_shared<fs::path>();
+  auto* cmd = app.add_subcommand("report", "regenerate report.html and its plots from a run folder");
+  cmd->add_option("run_dir", *run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  cmd->callback([run_dir, &exit_code] { exit_code = make_report(*run_dir); });
 }
 
 }  // namespace terrlab::runner

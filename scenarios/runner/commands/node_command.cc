@@ -1,4 +1,4 @@
-#include "scenarios/runner/node_command.h"
+#include "scenarios/runner/commands/node_command.h"
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 
 #include "common/dds/endpoints.h"
 #include "common/process/run_process.h"
-#include "scenarios/runner/run_command.h"
+#include "scenarios/runner/commands/run_command.h"
 #include "terrlab_msgs/scenario_config.h"
 
 namespace terrlab::runner {

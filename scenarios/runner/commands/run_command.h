@@ -1,12 +1,17 @@
 #pragma once
 /// `terrlab run`: load and validate the scenario, write the resolved scenario.yaml, start every participant,
-/// coordinate the lockstep run while recording it, shut everything down, write metrics.json.
+/// coordinate the lockstep run while recording it, shut everything down, write metrics.json (in stages:
+/// run_stages.h).
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/dds/participant.h"
+
+namespace CLI {
+class App;
+}
 
 namespace terrlab::runner {
 
@@ -28,6 +33,9 @@ struct RunOptions {
 enum ExitCode : int { kOk = 0, kRunFailed = 1, kBadInput = 2, kInterrupted = 130 };
 
 int run_scenario(const RunOptions& options);
+
+/// Adds `run` to app; when it runs it sets exit_code (run_scenario's result). exit_code must outlive app.
+void add_run_command(CLI::App& app, int& exit_code);
 
 /// Installs SIGINT/SIGTERM handlers that set interrupted().
 void install_interrupt_handlers();
