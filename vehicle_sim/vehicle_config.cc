@@ -53,11 +53,8 @@ VehicleConfig read_vehicle_config(Section section) {
     const bool local = s.has("north_m") || s.has("east_m");
     if (geo && local) s.fail(s.has("lat_deg") ? "lat_deg" : "lon_deg", "give lat_deg/lon_deg or north_m/east_m, not both");
     if (geo) {
-      double lat = 0, lon = 0;
-      s.require("lat_deg", lat);
-      s.require("lon_deg", lon);
-      st.lat_deg = lat;
-      st.lon_deg = lon;
+      s.require("lat_deg", st.lat_deg);
+      s.require("lon_deg", st.lon_deg);
     } else {
       double n = 0, e = 0;
       s.get("north_m", n);
@@ -77,16 +74,8 @@ VehicleConfig read_vehicle_config(Section section) {
     s.get("steer_on", steer);
     g.steer_on = steer == "truth" ? SteerOn::kTruth : SteerOn::kNav;
     if (s.has("depth_m") && s.has("altitude_m")) s.fail("altitude_m", "give depth_m or altitude_m, not both");
-    if (s.has("depth_m")) {
-      double d = 0;
-      s.get("depth_m", d);
-      g.depth_m = d;
-    }
-    if (s.has("altitude_m")) {
-      double a = 0;
-      s.get("altitude_m", a);
-      g.altitude_m = a;
-    }
+    s.get("depth_m", g.depth_m);
+    s.get("altitude_m", g.altitude_m);
     s.get("speed_mps", g.speed_mps);
     for (auto w : s.list("waypoints")) {
       Waypoint p;
@@ -157,11 +146,7 @@ VehicleConfig read_vehicle_config(Section section) {
       if (!std::filesystem::exists(p)) s.fail(key, "no such trajectory file: " + p.string());
       *path = std::filesystem::absolute(p).lexically_normal();
     }
-    if (s.has("start_time_s")) {
-      double t = 0;
-      s.get("start_time_s", t);
-      f.start_time_s = t;
-    }
+    s.get("start_time_s", f.start_time_s);
     s.get("max_gap_s", f.max_gap_s);
     s.finish();
     if (!c.guidance.waypoints.empty() || c.guidance.lawnmower) {

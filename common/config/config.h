@@ -149,6 +149,22 @@ class Section {
     static_assert(detail::kSupported<T>, "config::Section: unsupported value type");
     read(key, value, check, true);
   }
+  /// A key without a default: absent leaves `value` as it is and out of resolved() (not even asked for);
+  /// present reads as get().
+  template <class T>
+  void get(std::string_view key, std::optional<T>& value, const Check& check = {}) {
+    if (!has(key)) return;
+    T v{};
+    get(key, v, check);
+    value = v;
+  }
+  /// As require() into a T, then set.
+  template <class T>
+  void require(std::string_view key, std::optional<T>& value, const Check& check = {}) {
+    T v{};
+    require(key, v, check);
+    value = v;
+  }
 
   /// Sub-mapping; absent or null -> empty section (its defaults are still recorded);
   /// not a map -> Error.

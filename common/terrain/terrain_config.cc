@@ -185,13 +185,9 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
 void read_origin(Section parent, TruthConfig& t) {
   if (!parent.has("origin")) return;
   Section o = parent.section("origin");
-  double lat = 0.0;
-  double lon = 0.0;
-  o.require("lat_deg", lat);
-  o.require("lon_deg", lon);
+  o.require("lat_deg", t.origin_lat_deg);
+  o.require("lon_deg", t.origin_lon_deg);
   o.finish();
-  t.origin_lat_deg = lat;
-  t.origin_lon_deg = lon;
 }
 
 TerrainConfig read(Section section, const std::optional<fs::path>& base_dir) {
@@ -216,11 +212,7 @@ TerrainConfig read(Section section, const std::optional<fs::path>& base_dir) {
       if (t.has("synthetic")) t.fail("synthetic", "only with source: synthetic");
       c.truth.where = t.where("path");
       c.truth.paths = read_paths(t, base_dir);
-      if (t.has("spacing_m")) {
-        double spacing = 0.0;
-        t.get("spacing_m", spacing);
-        c.truth.spacing_m = spacing;
-      }
+      t.get("spacing_m", c.truth.spacing_m);
       std::string nodata = "error";
       t.get("nodata", nodata);
       c.truth.nodata = nodata == "land" ? NodataPolicy::kLand : nodata == "fill" ? NodataPolicy::kFill : NodataPolicy::kError;
