@@ -1,8 +1,8 @@
 #include "ins_bridge/ins_config.h"
 
-#include <regex>
 #include <stdexcept>
 
+#include "common/config/readers.h"
 #include "common/core/rotations.h"
 #include "ins_bridge/imu_errors.h"
 #include "ins_bridge/ins_keys.h"
@@ -155,10 +155,7 @@ InsConfig read_ins_config(config::Section section) {
   external.get("csv", csv);
   if (external.has("participant")) {
     external.require("participant", cfg.external_participant);
-    static const std::regex kParticipant("[A-Za-z0-9_.-]+");
-    if (!std::regex_match(cfg.external_participant, kParticipant)) {
-      external.fail("participant", "must be letters, digits, '_', '-' or '.', got '" + cfg.external_participant + "'");
-    }
+    config::check_name(external, "participant", cfg.external_participant);
   }
   if (cfg.model == InsModelKind::kExternal && csv.empty() == cfg.external_participant.empty()) {
     external.fail(csv.empty() ? "csv" : "participant",

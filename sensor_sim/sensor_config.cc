@@ -1,10 +1,10 @@
 #include "sensor_sim/sensor_config.h"
 
 #include <cmath>
-#include <regex>
 #include <set>
 #include <string>
 
+#include "common/config/readers.h"
 #include "common/core/rotations.h"
 #include "sensor_sim/sensor_keys.h"
 
@@ -110,10 +110,7 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
       // Real equipment: a process terrlab does not start publishes this sensor's SensorInfo and BathyPing.
       auto external = s.section("external");
       external.require("participant", c.external_participant);
-      static const std::regex kParticipant("[A-Za-z0-9_.-]+");
-      if (!std::regex_match(c.external_participant, kParticipant)) {
-        external.fail("participant", "must be letters, digits, '_', '-' or '.', got '" + c.external_participant + "'");
-      }
+      config::check_name(external, "participant", c.external_participant);
       external.finish();
     } else if (s.has("external")) {
       s.fail("external", "is only for source: external");

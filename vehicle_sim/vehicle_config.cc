@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <regex>
 
+#include "common/config/readers.h"
 #include "common/core/rotations.h"
 #include "vehicle_sim/vehicle_keys.h"
 
@@ -34,9 +34,8 @@ VehicleConfig read_vehicle_config(Section section) {
   Section v = section.with_keys(vehicle_keys());
   VehicleConfig c;
   v.get("model", c.model);
-  static const std::regex kName("[A-Za-z0-9_.-]+");
   c.model_where = v.where("model") + ": key '" + (v.path().empty() ? "" : v.path() + ".") + "model'";
-  if (!std::regex_match(c.model, kName)) v.fail("model", "must be a vehicle name (letters, digits, '_', '-', '.'), got '" + c.model + "'");
+  if (!config::is_name(c.model)) v.fail("model", "must be a vehicle name (letters, digits, '_', '-', '.'), got '" + c.model + "'");
   if (v.has("file")) {
     std::string f;
     v.get("file", f);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "common/config/config.h"
+#include "common/config/readers.h"
 #include "scenarios/runner/components.h"
 #include "scenarios/runner/scenario_keys.h"
 
@@ -18,11 +18,6 @@ uint64_t Scenario::steps() const {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool valid_name(const std::string& name) {
-  static const std::regex kName("[A-Za-z0-9_.-]+");
-  return std::regex_match(name, kName);
-}
 
 /// seed, duration_s and step_s: a whole number of steps, at most 1e9.
 void read_timing(config::Section& root, Scenario& sc) {
@@ -64,7 +59,7 @@ std::vector<ParticipantSpec> read_participants(config::Section& root, std::set<s
   for (auto p : root.list("participants")) {
     ParticipantSpec spec;
     p.require("name", spec.name);
-    if (!valid_name(spec.name)) p.fail("name", "must be letters, digits, '_', '-' or '.', got '" + spec.name + "'");
+    config::check_name(p, "name", spec.name);
     if (!names.insert(spec.name).second) p.fail("name", "participant '" + spec.name + "' is defined twice");
     if (spec.name == "terrlab") p.fail("name", "'terrlab' is the coordinator's name");
     p.get("role", spec.role);
@@ -142,7 +137,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   sc.file = file;
   auto root = doc.root().with_keys(scenario_keys());
   root.require("name", sc.name);
-  if (!valid_name(sc.name)) root.fail("name", "must be letters, digits, '_', '-' or '.', got '" + sc.name + "'");
+  config::check_name(root, "name", sc.name);
   read_timing(root, sc);
   read_run_sections(root, sc);
   auto security = root.section("security");

@@ -1,0 +1,16 @@
+#include "common/config/readers.h"
+
+#include <regex>
+
+namespace terrlab::config {
+
+bool is_name(std::string_view text) {
+  static const std::regex kName("[A-Za-z0-9_.-]+");
+  return std::regex_match(text.begin(), text.end(), kName);
+}
+
+void check_name(const Section& s, std::string_view key, const std::string& name) {
+  if (!is_name(name)) s.fail(key, "must be letters, digits, '_', '-' or '.', got '" + name + "'");
+}
+
+}  // namespace terrlab::config

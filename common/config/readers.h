@@ -1,0 +1,21 @@
+#pragma once
+
+/// Reading steps that several components' config readers share (sensor_sim, ins_bridge, vehicle_sim, common/terrain,
+/// the runner): written once here so that the same key means the same check, and fails with the same words.
+
+#include <string>
+#include <string_view>
+
+
+#include "common/config/config.h"
+
+namespace terrlab::config {
+
+/// Whether `text` can name a participant, a scenario or a vehicle: one or more letters, digits, '_', '-' or '.'
+/// (it becomes a DDS participant name, a process name or part of a file name).
+bool is_name(std::string_view text);
+
+/// Fails at `key` unless is_name(name): "must be letters, digits, '_', '-' or '.', got '<name>'".
+void check_name(const Section& s, std::string_view key, const std::string& name);
+
+}  // namespace terrlab::config
