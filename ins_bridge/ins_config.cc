@@ -10,13 +10,6 @@
 namespace terrlab::ins {
 namespace {
 
-/// An angle key in degrees into a value in radians.
-void get_deg(config::Section& s, std::string_view key, double& rad) {
-  double deg = rad_to_deg(rad);
-  s.get(key, deg);
-  rad = deg_to_rad(deg);
-}
-
 void read_imu(config::Section imu, InsConfig& cfg) {
   imu.get("grade", cfg.imu_grade);
   ImuErrorParams p = imu_grade(cfg.imu_grade);
@@ -87,8 +80,8 @@ InsConfig read_ins_config(config::Section section) {
   initial.get("horizontal_std_m", u.horizontal_std_m);
   initial.get("depth_std_m", u.depth_std_m);
   initial.get("velocity_std_mps", u.velocity_std_mps);
-  get_deg(initial, "roll_pitch_std_deg", u.roll_pitch_std_rad);
-  get_deg(initial, "heading_std_deg", u.heading_std_rad);
+  config::get_deg(initial, "roll_pitch_std_deg", u.roll_pitch_std_rad);
+  config::get_deg(initial, "heading_std_deg", u.heading_std_rad);
   initial.finish();
 
   auto dvl = ins.section("dvl");
@@ -116,7 +109,7 @@ InsConfig read_ins_config(config::Section section) {
   HeadingReferenceConfig& h = cfg.strapdown.heading;
   heading.get("enabled", h.enabled);
   heading.get("rate_hz", h.rate_hz);
-  get_deg(heading, "noise_std_deg", h.noise_std_rad);
+  config::get_deg(heading, "noise_std_deg", h.noise_std_rad);
   heading.finish();
 
   auto gnss = ins.section("gnss");
@@ -129,11 +122,11 @@ InsConfig read_ins_config(config::Section section) {
 
   auto bias = ins.section("bias");
   BiasModelOptions& b = cfg.bias;
-  get_deg(bias, "heading_bias_deg", b.heading_bias_rad);
+  config::get_deg(bias, "heading_bias_deg", b.heading_bias_rad);
   bias.get("surge_scale", b.surge_scale);
   bias.get("depth_bias_m", b.depth_bias_m);
   bias.get("random_walk_m_per_sqrt_s", b.random_walk_m_per_sqrt_s);
-  get_deg(bias, "heading_std_deg", b.heading_std_rad);
+  config::get_deg(bias, "heading_std_deg", b.heading_std_rad);
   bias.get("surge_scale_std", b.surge_scale_std);
   bias.get("depth_std_m", b.depth_std_m);
   bias.get("initial_std_m", b.initial_std_m);
@@ -146,7 +139,7 @@ InsConfig read_ins_config(config::Section section) {
   translation.get("down_m", tr.down_m);
   translation.get("horizontal_std_m", tr.horizontal_std_m);
   translation.get("depth_std_m", tr.depth_std_m);
-  get_deg(translation, "attitude_std_deg", tr.attitude_std_rad);
+  config::get_deg(translation, "attitude_std_deg", tr.attitude_std_rad);
   tr.history_s = history;
   translation.finish();
 

@@ -21,12 +21,6 @@ Eigen::Vector3d read_vector3(Section& s, const char* key, const Eigen::Vector3d&
   return {v[0], v[1], v[2]};
 }
 
-double read_deg(Section& s, const char* key, double default_rad) {
-  double deg = rad_to_deg(default_rad);
-  s.get(key, deg);
-  return deg_to_rad(deg);
-}
-
 void read_error(Section e, SensorConfig& c) {
   ErrorConfig& x = c.error;
   std::string model = "generic";
@@ -41,7 +35,7 @@ void read_error(Section e, SensorConfig& c) {
   e.get("outlier_rate", x.outlier_rate);
   e.get("no_detection_prob", x.no_detection_prob);
   e.get("range_resolution_m", x.range_resolution_m);
-  x.phase_switch_rad = read_deg(e, "phase_switch_deg", x.phase_switch_rad);
+  config::get_deg(e, "phase_switch_deg", x.phase_switch_rad);
   e.get("pulse_length_s", x.pulse_length_s);
   e.finish();
 }
@@ -130,7 +124,8 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
     c.rpy_B_S_rad = rpy_deg * kDegToRad;
 
     s.get("max_range_m", c.max_range_m);
-    c.beam_width_rad = read_deg(s, "beam_width_deg", default_beam_width_rad(c.type));
+    c.beam_width_rad = default_beam_width_rad(c.type);
+    config::get_deg(s, "beam_width_deg", c.beam_width_rad);
     s.get("rays_per_beam", c.rays_per_beam);
     if (c.beam_width_rad == 0.0 && c.rays_per_beam > 1) {
       s.fail("rays_per_beam", "is " + std::to_string(c.rays_per_beam) + " but beam_width_deg is 0: a zero-width beam has one ray");
@@ -140,13 +135,13 @@ std::vector<SensorConfig> read_sensors_config(Section root, double vehicle_lengt
     c.detection = detection == "centre_of_gravity" ? Detection::kCentreOfGravity : Detection::kClosest;
 
     if (c.type == SensorType::kDvl) {
-      c.dvl_beam_angle_rad = read_deg(s, "beam_angle_deg", c.dvl_beam_angle_rad);
-      c.dvl_rotation_rad = read_deg(s, "rotation_deg", c.dvl_rotation_rad);
+      config::get_deg(s, "beam_angle_deg", c.dvl_beam_angle_rad);
+      config::get_deg(s, "rotation_deg", c.dvl_rotation_rad);
       c.beam_count = 4;
     } else if (c.type == SensorType::kMultibeam) {
       c.beam_count = 256;
       s.get("beam_count", c.beam_count);
-      c.swath_rad = read_deg(s, "swath_deg", c.swath_rad);
+      config::get_deg(s, "swath_deg", c.swath_rad);
       if (c.beam_count > 1 && c.swath_rad == 0.0) s.fail("swath_deg", "must be > 0 with more than one beam");
       std::string spacing = "equiangular";
       s.get("spacing", spacing);

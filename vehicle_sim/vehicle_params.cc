@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "common/config/readers.h"
 #include "common/core/rotations.h"
 #include "vehicle_sim/hydrodynamics.h"
 
@@ -160,9 +161,7 @@ VehicleParams read_vehicle_params(Section root) {
     s.get("pitch_kd", g.pitch_kd, Check::non_negative());
     s.get("depth_kp", g.depth_kp, Check::positive());
     s.get("depth_ki", g.depth_ki, Check::non_negative());
-    double max_pitch_deg = rad_to_deg(g.max_pitch_rad);
-    s.get("max_pitch_deg", max_pitch_deg, above(0.0, 60.0));
-    g.max_pitch_rad = deg_to_rad(max_pitch_deg);
+    config::get_deg(s, "max_pitch_deg", g.max_pitch_rad, above(0.0, 60.0));
     s.finish();
   }
   // The whole inertia (rigid body at CO plus added mass) must be symmetric positive definite.

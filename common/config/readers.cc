@@ -2,6 +2,8 @@
 
 #include <regex>
 
+#include "common/core/rotations.h"
+
 namespace terrlab::config {
 
 bool is_name(std::string_view text) {
@@ -11,6 +13,12 @@ bool is_name(std::string_view text) {
 
 void check_name(const Section& s, std::string_view key, const std::string& name) {
   if (!is_name(name)) s.fail(key, "must be letters, digits, '_', '-' or '.', got '" + name + "'");
+}
+
+void get_deg(Section& s, std::string_view key, double& rad, const Check& check) {
+  double deg = rad_to_deg(rad);
+  s.get(key, deg, check);
+  rad = deg_to_rad(deg);
 }
 
 }  // namespace terrlab::config

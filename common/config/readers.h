@@ -18,4 +18,7 @@ bool is_name(std::string_view text);
 /// Fails at `key` unless is_name(name): "must be letters, digits, '_', '-' or '.', got '<name>'".
 void check_name(const Section& s, std::string_view key, const std::string& name);
 
+/// An angle key given in degrees, kept in radians: `rad` is the default (shown in degrees) and the result.
+void get_deg(Section& s, std::string_view key, double& rad, const Check& check = {});
+
 }  // namespace terrlab::config

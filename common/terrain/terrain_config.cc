@@ -8,6 +8,7 @@
 #include <system_error>
 #include <utility>
 
+#include "common/config/readers.h"
 #include "common/core/random_stream.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/gdal_raster.h"
@@ -171,9 +172,7 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
     e.get("depth_m", p.depth_m);
     e.get("amplitude_m", p.amplitude_m);
     e.get("wavelength_m", p.wavelength_m);
-    double azimuth_deg = 0.0;
-    e.get("azimuth_deg", azimuth_deg);
-    p.azimuth_rad = deg_to_rad(azimuth_deg);
+    config::get_deg(e, "azimuth_deg", p.azimuth_rad);
     e.get("taper_m", p.taper_m);
     e.finish();
     s.parallel_ridges.push_back(p);
