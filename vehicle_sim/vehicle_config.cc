@@ -20,12 +20,6 @@ std::filesystem::path folder_of(const std::string& where) {
   return std::filesystem::exists(file) ? std::filesystem::absolute(file).parent_path() : std::filesystem::current_path();
 }
 
-void read_point(Section s, double& north, double& east) {
-  s.require("north_m", north);
-  s.require("east_m", east);
-  s.finish();
-}
-
 }  // namespace
 
 std::int64_t VehicleConfig::period_ns() const { return std::llround(1e9 / rate_hz); }
@@ -76,11 +70,10 @@ VehicleConfig read_vehicle_config(Section section) {
     s.get("depth_m", g.depth_m);
     s.get("altitude_m", g.altitude_m);
     s.get("speed_mps", g.speed_mps);
-    for (auto w : s.list("waypoints")) {
-      Waypoint p;
-      read_point(w, p.north_m, p.east_m);
-      g.waypoints.push_back(p);
-    }
+    config::read_entries(s.list("waypoints"), g.waypoints, [](Section& w, Waypoint& p) {
+      w.require("north_m", p.north_m);
+      w.require("east_m", p.east_m);
+    });
     if (s.has("lawnmower")) {
       if (!g.waypoints.empty()) s.fail("lawnmower", "give waypoints or lawnmower, not both");
       auto l = s.section("lawnmower");
@@ -109,16 +102,13 @@ VehicleConfig read_vehicle_config(Section section) {
     s.get("north_mps", c.current.north_mps);
     s.get("east_mps", c.current.east_mps);
     double last = -1;
-    for (auto n : s.list("profile")) {
-      CurrentNode node;
+    config::read_entries(s.list("profile"), c.current.profile, [&last](Section& n, CurrentNode& node) {
       n.require("depth_m", node.depth_m);
       n.require("north_mps", node.north_mps);
       n.require("east_mps", node.east_mps);
       if (node.depth_m <= last) n.fail("depth_m", "profile depths must increase");
       last = node.depth_m;
-      n.finish();
-      c.current.profile.push_back(node);
-    }
+    });
     if (!c.current.profile.empty() && (s.has("north_mps") || s.has("east_mps"))) {
       s.fail("profile", "give a constant current (north_mps/east_mps) or a profile, not both");
     }

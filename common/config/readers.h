@@ -5,7 +5,8 @@
 
 #include <string>
 #include <string_view>
-
+#include <utility>
+#include <vector>
 
 #include "common/config/config.h"
 
@@ -20,5 +21,17 @@ void check_name(const Section& s, std::string_view key, const std::string& name)
 
 /// An angle key given in degrees, kept in radians: `rad` is the default (shown in degrees) and the result.
 void get_deg(Section& s, std::string_view key, double& rad, const Check& check = {});
+
+/// Each mapping of a list (Section::list) read into a new T by `read(Section&, T&)`, checked for unknown keys and
+/// appended to `out`.
+template <class T, class Read>
+void read_entries(std::vector<Section> entries, std::vector<T>& out, Read read) {
+  for (Section& e : entries) {
+    T item;
+    read(e, item);
+    e.finish();
+    out.push_back(std::move(item));
+  }
+}
 
 }  // namespace terrlab::config

@@ -129,54 +129,39 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
     f.get("wavelength_m", s.fractal.wavelength_m);
     f.finish();
   }
-  for (Section e : sec.list("seamounts")) {
-    Seamount m;
+  config::read_entries(sec.list("seamounts"), s.seamounts, [](Section& e, Seamount& m) {
     e.get("north_m", m.north_m);
     e.get("east_m", m.east_m);
     e.get("height_m", m.height_m);
     e.get("radius_m", m.radius_m);
-    e.finish();
-    s.seamounts.push_back(m);
-  }
-  for (Section e : sec.list("canyons")) {
-    Canyon c;
+  });
+  config::read_entries(sec.list("canyons"), s.canyons, [](Section& e, Canyon& c) {
     if (!e.has("start")) e.fail("start", "missing required key ({north_m, east_m})");
     if (!e.has("end")) e.fail("end", "missing required key ({north_m, east_m})");
     c.start = read_point(e.section("start"));
     c.end = read_point(e.section("end"));
     e.get("depth_m", c.depth_m);
     e.get("width_m", c.width_m);
-    e.finish();
-    s.canyons.push_back(c);
-  }
-  for (Section e : sec.list("ridge_fields")) {
-    RidgeField r;
+  });
+  config::read_entries(sec.list("ridge_fields"), s.ridge_fields, [](Section& e, RidgeField& r) {
     r.region = read_region(e);
     e.get("count", r.count);
     e.get("height_m", r.height_m);
     e.get("width_m", r.width_m);
-    e.finish();
-    s.ridge_fields.push_back(r);
-  }
-  for (Section e : sec.list("plains")) {
-    FlatPlain p;
+  });
+  config::read_entries(sec.list("plains"), s.plains, [](Section& e, FlatPlain& p) {
     p.region = read_region(e);
     e.get("depth_m", p.depth_m);
     e.get("taper_m", p.taper_m);
-    e.finish();
-    s.plains.push_back(p);
-  }
-  for (Section e : sec.list("parallel_ridges")) {
-    ParallelRidges p;
+  });
+  config::read_entries(sec.list("parallel_ridges"), s.parallel_ridges, [](Section& e, ParallelRidges& p) {
     p.region = read_region(e);
     e.get("depth_m", p.depth_m);
     e.get("amplitude_m", p.amplitude_m);
     e.get("wavelength_m", p.wavelength_m);
     config::get_deg(e, "azimuth_deg", p.azimuth_rad);
     e.get("taper_m", p.taper_m);
-    e.finish();
-    s.parallel_ridges.push_back(p);
-  }
+  });
   sec.finish();
   return s;
 }
