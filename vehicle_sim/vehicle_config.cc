@@ -20,6 +20,15 @@ std::filesystem::path folder_of(const std::string& where) {
   return std::filesystem::exists(file) ? std::filesystem::absolute(file).parent_path() : std::filesystem::current_path();
 }
 
+/// The file `value` of `key` names (relative to the YAML file the key is in), which must exist; absolute.
+std::filesystem::path existing_file(const Section& s, std::string_view key, const std::string& value,
+                                    const std::string& what) {
+  std::filesystem::path p(value);
+  if (p.is_relative()) p = folder_of(s.where(key)) / p;
+  if (!std::filesystem::exists(p)) s.fail(key, "no such " + what + " file: " + p.string());
+  return std::filesystem::absolute(p);
+}
+
 }  // namespace
 
 std::int64_t VehicleConfig::period_ns() const { return std::llround(1e9 / rate_hz); }
@@ -33,10 +42,7 @@ VehicleConfig read_vehicle_config(Section section) {
   if (v.has("file")) {
     std::string f;
     v.get("file", f);
-    std::filesystem::path p(f);
-    if (p.is_relative()) p = folder_of(v.where("file")) / p;
-    if (!std::filesystem::exists(p)) v.fail("file", "no such vehicle file: " + p.string());
-    c.file = std::filesystem::absolute(p);
+    c.file = existing_file(v, "file", f, "vehicle");
   }
   {
     auto s = v.section("start");
@@ -130,10 +136,7 @@ VehicleConfig read_vehicle_config(Section section) {
     for (auto [key, path] : {std::pair{"position_csv", &f.position_csv}, std::pair{"attitude_csv", &f.attitude_csv}}) {
       std::string value;
       s.require(key, value);
-      std::filesystem::path p(value);
-      if (p.is_relative()) p = folder_of(s.where(key)) / p;
-      if (!std::filesystem::exists(p)) s.fail(key, "no such trajectory file: " + p.string());
-      *path = std::filesystem::absolute(p).lexically_normal();
+      *path = existing_file(s, key, value, "trajectory").lexically_normal();
     }
     s.get("start_time_s", f.start_time_s);
     s.get("max_gap_s", f.max_gap_s);
