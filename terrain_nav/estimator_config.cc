@@ -24,6 +24,13 @@ void get_enum(config::Section& s, std::string_view key, E& value, const Names<E>
   }
 }
 
+/// The decimation keys: the same three in decimation: and in each of its per-sensor overrides.
+void read_decimation(config::Section& s, DecimationConfig& d) {
+  s.get("min_interval_s", d.min_interval_s);
+  s.get("min_spacing_m", d.min_spacing_m);
+  s.get("memory_s", d.memory_s);
+}
+
 }  // namespace
 
 const char* to_string(Algorithm a) { return name_of(a, kAlgorithms); }
@@ -98,9 +105,7 @@ EstimatorConfig read_estimator_config(config::Section section, const std::vector
   entry.get("batch_pings", c.batch_pings);
   entry.get("batch_distance_m", c.batch_distance_m);
   config::Section dec = entry.section("decimation");
-  dec.get("min_interval_s", c.decimation.min_interval_s);
-  dec.get("min_spacing_m", c.decimation.min_spacing_m);
-  dec.get("memory_s", c.decimation.memory_s);
+  read_decimation(dec, c.decimation);
   config::Section per_sensor = dec.section("sensors");
   for (const std::string& sensor : per_sensor.keys()) {
     const std::vector<std::string>& known = c.sensors.empty() ? scenario_sensors : c.sensors;
@@ -113,9 +118,7 @@ EstimatorConfig read_estimator_config(config::Section section, const std::vector
     }
     DecimationConfig d = c.decimation;
     config::Section s = per_sensor.section(sensor);
-    s.get("min_interval_s", d.min_interval_s);
-    s.get("min_spacing_m", d.min_spacing_m);
-    s.get("memory_s", d.memory_s);
+    read_decimation(s, d);
     s.finish();
     c.sensor_decimation.emplace(sensor, d);
   }
