@@ -1,10 +1,34 @@
 #include "common/terrain/terrain_keys.h"
 
 namespace terrlab::terrain {
+namespace {
+
+using config::Key;
+
+/// A point of the synthetic relief (read_point in terrain_config.cc): each end of a canyon.
+const config::KeyTable& point_keys() {
+  static const config::KeyTable table("terrain point", {
+      Key::of<double>("north_m", "m").required().doc("north of the origin"),
+      Key::of<double>("east_m", "m").required().doc("east of the origin"),
+  });
+  return table;
+}
+
+/// A region of the synthetic relief (read_region): where a ridge field, a plain or parallel ridges lie.
+const config::KeyTable& region_keys() {
+  static const config::KeyTable table("terrain region", {
+      Key::of<double>("north_min_m", "m").required().doc("south edge"),
+      Key::of<double>("north_max_m", "m").required().doc("north edge"),
+      Key::of<double>("east_min_m", "m").required().doc("west edge"),
+      Key::of<double>("east_max_m", "m").required().doc("east edge"),
+  });
+  return table;
+}
+
+}  // namespace
 
 const config::KeyTable& terrain_keys() {
   using config::Check;
-  using config::Key;
   const Check positive = Check::positive();
   const Check non_negative = Check::non_negative();
   const Check size_m{0.0, 10000.0, true, false, {}};
@@ -51,39 +75,25 @@ const config::KeyTable& terrain_keys() {
       Key::of<double>(synthetic + "seamounts[].height_m", "m").def("100").doc("rise above the seabed"),
       Key::of<double>(synthetic + "seamounts[].radius_m", "m").def("400").check(positive).doc("Gaussian radius"),
       Key::list(synthetic + "canyons").doc("canyons along segments"),
-      Key::map(synthetic + "canyons[].start").required().doc("one end of the axis"),
-      Key::of<double>(synthetic + "canyons[].start.north_m", "m").required().doc("north of the origin"),
-      Key::of<double>(synthetic + "canyons[].start.east_m", "m").required().doc("east of the origin"),
-      Key::map(synthetic + "canyons[].end").required().doc("the other end"),
-      Key::of<double>(synthetic + "canyons[].end.north_m", "m").required().doc("north of the origin"),
-      Key::of<double>(synthetic + "canyons[].end.east_m", "m").required().doc("east of the origin"),
+      Key::map(synthetic + "canyons[].start").required().keys(point_keys()).doc("one end of the axis"),
+      Key::map(synthetic + "canyons[].end").required().keys(point_keys()).doc("the other end"),
       Key::of<double>(synthetic + "canyons[].depth_m", "m").def("50").doc("depth below the seabed on the axis"),
       Key::of<double>(synthetic + "canyons[].width_m", "m").def("300").check(positive).doc("full width"),
       Key::list(synthetic + "ridge_fields").doc("fields of straight ridges drawn from the seed"),
-      Key::map(synthetic + "ridge_fields[].region").required().doc("where: north_min_m, north_max_m, east_min_m, east_max_m"),
-      Key::of<double>(synthetic + "ridge_fields[].region.north_min_m", "m").required().doc("south edge"),
-      Key::of<double>(synthetic + "ridge_fields[].region.north_max_m", "m").required().doc("north edge"),
-      Key::of<double>(synthetic + "ridge_fields[].region.east_min_m", "m").required().doc("west edge"),
-      Key::of<double>(synthetic + "ridge_fields[].region.east_max_m", "m").required().doc("east edge"),
+      Key::map(synthetic + "ridge_fields[].region").required().keys(region_keys())
+          .doc("where: north_min_m, north_max_m, east_min_m, east_max_m"),
       Key::of<int>(synthetic + "ridge_fields[].count").def("8").check(Check::range(0, 10000)).doc("number of ridges"),
       Key::of<double>(synthetic + "ridge_fields[].height_m", "m").def("20").doc("rise of each ridge"),
       Key::of<double>(synthetic + "ridge_fields[].width_m", "m").def("150").check(positive)
           .doc("cross-section width (Gaussian of std width_m / 4)"),
       Key::list(synthetic + "plains").doc("flat plains replacing the relief (a hard case for TRN)"),
-      Key::map(synthetic + "plains[].region").required().doc("where: north_min_m, north_max_m, east_min_m, east_max_m"),
-      Key::of<double>(synthetic + "plains[].region.north_min_m", "m").required().doc("south edge"),
-      Key::of<double>(synthetic + "plains[].region.north_max_m", "m").required().doc("north edge"),
-      Key::of<double>(synthetic + "plains[].region.east_min_m", "m").required().doc("west edge"),
-      Key::of<double>(synthetic + "plains[].region.east_max_m", "m").required().doc("east edge"),
+      Key::map(synthetic + "plains[].region").required().keys(region_keys())
+          .doc("where: north_min_m, north_max_m, east_min_m, east_max_m"),
       Key::of<double>(synthetic + "plains[].depth_m", "m").def("100").check(non_negative).doc("depth of the plain"),
       Key::of<double>(synthetic + "plains[].taper_m", "m").def("100").check(non_negative).doc("blend at the border"),
       Key::list(synthetic + "parallel_ridges").doc("self-similar parallel ridges replacing the relief (a hard case)"),
-      Key::map(synthetic + "parallel_ridges[].region").required()
+      Key::map(synthetic + "parallel_ridges[].region").required().keys(region_keys())
           .doc("where: north_min_m, north_max_m, east_min_m, east_max_m"),
-      Key::of<double>(synthetic + "parallel_ridges[].region.north_min_m", "m").required().doc("south edge"),
-      Key::of<double>(synthetic + "parallel_ridges[].region.north_max_m", "m").required().doc("north edge"),
-      Key::of<double>(synthetic + "parallel_ridges[].region.east_min_m", "m").required().doc("west edge"),
-      Key::of<double>(synthetic + "parallel_ridges[].region.east_max_m", "m").required().doc("east edge"),
       Key::of<double>(synthetic + "parallel_ridges[].depth_m", "m").def("100").check(non_negative).doc("mean depth"),
       Key::of<double>(synthetic + "parallel_ridges[].amplitude_m", "m").def("5").check(non_negative)
           .doc("depth_m + amplitude_m sin(2 pi x / wavelength_m)"),
