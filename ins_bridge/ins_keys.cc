@@ -1,5 +1,8 @@
 #include "ins_bridge/ins_keys.h"
 
+#include <string>
+#include <utility>
+
 #include "ins_bridge/imu_errors.h"
 
 namespace terrlab::ins {
@@ -8,6 +11,10 @@ const config::KeyTable& ins_keys() {
   using config::Check;
   using config::Key;
   const Check rate_hz = Check::range(0.01, 100);
+  // An IMU figure in data-sheet units: absent, the grade's value (imu_errors.h); given, it overrides the grade.
+  auto grade_figure = [](const std::string& name, std::string unit, Check range) {
+    return Key::of<double>("imu." + name, std::move(unit)).def_note("the grade's").check(std::move(range));
+  };
   static const config::KeyTable table("ins", {
       Key::of<std::string>("model").def("strapdown").check(Check::choices({"bias", "strapdown", "external", "translation"}))
           .doc("bias model, strapdown IMU + error-state Kalman filter, a log or a real INS, or the truth translated"),
@@ -22,26 +29,18 @@ const config::KeyTable& ins_keys() {
       Key::of<std::string>("imu.grade").def("tactical").check(Check::choices(imu_grade_names()))
           .doc("typical figures of an IMU class"),
       Key::of<double>("imu.rate_hz", "Hz").def("100").check(Check::range(1, 2000)).doc("IMU rate"),
-      Key::of<double>("imu.gyro_bias_deg_per_h", "deg/h").def_note("the grade's").check(Check::range(0, 36000))
-          .doc("gyro turn-on bias sigma per axis"),
-      Key::of<double>("imu.gyro_bias_instability_deg_per_h", "deg/h").def_note("the grade's")
-          .check(Check::range(0, 36000)).doc("gyro bias instability (Gauss-Markov sigma)"),
-      Key::of<double>("imu.gyro_bias_tau_s", "s").def_note("the grade's").check(Check::range(1, 1e7))
-          .doc("gyro bias correlation time"),
-      Key::of<double>("imu.arw_deg_per_sqrt_h", "deg/sqrt(h)").def_note("the grade's").check(Check::range(0, 100))
-          .doc("angle random walk"),
-      Key::of<double>("imu.gyro_scale_factor_ppm", "ppm").def_note("the grade's").check(Check::range(0, 100000))
-          .doc("gyro scale factor sigma per axis"),
-      Key::of<double>("imu.accel_bias_mg", "mg").def_note("the grade's").check(Check::range(0, 1000))
-          .doc("accelerometer turn-on bias sigma per axis"),
-      Key::of<double>("imu.accel_bias_instability_mg", "mg").def_note("the grade's").check(Check::range(0, 1000))
+      grade_figure("gyro_bias_deg_per_h", "deg/h", Check::range(0, 36000)).doc("gyro turn-on bias sigma per axis"),
+      grade_figure("gyro_bias_instability_deg_per_h", "deg/h", Check::range(0, 36000))
+          .doc("gyro bias instability (Gauss-Markov sigma)"),
+      grade_figure("gyro_bias_tau_s", "s", Check::range(1, 1e7)).doc("gyro bias correlation time"),
+      grade_figure("arw_deg_per_sqrt_h", "deg/sqrt(h)", Check::range(0, 100)).doc("angle random walk"),
+      grade_figure("gyro_scale_factor_ppm", "ppm", Check::range(0, 100000)).doc("gyro scale factor sigma per axis"),
+      grade_figure("accel_bias_mg", "mg", Check::range(0, 1000)).doc("accelerometer turn-on bias sigma per axis"),
+      grade_figure("accel_bias_instability_mg", "mg", Check::range(0, 1000))
           .doc("accelerometer bias instability (Gauss-Markov sigma)"),
-      Key::of<double>("imu.accel_bias_tau_s", "s").def_note("the grade's").check(Check::range(1, 1e7))
-          .doc("accelerometer bias correlation time"),
-      Key::of<double>("imu.vrw_mps_per_sqrt_h", "m/s/sqrt(h)").def_note("the grade's").check(Check::range(0, 10))
-          .doc("velocity random walk"),
-      Key::of<double>("imu.accel_scale_factor_ppm", "ppm").def_note("the grade's").check(Check::range(0, 100000))
-          .doc("accelerometer scale factor sigma per axis"),
+      grade_figure("accel_bias_tau_s", "s", Check::range(1, 1e7)).doc("accelerometer bias correlation time"),
+      grade_figure("vrw_mps_per_sqrt_h", "m/s/sqrt(h)", Check::range(0, 10)).doc("velocity random walk"),
+      grade_figure("accel_scale_factor_ppm", "ppm", Check::range(0, 100000)).doc("accelerometer scale factor sigma per axis"),
       Key::map("initial").doc("strapdown: the initial error sigmas (drawn, and the filter's P0)"),
       Key::of<double>("initial.horizontal_std_m", "m").def("1").check(Check::range(0, 1e5)).doc("horizontal position, per axis"),
       Key::of<double>("initial.depth_std_m", "m").def("0.1").check(Check::range(0, 1e4)).doc("depth"),
