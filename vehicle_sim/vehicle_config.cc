@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <regex>
 
+#include "common/config/readers.h"
 #include "common/core/rotations.h"
 #include "vehicle_sim/vehicle_keys.h"
 
@@ -20,10 +20,13 @@ std::filesystem::path folder_of(const std::string& where) {
   return std::filesystem::exists(file) ? std::filesystem::absolute(file).parent_path() : std::filesystem::current_path();
 }
 
-void read_point(Section s, double& north, double& east) {
-  s.require("north_m", north);
-  s.require("east_m", east);
-  s.finish();
+/// The file `value` of `key` names (relative to the YAML file the key is in), which must exist; absolute.
+std::filesystem::path existing_file(const Section& s, std::string_view key, const std::string& value,
+                                    const std::string& what) {
+  std::filesystem::path p(value);
+  if (p.is_relative()) p = folder_of(s.where(key)) / p;
+  if (!std::filesystem::exists(p)) s.fail(key, "no such " + what + " file: " + p.string());
+  return std::filesystem::absolute(p);
 }
 
 }  // namespace
@@ -34,16 +37,12 @@ VehicleConfig read_vehicle_config(Section section) {
   Section v = section.with_keys(vehicle_keys());
   VehicleConfig c;
   v.get("model", c.model);
-  static const std::regex kName("[A-Za-z0-9_.-]+");
   c.model_where = v.where("model") + ": key '" + (v.path().empty() ? "" : v.path() + ".") + "model'";
-  if (!std::regex_match(c.model, kName)) v.fail("model", "must be a vehicle name (letters, digits, '_', '-', '.'), got '" + c.model + "'");
+  if (!config::is_name(c.model)) v.fail("model", "must be a vehicle name (letters, digits, '_', '-', '.'), got '" + c.model + "'");
   if (v.has("file")) {
     std::string f;
     v.get("file", f);
-    std::filesystem::path p(f);
-    if (p.is_relative()) p = folder_of(v.where("file")) / p;
-    if (!std::filesystem::exists(p)) v.fail("file", "no such vehicle file: " + p.string());
-    c.file = std::filesystem::absolute(p);
+    c.file = existing_file(v, "file", f, "vehicle");
   }
   {
     auto s = v.section("start");
@@ -53,11 +52,8 @@ VehicleConfig read_vehicle_config(Section section) {
     const bool local = s.has("north_m") || s.has("east_m");
     if (geo && local) s.fail(s.has("lat_deg") ? "lat_deg" : "lon_deg", "give lat_deg/lon_deg or north_m/east_m, not both");
     if (geo) {
-      double lat = 0, lon = 0;
-      s.require("lat_deg", lat);
-      s.require("lon_deg", lon);
-      st.lat_deg = lat;
-      st.lon_deg = lon;
+      s.require("lat_deg", st.lat_deg);
+      s.require("lon_deg", st.lon_deg);
     } else {
       double n = 0, e = 0;
       s.get("north_m", n);
@@ -77,22 +73,13 @@ VehicleConfig read_vehicle_config(Section section) {
     s.get("steer_on", steer);
     g.steer_on = steer == "truth" ? SteerOn::kTruth : SteerOn::kNav;
     if (s.has("depth_m") && s.has("altitude_m")) s.fail("altitude_m", "give depth_m or altitude_m, not both");
-    if (s.has("depth_m")) {
-      double d = 0;
-      s.get("depth_m", d);
-      g.depth_m = d;
-    }
-    if (s.has("altitude_m")) {
-      double a = 0;
-      s.get("altitude_m", a);
-      g.altitude_m = a;
-    }
+    s.get("depth_m", g.depth_m);
+    s.get("altitude_m", g.altitude_m);
     s.get("speed_mps", g.speed_mps);
-    for (auto w : s.list("waypoints")) {
-      Waypoint p;
-      read_point(w, p.north_m, p.east_m);
-      g.waypoints.push_back(p);
-    }
+    config::read_entries(s.list("waypoints"), g.waypoints, [](Section& w, Waypoint& p) {
+      w.require("north_m", p.north_m);
+      w.require("east_m", p.east_m);
+    });
     if (s.has("lawnmower")) {
       if (!g.waypoints.empty()) s.fail("lawnmower", "give waypoints or lawnmower, not both");
       auto l = s.section("lawnmower");
@@ -121,16 +108,13 @@ VehicleConfig read_vehicle_config(Section section) {
     s.get("north_mps", c.current.north_mps);
     s.get("east_mps", c.current.east_mps);
     double last = -1;
-    for (auto n : s.list("profile")) {
-      CurrentNode node;
+    config::read_entries(s.list("profile"), c.current.profile, [&last](Section& n, CurrentNode& node) {
       n.require("depth_m", node.depth_m);
       n.require("north_mps", node.north_mps);
       n.require("east_mps", node.east_mps);
       if (node.depth_m <= last) n.fail("depth_m", "profile depths must increase");
       last = node.depth_m;
-      n.finish();
-      c.current.profile.push_back(node);
-    }
+    });
     if (!c.current.profile.empty() && (s.has("north_mps") || s.has("east_mps"))) {
       s.fail("profile", "give a constant current (north_mps/east_mps) or a profile, not both");
     }
@@ -152,16 +136,9 @@ VehicleConfig read_vehicle_config(Section section) {
     for (auto [key, path] : {std::pair{"position_csv", &f.position_csv}, std::pair{"attitude_csv", &f.attitude_csv}}) {
       std::string value;
       s.require(key, value);
-      std::filesystem::path p(value);
-      if (p.is_relative()) p = folder_of(s.where(key)) / p;
-      if (!std::filesystem::exists(p)) s.fail(key, "no such trajectory file: " + p.string());
-      *path = std::filesystem::absolute(p).lexically_normal();
+      *path = existing_file(s, key, value, "trajectory").lexically_normal();
     }
-    if (s.has("start_time_s")) {
-      double t = 0;
-      s.get("start_time_s", t);
-      f.start_time_s = t;
-    }
+    s.get("start_time_s", f.start_time_s);
     s.get("max_gap_s", f.max_gap_s);
     s.finish();
     if (!c.guidance.waypoints.empty() || c.guidance.lawnmower) {

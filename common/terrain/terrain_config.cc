@@ -8,6 +8,7 @@
 #include <system_error>
 #include <utility>
 
+#include "common/config/readers.h"
 #include "common/core/random_stream.h"
 #include "common/terrain/dtm_simulator.h"
 #include "common/terrain/gdal_raster.h"
@@ -128,56 +129,39 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
     f.get("wavelength_m", s.fractal.wavelength_m);
     f.finish();
   }
-  for (Section e : sec.list("seamounts")) {
-    Seamount m;
+  config::read_entries(sec.list("seamounts"), s.seamounts, [](Section& e, Seamount& m) {
     e.get("north_m", m.north_m);
     e.get("east_m", m.east_m);
     e.get("height_m", m.height_m);
     e.get("radius_m", m.radius_m);
-    e.finish();
-    s.seamounts.push_back(m);
-  }
-  for (Section e : sec.list("canyons")) {
-    Canyon c;
+  });
+  config::read_entries(sec.list("canyons"), s.canyons, [](Section& e, Canyon& c) {
     if (!e.has("start")) e.fail("start", "missing required key ({north_m, east_m})");
     if (!e.has("end")) e.fail("end", "missing required key ({north_m, east_m})");
     c.start = read_point(e.section("start"));
     c.end = read_point(e.section("end"));
     e.get("depth_m", c.depth_m);
     e.get("width_m", c.width_m);
-    e.finish();
-    s.canyons.push_back(c);
-  }
-  for (Section e : sec.list("ridge_fields")) {
-    RidgeField r;
+  });
+  config::read_entries(sec.list("ridge_fields"), s.ridge_fields, [](Section& e, RidgeField& r) {
     r.region = read_region(e);
     e.get("count", r.count);
     e.get("height_m", r.height_m);
     e.get("width_m", r.width_m);
-    e.finish();
-    s.ridge_fields.push_back(r);
-  }
-  for (Section e : sec.list("plains")) {
-    FlatPlain p;
+  });
+  config::read_entries(sec.list("plains"), s.plains, [](Section& e, FlatPlain& p) {
     p.region = read_region(e);
     e.get("depth_m", p.depth_m);
     e.get("taper_m", p.taper_m);
-    e.finish();
-    s.plains.push_back(p);
-  }
-  for (Section e : sec.list("parallel_ridges")) {
-    ParallelRidges p;
+  });
+  config::read_entries(sec.list("parallel_ridges"), s.parallel_ridges, [](Section& e, ParallelRidges& p) {
     p.region = read_region(e);
     e.get("depth_m", p.depth_m);
     e.get("amplitude_m", p.amplitude_m);
     e.get("wavelength_m", p.wavelength_m);
-    double azimuth_deg = 0.0;
-    e.get("azimuth_deg", azimuth_deg);
-    p.azimuth_rad = deg_to_rad(azimuth_deg);
+    config::get_deg(e, "azimuth_deg", p.azimuth_rad);
     e.get("taper_m", p.taper_m);
-    e.finish();
-    s.parallel_ridges.push_back(p);
-  }
+  });
   sec.finish();
   return s;
 }
@@ -185,13 +169,9 @@ SyntheticSeabedSpec read_synthetic(Section sec) {
 void read_origin(Section parent, TruthConfig& t) {
   if (!parent.has("origin")) return;
   Section o = parent.section("origin");
-  double lat = 0.0;
-  double lon = 0.0;
-  o.require("lat_deg", lat);
-  o.require("lon_deg", lon);
+  o.require("lat_deg", t.origin_lat_deg);
+  o.require("lon_deg", t.origin_lon_deg);
   o.finish();
-  t.origin_lat_deg = lat;
-  t.origin_lon_deg = lon;
 }
 
 TerrainConfig read(Section section, const std::optional<fs::path>& base_dir) {
@@ -216,11 +196,7 @@ TerrainConfig read(Section section, const std::optional<fs::path>& base_dir) {
       if (t.has("synthetic")) t.fail("synthetic", "only with source: synthetic");
       c.truth.where = t.where("path");
       c.truth.paths = read_paths(t, base_dir);
-      if (t.has("spacing_m")) {
-        double spacing = 0.0;
-        t.get("spacing_m", spacing);
-        c.truth.spacing_m = spacing;
-      }
+      t.get("spacing_m", c.truth.spacing_m);
       std::string nodata = "error";
       t.get("nodata", nodata);
       c.truth.nodata = nodata == "land" ? NodataPolicy::kLand : nodata == "fill" ? NodataPolicy::kFill : NodataPolicy::kError;
