@@ -30,28 +30,26 @@ def main(truth_csv, out_dir, seconds):
     def at(t_s):
         return by_t.get(round(t_s * 100))
 
+    def write(name, comment, columns, rate_hz, clock_offset_s, values):
+        """One file of samples at rate_hz on the mission clock (+ clock_offset_s), where the truth has them."""
+        with open(os.path.join(out_dir, name), "w") as f:
+            f.write(f"# {comment}\n")
+            f.write(f"time_s,{columns}\n")
+            k = 0
+            while k / rate_hz <= seconds:
+                r = at(k / rate_hz)
+                if r:
+                    f.write(f"{MISSION_CLOCK_S + clock_offset_s + k / rate_hz:.3f},{values(r)}\n")
+                k += 1
+
     os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, "position.csv"), "w") as f:
-        f.write("# post-processed position (stand-in: see make_trajectory.py); time on the mission clock\n")
-        f.write("time_s,lat_deg,lon_deg,depth_m\n")
-        k = 0
-        while k / POSITION_RATE_HZ <= seconds:
-            r = at(k / POSITION_RATE_HZ)
-            if r:
-                f.write(f"{MISSION_CLOCK_S + k / POSITION_RATE_HZ:.3f},{float(r['lat_deg']):.9f},{float(r['lon_deg']):.9f},"
-                        f"{float(r['depth_m']):.3f}\n")
-            k += 1
-    with open(os.path.join(out_dir, "attitude.csv"), "w") as f:
-        f.write("# attitude sensor (stand-in: see make_trajectory.py); time on the mission clock + 30 ms\n")
-        f.write("time_s,roll_deg,pitch_deg,heading_deg\n")
-        k = 0
-        while k / ATTITUDE_RATE_HZ <= seconds:
-            r = at(k / ATTITUDE_RATE_HZ)
-            if r:
-                f.write(f"{MISSION_CLOCK_S + ATTITUDE_CLOCK_OFFSET_S + k / ATTITUDE_RATE_HZ:.3f},"
-                        f"{math.degrees(float(r['roll_rad'])):.4f},{math.degrees(float(r['pitch_rad'])):.4f},"
-                        f"{math.degrees(float(r['heading_rad'])) % 360.0:.4f}\n")
-            k += 1
+    write("position.csv", "post-processed position (stand-in: see make_trajectory.py); time on the mission clock",
+          "lat_deg,lon_deg,depth_m", POSITION_RATE_HZ, 0.0,
+          lambda r: f"{float(r['lat_deg']):.9f},{float(r['lon_deg']):.9f},{float(r['depth_m']):.3f}")
+    write("attitude.csv", "attitude sensor (stand-in: see make_trajectory.py); time on the mission clock + 30 ms",
+          "roll_deg,pitch_deg,heading_deg", ATTITUDE_RATE_HZ, ATTITUDE_CLOCK_OFFSET_S,
+          lambda r: f"{math.degrees(float(r['roll_rad'])):.4f},{math.degrees(float(r['pitch_rad'])):.4f},"
+                    f"{math.degrees(float(r['heading_rad'])) % 360.0:.4f}")
 
 
 if __name__ == "__main__":
