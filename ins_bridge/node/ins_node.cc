@@ -6,6 +6,7 @@
 #include "common/node/truth_message.h"
 #include "ins_bridge/external_nav.h"
 #include "ins_bridge/make_nav_model.h"
+#include "common/node/vector_message.h"
 
 namespace terrlab::ins {
 
@@ -48,11 +49,7 @@ msg::NavSolution to_nav_solution(const NavOutput& o) {
   s.pitch_std_rad(o.pitch_std_rad);
   s.heading_std_rad(o.heading_std_rad);
   s.cov_NE_m2({o.cov_NE_m2(0, 0), o.cov_NE_m2(0, 1), o.cov_NE_m2(1, 0), o.cov_NE_m2(1, 1)});
-  msg::Vector3 v;
-  v.x(o.v_N_mps.x());
-  v.y(o.v_N_mps.y());
-  v.z(o.v_N_mps.z());
-  s.v_N_mps(v);
+  s.v_N_mps(node::to_vector3(o.v_N_mps));
   s.fixes_accepted(o.fixes_accepted);
   s.fixes_rejected(o.fixes_rejected);
   return s;

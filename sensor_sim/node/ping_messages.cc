@@ -1,5 +1,7 @@
 #include "sensor_sim/node/ping_messages.h"
 
+#include "common/node/vector_message.h"
+
 namespace terrlab::sensor {
 
 msg::BathyPing to_message(const SimPing& ping, const std::string& sensor) {
@@ -34,12 +36,8 @@ msg::SensorInfo to_message(const SensorConfig& c) {
     case SensorType::kMultibeam: m.type(msg::SensorType::MULTIBEAM); break;
   }
   m.beam_count(static_cast<std::uint32_t>(c.beam_count));
-  m.p_B_S_m().x(c.p_B_S_m.x());
-  m.p_B_S_m().y(c.p_B_S_m.y());
-  m.p_B_S_m().z(c.p_B_S_m.z());
-  m.rpy_B_S_rad().x(c.rpy_B_S_rad.x());
-  m.rpy_B_S_rad().y(c.rpy_B_S_rad.y());
-  m.rpy_B_S_rad().z(c.rpy_B_S_rad.z());
+  m.p_B_S_m(node::to_vector3(c.p_B_S_m));
+  m.rpy_B_S_rad(node::to_vector3(c.rpy_B_S_rad));
   m.beam_width_rad(c.beam_width_rad);
   m.rays_per_beam(static_cast<std::uint32_t>(c.rays_per_beam));
   m.detection(c.detection == Detection::kClosest ? msg::BeamDetection::CLOSEST : msg::BeamDetection::CENTRE_OF_GRAVITY);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/core/rotations.h"
+#include "common/node/vector_message.h"
 
 namespace terrlab::nav {
 
@@ -20,7 +21,7 @@ Nav from_message(const msg::NavSolution& s) {
   n.depth_std_m = s.depth_std_m();
   const auto& c = s.cov_NE_m2();
   n.cov_NE_m2 << c[0], c[1], c[2], c[3];
-  n.v_N_mps = Eigen::Vector3d(s.v_N_mps().x(), s.v_N_mps().y(), s.v_N_mps().z());
+  n.v_N_mps = node::from_vector3(s.v_N_mps());
   n.fixes_accepted = s.fixes_accepted();
   return n;
 }
@@ -47,7 +48,7 @@ Bat from_message(const msg::BathyPing& p) {
 
 SensorModel sensor_model(const msg::SensorInfo& info, bool beams_in_sensor_frame) {
   SensorModel s;
-  s.p_B_S_m = Eigen::Vector3d(info.p_B_S_m().x(), info.p_B_S_m().y(), info.p_B_S_m().z());
+  s.p_B_S_m = node::from_vector3(info.p_B_S_m());
   if (beams_in_sensor_frame) {
     s.R_B_S = R_N_B_from_euler(info.rpy_B_S_rad().x(), info.rpy_B_S_rad().y(), info.rpy_B_S_rad().z());
   }

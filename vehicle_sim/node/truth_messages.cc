@@ -1,5 +1,7 @@
 #include "vehicle_sim/node/truth_messages.h"
 
+#include "common/node/vector_message.h"
+
 namespace terrlab::vehicle {
 NavSample from_message(const msg::NavSolution& s) {
   NavSample n;
@@ -8,7 +10,7 @@ NavSample from_message(const msg::NavSolution& s) {
   n.lon_rad = s.lon_rad();
   n.depth_m = s.depth_m();
   n.attitude = Euler{s.roll_rad(), s.pitch_rad(), s.heading_rad()};
-  n.v_N_mps = Eigen::Vector3d(s.v_N_mps().x(), s.v_N_mps().y(), s.v_N_mps().z());
+  n.v_N_mps = node::from_vector3(s.v_N_mps());
   return n;
 }
 

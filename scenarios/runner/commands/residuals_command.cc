@@ -20,6 +20,7 @@
 #include "sensor_sim/beam_footprint.h"
 #include "sensor_sim/node/ping_messages.h"
 #include "sensor_sim/truth_track.h"
+#include "common/node/vector_message.h"
 
 namespace terrlab::sensor {
 namespace {
@@ -92,7 +93,7 @@ RecordedPings read_pings(const fs::path& record) {
       truth.push_back(node::to_truth_sample(*std::static_pointer_cast<msg::VehicleTruth>(sample())));
     } else if (topic.name == "SensorInfo") {
       const auto s = std::static_pointer_cast<msg::SensorInfo>(sample());
-      r.lever_arm[s->sensor()] = Eigen::Vector3d(s->p_B_S_m().x(), s->p_B_S_m().y(), s->p_B_S_m().z());
+      r.lever_arm[s->sensor()] = node::from_vector3(s->p_B_S_m());
     } else if (topic.name == "BathyPing") {
       r.pings.push_back(*std::static_pointer_cast<msg::BathyPing>(sample()));
     }
