@@ -21,7 +21,7 @@ terrlab_test(ins_nav_model_contract_test SOURCES nav_model_contract_test.cc DEPS
 
 # The node: core <-> message mapping, and `terrlab run` with ins_bridge beside a test truth publisher.
 terrlab_test(ins_node_test SOURCES ins_node_test.cc DEPS terrlab_ins_node terrlab_ins_test_trajectory LABELS ins_bridge)
-terrlab_executable(ins_truth_publisher SOURCES ins_truth_publisher.cc DEPS terrlab_ins_test_trajectory terrlab_dds)
+terrlab_executable(ins_truth_publisher SOURCES ins_truth_publisher.cc DEPS terrlab_ins_test_trajectory terrlab_dds terrlab_node_ports)
 terrlab_test(ins_bridge_run_test SOURCES ins_bridge_run_test.cc
   DEPS terrlab_test_command terrlab_ins_node terrlab_dds LABELS ins_bridge integration TIMEOUT 300)
 add_dependencies(ins_bridge_run_test terrlab ins_bridge ins_truth_publisher)

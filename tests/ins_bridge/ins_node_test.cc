@@ -10,31 +10,13 @@
 #include "common/dds/step_context.h"
 #include "common/core/rotations.h"
 #include "common/core/wgs84.h"
+#include "common/node/truth_message.h"
 #include "ins_bridge/node/ins_adapter.h"
 #include "ins_bridge/node/ins_node.h"
 #include "tests/ins_bridge/trajectory.h"
 
 namespace terrlab::ins {
 namespace {
-
-msg::VehicleTruth to_msg(const TruthSample& t) {
-  msg::VehicleTruth s;
-  s.header().stamp_ns(t.stamp.count());
-  s.lat_rad(t.lat_rad);
-  s.lon_rad(t.lon_rad);
-  s.depth_m(t.depth_m);
-  s.heading_rad(t.attitude.heading);
-  s.pitch_rad(t.attitude.pitch);
-  s.roll_rad(t.attitude.roll);
-  msg::Vector3 v;
-  v.x(t.v_N_mps.x());
-  v.y(t.v_N_mps.y());
-  v.z(t.v_N_mps.z());
-  s.v_N_mps(v);
-  s.altitude_m(t.altitude_m);
-  s.altitude_valid(true);
-  return s;
-}
 
 msg::PositionFix fix_msg(const TruthSample& t, const std::string& estimator, double north_m) {
   msg::PositionFix f;
@@ -85,7 +67,7 @@ TEST(InsNode, PublishesEachStepsTicksAndFusesOnlyTheAidingEstimators) {
       EXPECT_EQ(out[1].fixes_rejected(), 0u);
     }
     produced.clear();
-    while (next < truth.size() && truth[next].stamp <= ctx.t) produced.push_back(to_msg(truth[next++]));
+    while (next < truth.size() && truth[next].stamp <= ctx.t) produced.push_back(node::to_vehicle_truth(truth[next++]));
   }
   // The bookkeeping: the pmf fix accepted, the DIVERGED one ignored (never offered), tercom's not aiding.
   EXPECT_EQ(node.fix_counts().accepted, 1u);

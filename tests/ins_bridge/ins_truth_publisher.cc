@@ -17,20 +17,10 @@
 #include "common/core/wgs84.h"
 #include "common/dds/lockstep_participant.h"
 #include "common/dds/node_options.h"
+#include "common/node/truth_message.h"
 #include "tests/ins_bridge/trajectory.h"
 
 namespace terrlab {
-namespace {
-
-msg::Vector3 vec(const Eigen::Vector3d& v) {
-  msg::Vector3 out;
-  out.x(v.x());
-  out.y(v.y());
-  out.z(v.z());
-  return out;
-}
-
-}  // namespace
 
 int truth_publisher_main(int argc, char** argv) {
   CLI::App app{"ins_bridge test truth publisher"};
@@ -58,20 +48,9 @@ int truth_publisher_main(int argc, char** argv) {
     const std::int64_t bad_fix_ns = bad_fix_at_s >= 0 ? from_seconds(bad_fix_at_s).count() + 10'000'000 : -1;
     lockstep.run([&](const dds::StepContext& step) {
       while (next < truth.size() && truth[next].stamp <= step.t) {
-        const auto& t = truth[next++];
-        msg::VehicleTruth s;
-        s.header().stamp_ns(t.stamp.count());
-        s.lat_rad(t.lat_rad);
-        s.lon_rad(t.lon_rad);
-        s.depth_m(t.depth_m);
-        s.roll_rad(t.attitude.roll);
-        s.pitch_rad(t.attitude.pitch);
-        s.heading_rad(t.attitude.heading);
-        const Eigen::Matrix3d R_N_B = R_N_B_from_euler(t.attitude.roll, t.attitude.pitch, t.attitude.heading);
-        s.v_N_mps(vec(t.v_N_mps));
-        s.v_B_mps(vec(R_N_B.transpose() * t.v_N_mps));
-        s.altitude_m(t.altitude_m);
-        s.altitude_valid(true);
+        TruthSample t = truth[next++];
+        t.v_B_mps = R_N_B_from_euler(t.attitude.roll, t.attitude.pitch, t.attitude.heading).transpose() * t.v_N_mps;
+        msg::VehicleTruth s = node::to_vehicle_truth(t);
         truth_out.write(s);
         auto write_fix = [&](const TruthSample& at, double north_m) {
           msg::PositionFix f;
