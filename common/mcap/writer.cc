@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "common/mcap/records.h"
 
@@ -31,6 +32,25 @@ void put_channel(ByteSink& sink, const Channel& c) {
   sink.str(c.message_encoding);
   sink.string_map(c.metadata);
   sink.end_record(rec);
+}
+
+/// A u32 byte length, then each (key, value) of `pairs`: the MessageIndex array of (log time, offset)
+/// and the Map<uint16, uint64> of the Statistics and ChunkIndex records. The key is written as wide
+/// as its type (u16 channel id or u64 time).
+template <class Pairs>
+void put_pairs(ByteSink& sink, const Pairs& pairs) {
+  using Key = std::remove_cvref_t<decltype(pairs.begin()->first)>;
+  static_assert(std::is_same_v<Key, uint16_t> || std::is_same_v<Key, uint64_t>);
+  const std::size_t length = sink.begin_u32_length();
+  for (const auto& [key, value] : pairs) {
+    if constexpr (std::is_same_v<Key, uint16_t>) {
+      sink.u16(key);
+    } else {
+      sink.u64(key);
+    }
+    sink.u64(value);
+  }
+  sink.end_u32_length(length);
 }
 
 }  // namespace
@@ -167,12 +187,7 @@ void Writer::close_chunk() {
     entry.message_index_offsets[channel_id] = offset_ + index.size();
     const std::size_t rec = isink.begin_record(Op::kMessageIndex);
     isink.u16(channel_id);
-    const std::size_t arr = isink.begin_u32_length();
-    for (const auto& [time, pos] : entries) {
-      isink.u64(time);
-      isink.u64(pos);
-    }
-    isink.end_u32_length(arr);
+    put_pairs(isink, entries);
     isink.end_record(rec);
   }
   emit(index.data(), index.size());
@@ -265,12 +280,7 @@ void Writer::finish() {
     sink.u32(static_cast<uint32_t>(chunk_indexes_.size()));
     sink.u64(message_count_ ? start_time_ : 0);
     sink.u64(message_count_ ? end_time_ : 0);
-    const std::size_t m = sink.begin_u32_length();
-    for (const auto& [id, count] : channel_counts_) {
-      sink.u16(id);
-      sink.u64(count);
-    }
-    sink.end_u32_length(m);
+    put_pairs(sink, channel_counts_);
     sink.end_record(r);
   }
   group_end(Op::kStatistics, g);
@@ -282,12 +292,7 @@ void Writer::finish() {
     sink.u64(ci.end_time);
     sink.u64(ci.chunk_offset);
     sink.u64(ci.chunk_length);
-    const std::size_t m = sink.begin_u32_length();
-    for (const auto& [id, off] : ci.message_index_offsets) {
-      sink.u16(id);
-      sink.u64(off);
-    }
-    sink.end_u32_length(m);
+    put_pairs(sink, ci.message_index_offsets);
     sink.u64(ci.message_index_length);
     sink.str("");
     sink.u64(ci.records_size);  // compressed_size == uncompressed_size: no compression
