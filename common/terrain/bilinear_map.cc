@@ -35,16 +35,18 @@ void offsets_kernel(const GridView& g, double edge, const NorthEast& centre, con
   const double fj0 = (centre.east_m + og.east0_m - g.east0_m) * g.inv_deast;
   const double fj_step = og.deast_m * g.inv_deast;
   const double sigma2 = g.uniform_std_m * g.uniform_std_m;
+  // For a whole row off the grid and for single points off it (a lambda, inlined: no call per cell).
+  const auto outside = [&](std::size_t k) {
+    status[k] = MapStatus::kOutside;
+    if constexpr (kDepth) depth_out[k] = kNaN;
+    if constexpr (kStd) std_out[k] = kNaN;
+    if constexpr (kGrad) dn_out[k] = de_out[k] = kNaN;
+  };
   std::size_t i = 0;
   for (int a = 0; a < og.n_north; ++a) {
     const double fi = (centre.north_m + og.north0_m + a * og.dnorth_m - g.north0_m) * g.inv_dnorth;
     if (!(fi >= -edge && fi <= row_max + edge)) {
-      for (int b = 0; b < og.n_east; ++b, ++i) {
-        status[i] = MapStatus::kOutside;
-        if constexpr (kDepth) depth_out[i] = kNaN;
-        if constexpr (kStd) std_out[i] = kNaN;
-        if constexpr (kGrad) dn_out[i] = de_out[i] = kNaN;
-      }
+      for (int b = 0; b < og.n_east; ++b, ++i) outside(i);
       continue;
     }
     const double fic = std::clamp(fi, 0.0, row_max);
@@ -59,10 +61,7 @@ void offsets_kernel(const GridView& g, double edge, const NorthEast& centre, con
     for (int b = 0; b < og.n_east; ++b, ++i) {
       const double fj = fj0 + b * fj_step;
       if (!(fj >= -edge && fj <= col_max + edge)) {
-        status[i] = MapStatus::kOutside;
-        if constexpr (kDepth) depth_out[i] = kNaN;
-        if constexpr (kStd) std_out[i] = kNaN;
-        if constexpr (kGrad) dn_out[i] = de_out[i] = kNaN;
+        outside(i);
         continue;
       }
       const double fjc = std::clamp(fj, 0.0, col_max);
