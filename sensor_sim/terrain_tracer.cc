@@ -129,35 +129,18 @@ bool TerrainTracer::refine_on_grid(const TraceRay& ray, double t_embree, TraceHi
   Eigen::Vector3d best_n;
   for (int r = std::max(0, r0 - reach); r <= std::min(g.rows - 2, r0 + reach); ++r) {
     for (int c = std::max(0, c0 - reach); c <= std::min(g.cols - 2, c0 + reach); ++c) {
-      const Eigen::Vector3d n00 = node(r, c), n01 = node(r, c + 1), n10 = node(r + 1, c), n11 = node(r + 1, c + 1);
-      const bool h00 = !std::isnan(n00.z()), h01 = !std::isnan(n01.z()), h10 = !std::isnan(n10.z()), h11 = !std::isnan(n11.z());
+      const std::array<Eigen::Vector3d, 4> n = {node(r, c), node(r, c + 1), node(r + 1, c), node(r + 1, c + 1)};
       // The same triangles as terrain::build_triangle_mesh (split along 00-11, partial cells).
-      std::array<std::array<const Eigen::Vector3d*, 3>, 2> tris{};
-      int count = 0;
-      if (h00 && h01 && h10 && h11) {
-        tris[0] = {&n00, &n01, &n11};
-        tris[1] = {&n00, &n11, &n10};
-        count = 2;
-      } else if (h00 && h01 && h11) {
-        tris[0] = {&n00, &n01, &n11};
-        count = 1;
-      } else if (h00 && h11 && h10) {
-        tris[0] = {&n00, &n11, &n10};
-        count = 1;
-      } else if (h00 && h01 && h10) {
-        tris[0] = {&n00, &n01, &n10};
-        count = 1;
-      } else if (h01 && h11 && h10) {
-        tris[0] = {&n01, &n11, &n10};
-        count = 1;
-      }
-      for (int k = 0; k < count; ++k) {
-        const auto& t = tris[static_cast<std::size_t>(k)];
-        const auto d = intersect(ray, *t[0], *t[1], *t[2], kTol);
+      const terrain::CellTriangles cell = terrain::cell_triangles(!std::isnan(n[0].z()), !std::isnan(n[1].z()),
+                                                                  !std::isnan(n[2].z()), !std::isnan(n[3].z()));
+      for (int k = 0; k < cell.count; ++k) {
+        const auto& t = cell.corners[static_cast<std::size_t>(k)];
+        const Eigen::Vector3d &p0 = n[t[0]], &p1 = n[t[1]], &p2 = n[t[2]];
+        const auto d = intersect(ray, p0, p1, p2, kTol);
         if (!d || *d < 0.0 || (found && *d >= best_t)) continue;
         found = true;
         best_t = *d;
-        best_n = (*t[1] - *t[0]).cross(*t[2] - *t[0]).normalized();
+        best_n = (p1 - p0).cross(p2 - p0).normalized();
       }
     }
   }

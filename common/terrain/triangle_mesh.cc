@@ -41,26 +41,13 @@ TriangleMesh build_triangle_mesh(const Grid& grid) {
   };
   for (int r = 0; r + 1 < rows; ++r) {
     for (int c = 0; c + 1 < cols; ++c) {
-      const std::uint32_t v00 = vertex_of[grid.index(r, c)];
-      const std::uint32_t v01 = vertex_of[grid.index(r, c + 1)];
-      const std::uint32_t v10 = vertex_of[grid.index(r + 1, c)];
-      const std::uint32_t v11 = vertex_of[grid.index(r + 1, c + 1)];
-      const bool has00 = v00 != kNone;
-      const bool has01 = v01 != kNone;
-      const bool has10 = v10 != kNone;
-      const bool has11 = v11 != kNone;
+      const std::array<std::uint32_t, 4> v = {vertex_of[grid.index(r, c)], vertex_of[grid.index(r, c + 1)],
+                                              vertex_of[grid.index(r + 1, c)], vertex_of[grid.index(r + 1, c + 1)]};
       // Split along 00-11 (Bullet's default): triangles (00, 01, 11) and (00, 11, 10).
-      if (has00 && has01 && has10 && has11) {
-        add(v00, v01, v11);
-        add(v00, v11, v10);
-      } else if (has00 && has01 && has11) {
-        add(v00, v01, v11);
-      } else if (has00 && has11 && has10) {
-        add(v00, v11, v10);
-      } else if (has00 && has01 && has10) {
-        add(v00, v01, v10);
-      } else if (has01 && has11 && has10) {
-        add(v01, v11, v10);
+      const CellTriangles cell = cell_triangles(v[0] != kNone, v[1] != kNone, v[2] != kNone, v[3] != kNone);
+      for (int k = 0; k < cell.count; ++k) {
+        const auto& t = cell.corners[static_cast<std::size_t>(k)];
+        add(v[t[0]], v[t[1]], v[t[2]]);
       }
     }
   }

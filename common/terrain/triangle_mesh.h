@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,22 @@ struct TriangleMesh {
     return vertices_ned.size() * sizeof(float) + triangles.size() * sizeof(std::uint32_t);
   }
 };
+
+/// The triangles of one grid cell as corner numbers 0: (r, c), 1: (r, c+1), 2: (r+1, c), 3: (r+1, c+1),
+/// given which corners have data: two split along 0-3 for four corners, the one of three, none
+/// for fewer. The mesh and the ray tracer's double-precision refinement both cut cells this way.
+struct CellTriangles {
+  std::array<std::array<std::uint8_t, 3>, 2> corners{};
+  int count = 0;
+};
+constexpr CellTriangles cell_triangles(bool has00, bool has01, bool has10, bool has11) {
+  if (has00 && has01 && has10 && has11) return {{{{0, 1, 3}, {0, 3, 2}}}, 2};
+  if (has00 && has01 && has11) return {{{{0, 1, 3}}}, 1};
+  if (has00 && has11 && has10) return {{{{0, 3, 2}}}, 1};
+  if (has00 && has01 && has10) return {{{{0, 1, 2}}}, 1};
+  if (has01 && has11 && has10) return {{{{1, 3, 2}}}, 1};
+  return {};
+}
 
 /// Build the mesh of a grid. Throws std::invalid_argument if it would need more than 2^32 vertices.
 TriangleMesh build_triangle_mesh(const Grid& grid);
