@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 
+#include "common/terrain/embree_mesh.h"
+
 namespace terrlab::sensor {
 
 namespace {
@@ -31,16 +33,7 @@ TerrainTracer::TerrainTracer(std::shared_ptr<const terrain::Grid> truth)
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
-  if (mesh_.triangle_count() > 0) {
-    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh_.vertices_ned.data(), 0,
-                               3 * sizeof(float), mesh_.vertex_count());
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh_.triangles.data(), 0,
-                               3 * sizeof(std::uint32_t), mesh_.triangle_count());
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene_, geom);
-    rtcReleaseGeometry(geom);
-  }
+  if (mesh_.triangle_count() > 0) terrain::attach_triangle_mesh(device_, scene_, mesh_);
   rtcCommitScene(scene_);
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) {
     throw std::runtime_error("sensor_sim: Embree BVH build failed (error " + std::to_string(rtcGetDeviceError(device_)) + ")");

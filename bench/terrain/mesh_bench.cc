@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/terrain/bullet_heightfield.h"
+#include "common/terrain/embree_mesh.h"
 #include "common/terrain/synthetic_seabed.h"
 #include "common/terrain/triangle_mesh.h"
 
@@ -62,14 +63,7 @@ void BM_EmbreeBvhBuildOneThread(benchmark::State& state) {
     g_embree_peak = 0;
     RTCScene scene = rtcNewScene(device);
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.vertices_ned.data(), 0,
-                               3 * sizeof(float), m.vertex_count());
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
-                               3 * sizeof(std::uint32_t), m.triangle_count());
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
+    attach_triangle_mesh(device, scene, m);
     rtcCommitScene(scene);
     bvh_bytes = g_embree_bytes;
     peak_bytes = g_embree_peak;

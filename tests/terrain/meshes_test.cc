@@ -12,6 +12,7 @@
 #include <random>
 
 #include "common/terrain/bullet_heightfield.h"
+#include "common/terrain/embree_mesh.h"
 #include "common/terrain/triangle_mesh.h"
 #include "tests/terrain/test_grids.h"
 
@@ -41,14 +42,7 @@ class EmbreeScene {
     device_ = rtcNewDevice(nullptr);
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.vertices_ned.data(), 0,
-                               3 * sizeof(float), mesh.vertex_count());
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
-                               3 * sizeof(std::uint32_t), mesh.triangle_count());
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene_, geom);
-    rtcReleaseGeometry(geom);
+    attach_triangle_mesh(device_, scene_, mesh);
     rtcCommitScene(scene_);
   }
   ~EmbreeScene() {
