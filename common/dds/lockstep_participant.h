@@ -107,18 +107,12 @@ class LockstepParticipant {
 
   template <class T>
   LockstepInput<T>& subscribe() {
-    auto input = std::make_unique<LockstepInput<T>>(participant_);
-    auto& ref = *input;
-    inputs_.push_back(std::move(input));
-    return ref;
+    return keep<LockstepInput<T>>(inputs_);
   }
 
   template <class T>
   Writer<T>& publish() {
-    auto writer = std::make_unique<Writer<T>>(participant_);
-    auto& ref = *writer;
-    outputs_.push_back(std::move(writer));
-    return ref;
+    return keep<Writer<T>>(outputs_);
   }
 
   /// Runs until STOP (returns true) or a stop request / lost clock (returns false).
@@ -131,6 +125,15 @@ class LockstepParticipant {
   void publish_status(int state, const std::string& message, std::chrono::nanoseconds stamp);
   /// With TERRLAB_PROFILE_DIR set: <dir>/<name>.json with the phase timers (lockstep_profile.h).
   void write_profile(double cpu_at_start) const;
+
+  /// An endpoint of this participant, owned by `owner` (the inputs or outputs) for the run.
+  template <class Endpoint, class Base>
+  Endpoint& keep(std::vector<std::unique_ptr<Base>>& owner) {
+    auto endpoint = std::make_unique<Endpoint>(participant_);
+    auto& ref = *endpoint;
+    owner.push_back(std::move(endpoint));
+    return ref;
+  }
 
   Participant& participant_;
   LockstepOptions options_;
