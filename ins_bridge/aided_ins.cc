@@ -134,17 +134,12 @@ void AidedIns::apply_measurements(Epoch& e) const {
         eskf_update<3>(e.x, e.P, y, H, R, kNoGate);
         break;
       }
-      case Kind::kDepth: {
+      case Kind::kDepth:
+      case Kind::kHeading: {  // one scalar each, alike but for the model
         Eigen::Matrix<double, 1, 1> y, R;
         Eigen::Matrix<double, 1, kErrorStates> H;
-        depth_model(e.x, m.value.x(), m.std, y, H, R);
-        eskf_update<1>(e.x, e.P, y, H, R, kNoGate);
-        break;
-      }
-      case Kind::kHeading: {
-        Eigen::Matrix<double, 1, 1> y, R;
-        Eigen::Matrix<double, 1, kErrorStates> H;
-        heading_model(e.x, m.value.x(), m.std, y, H, R);
+        const auto scalar_model = m.kind == Kind::kDepth ? &depth_model : &heading_model;
+        scalar_model(e.x, m.value.x(), m.std, y, H, R);
         eskf_update<1>(e.x, e.P, y, H, R, kNoGate);
         break;
       }
