@@ -23,32 +23,16 @@ struct BeamWeights {
   float z, var_b, wbar;
 };
 
-/// One lattice row pair against one beam, unit stride (the streaming inner loop).
-TERRLAB_NAV_CLONES
-void accumulate_row_unit(const float* __restrict dA, const float* __restrict dB, const float* __restrict vA,
-                         const float* __restrict vB, int n, BeamWeights bw, float vbar, float* __restrict s0,
-                         float* __restrict s1, float* __restrict s2, float* __restrict cnt, float* __restrict ld) {
+/// One lattice row pair against one beam: each node's bilinear depth and variance from the four
+/// lattice points around its footprint (`stride` lattice columns apart), added to its sums. kUnit
+/// fixes the stride at 1 at compile time, so the loop streams and vectorises. Always inlined into
+/// the two entry points below, whose parameters say what may alias (the unit one cloned per ISA).
+template <bool kUnit>
+[[gnu::always_inline]] inline void accumulate_row(const float* dA, const float* dB, const float* vA, const float* vB,
+                                                  int n, int stride, BeamWeights bw, float vbar, float* s0, float* s1,
+                                                  float* s2, float* cnt, float* ld) {
   for (int j = 0; j < n; ++j) {
-    const float h = bw.a0 * dA[j] + bw.a1 * dA[j + 1] + bw.b0 * dB[j] + bw.b1 * dB[j + 1];
-    const float vm = bw.a0 * vA[j] + bw.a1 * vA[j + 1] + bw.b0 * vB[j] + bw.b1 * vB[j + 1];
-    const float ok = vm < kValidVarMax ? 1.0F : 0.0F;
-    const float w = ok / (bw.var_b + vm);
-    const float e = bw.z - h;
-    const float we = w * e;
-    s0[j] += w;
-    s1[j] += we;
-    s2[j] += we * e;
-    cnt[j] += ok;
-    const float x = ok * (vm - vbar) * bw.wbar;  // log(var) = log(var_b + vbar) + log(1 + x), 2nd order
-    ld[j] += ok * (x - 0.5F * x * x - 1.0F);
-  }
-}
-
-/// Same with a stride (cells coarser than the lattice).
-void accumulate_row_strided(const float* dA, const float* dB, const float* vA, const float* vB, int n, int stride,
-                            BeamWeights bw, float vbar, float* s0, float* s1, float* s2, float* cnt, float* ld) {
-  for (int j = 0; j < n; ++j) {
-    const int k = j * stride;
+    const int k = kUnit ? j : j * stride;
     const float h = bw.a0 * dA[k] + bw.a1 * dA[k + 1] + bw.b0 * dB[k] + bw.b1 * dB[k + 1];
     const float vm = bw.a0 * vA[k] + bw.a1 * vA[k + 1] + bw.b0 * vB[k] + bw.b1 * vB[k + 1];
     const float ok = vm < kValidVarMax ? 1.0F : 0.0F;
@@ -62,6 +46,20 @@ void accumulate_row_strided(const float* dA, const float* dB, const float* vA, c
     const float x = ok * (vm - vbar) * bw.wbar;  // log(var) = log(var_b + vbar) + log(1 + x), 2nd order
     ld[j] += ok * (x - 0.5F * x * x - 1.0F);
   }
+}
+
+/// Unit stride (the streaming inner loop).
+TERRLAB_NAV_CLONES
+void accumulate_row_unit(const float* __restrict dA, const float* __restrict dB, const float* __restrict vA,
+                         const float* __restrict vB, int n, BeamWeights bw, float vbar, float* __restrict s0,
+                         float* __restrict s1, float* __restrict s2, float* __restrict cnt, float* __restrict ld) {
+  accumulate_row<true>(dA, dB, vA, vB, n, 1, bw, vbar, s0, s1, s2, cnt, ld);
+}
+
+/// With a stride (cells coarser than the lattice).
+void accumulate_row_strided(const float* dA, const float* dB, const float* vA, const float* vB, int n, int stride,
+                            BeamWeights bw, float vbar, float* s0, float* s1, float* s2, float* cnt, float* ld) {
+  accumulate_row<false>(dA, dB, vA, vB, n, stride, bw, vbar, s0, s1, s2, cnt, ld);
 }
 
 /// Fractions within 1e-6 of 0 or 1 become exactly 0 (moving to the next node for 1).
