@@ -135,16 +135,37 @@ class Csv {
   fs::path file_;
 };
 
+/// The t_s, lat_deg, lon_deg and depth_m columns that begin the rows of every recorded position (truth,
+/// navigation, fixes).
+template <class Message>
+void put_position_columns(std::ostream& row, const Message& m) {
+  row << t_s(m.header().stamp_ns()) << ',' << num(m.lat_rad() * kDeg) << ',' << num(m.lon_rad() * kDeg) << ','
+      << num(m.depth_m());
+}
+
+/// The four error columns (north, east, horizontal, NEES) of the sample stamped `stamp_ns`: the next of
+/// `errors` (k, advanced past it) when it has that stamp, else empty (outside the truth's time span).
+void put_error_columns(std::ostream& row, const std::vector<eval::ErrorSample>& errors, std::size_t& k,
+                       int64_t stamp_ns) {
+  if (k < errors.size() && errors[k].t_ns == stamp_ns) {
+    row << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
+        << num(errors[k].nees);
+    ++k;
+  } else {
+    row << ",,,,";
+  }
+}
+
 void write_truth_csv(const fs::path& file, const std::vector<msg::VehicleTruth>& truth) {
   Csv csv(file,
           "t_s,lat_deg,lon_deg,depth_m,roll_rad,pitch_rad,heading_rad,v_north_mps,v_east_mps,v_down_mps,altitude_m,"
           "altitude_valid,seabed_contact");
   for (const auto& s : truth) {
-    csv.row() << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
-              << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ','
-              << num(s.heading_rad()) << ',' << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ','
-              << num(s.v_N_mps().z()) << ',' << num(s.altitude_m()) << ',' << (s.altitude_valid() ? 1 : 0) << ','
-              << (s.seabed_contact() ? 1 : 0) << '\n';
+    auto& r = csv.row();
+    put_position_columns(r, s);
+    r << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
+      << num(s.v_N_mps().x()) << ',' << num(s.v_N_mps().y()) << ',' << num(s.v_N_mps().z()) << ','
+      << num(s.altitude_m()) << ',' << (s.altitude_valid() ? 1 : 0) << ',' << (s.seabed_contact() ? 1 : 0) << '\n';
   }
   csv.check();
 }
@@ -207,18 +228,13 @@ void write_nav_csv(const fs::path& file, const std::vector<msg::NavSolution>& na
   std::size_t k = 0;
   for (const auto& s : nav) {
     auto& r = csv.row();
-    r << t_s(s.header().stamp_ns()) << ',' << num(s.lat_rad() * kDeg) << ',' << num(s.lon_rad() * kDeg) << ','
-      << num(s.depth_m()) << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
+    put_position_columns(r, s);
+    r << ',' << num(s.roll_rad()) << ',' << num(s.pitch_rad()) << ',' << num(s.heading_rad()) << ','
       << num(s.north_std_m()) << ',' << num(s.east_std_m()) << ',' << num(s.depth_std_m()) << ','
       << num(s.cov_NE_m2()[0]) << ',' << num(s.cov_NE_m2()[1]) << ',' << num(s.cov_NE_m2()[3]) << ','
       << s.fixes_accepted() << ',' << s.fixes_rejected();
-    if (k < errors.size() && errors[k].t_ns == s.header().stamp_ns()) {
-      r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
-        << num(errors[k].nees) << '\n';
-      ++k;
-    } else {
-      r << ",,,,\n";  // outside the truth's time span
-    }
+    put_error_columns(r, errors, k, s.header().stamp_ns());
+    r << '\n';
   }
   csv.check();
 }
@@ -244,17 +260,11 @@ void write_fix_csv(const fs::path& file, const std::vector<msg::PositionFix>& fi
   std::size_t k = 0;
   for (const auto& f : fixes) {
     auto& r = csv.row();
-    r << t_s(f.header().stamp_ns()) << ',' << num(f.lat_rad() * kDeg) << ',' << num(f.lon_rad() * kDeg) << ','
-      << num(f.depth_m()) << ',' << num(f.cov_NED_m2()[0]) << ',' << num(f.cov_NED_m2()[1]) << ','
+    put_position_columns(r, f);
+    r << ',' << num(f.cov_NED_m2()[0]) << ',' << num(f.cov_NED_m2()[1]) << ','
       << num(f.cov_NED_m2()[4]) << ',' << num(f.cov_NED_m2()[8]) << ',' << num(f.depth_bias_m()) << ','
       << num(f.depth_bias_std_m()) << ',' << status_name(f.status()) << ',' << f.beams_used();
-    if (k < errors.size() && errors[k].t_ns == f.header().stamp_ns()) {
-      r << ',' << num(errors[k].north_m) << ',' << num(errors[k].east_m) << ',' << num(errors[k].horizontal_m) << ','
-        << num(errors[k].nees);
-      ++k;
-    } else {
-      r << ",,,,";
-    }
+    put_error_columns(r, errors, k, f.header().stamp_ns());
     r << ',' << num(f.mass_outside_main_mode()) << ',' << (f.multimodal() ? 1 : 0) << '\n';
   }
   csv.check();
