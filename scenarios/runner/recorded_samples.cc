@@ -37,41 +37,38 @@ std::vector<TruthSample> truth_series(const std::vector<msg::VehicleTruth>& trut
 
 namespace {
 
-/// The position and stamp every estimate message has; the caller sets the covariance.
-template <class Message>
-eval::EstimateSample estimate_of(const Message& m) {
-  eval::EstimateSample e;
-  e.t_ns = m.header().stamp_ns();
-  e.lat_rad = m.lat_rad();
-  e.lon_rad = m.lon_rad();
-  e.depth_m = m.depth_m();
-  return e;
+/// Each estimate message's stamp and position, its N/E covariance read by `cov_NE_m2` (the message
+/// types lay their covariance out differently).
+template <class Message, class CovNE>
+std::vector<eval::EstimateSample> estimates_of(const std::vector<Message>& messages, CovNE cov_NE_m2) {
+  std::vector<eval::EstimateSample> out;
+  out.reserve(messages.size());
+  for (const auto& m : messages) {
+    eval::EstimateSample e;
+    e.t_ns = m.header().stamp_ns();
+    e.lat_rad = m.lat_rad();
+    e.lon_rad = m.lon_rad();
+    e.depth_m = m.depth_m();
+    e.cov_NE_m2 = cov_NE_m2(m);
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace
 
 std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::PositionFix>& fixes) {
-  std::vector<eval::EstimateSample> out;
-  out.reserve(fixes.size());
-  for (const auto& f : fixes) {
-    eval::EstimateSample e = estimate_of(f);
-    const auto& c = f.cov_NED_m2();
-    e.cov_NE_m2 << c[0], c[1], c[3], c[4];
-    out.push_back(e);
-  }
-  return out;
+  return estimates_of(fixes, [](const msg::PositionFix& f) {
+    const auto& c = f.cov_NED_m2();  // 3 x 3, row-major: the N/E block
+    return (Eigen::Matrix2d() << c[0], c[1], c[3], c[4]).finished();
+  });
 }
 
 std::vector<eval::EstimateSample> estimate_samples(const std::vector<msg::NavSolution>& nav) {
-  std::vector<eval::EstimateSample> out;
-  out.reserve(nav.size());
-  for (const auto& s : nav) {
-    eval::EstimateSample e = estimate_of(s);
-    const auto& c = s.cov_NE_m2();
-    e.cov_NE_m2 << c[0], c[1], c[2], c[3];
-    out.push_back(e);
-  }
-  return out;
+  return estimates_of(nav, [](const msg::NavSolution& s) {
+    const auto& c = s.cov_NE_m2();  // 2 x 2, row-major
+    return (Eigen::Matrix2d() << c[0], c[1], c[2], c[3]).finished();
+  });
 }
 
 }  // namespace terrlab::runner
