@@ -10,6 +10,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include "common/core/csv_table.h"
+#include "scenarios/runner/evaluation.h"
 
 namespace terrlab::eval {
 
@@ -28,26 +29,18 @@ namespace {
 
 EnsembleShares shares(const std::vector<EnsembleEpoch>& epochs, int64_t from_ns, double low, double high) {
   EnsembleShares s;
-  std::size_t within = 0, below = 0, above = 0;
+  BandCounts band{low, high};
   for (const auto& e : epochs) {
-    if (e.t_ns < from_ns) continue;
-    ++s.epochs;
-    if (e.nees_mean < low) {
-      ++below;
-    } else if (e.nees_mean > high) {
-      ++above;
-    } else {
-      ++within;
-    }
+    if (e.t_ns >= from_ns) band.add(e.nees_mean);
   }
+  s.epochs = band.total();
   if (s.epochs == 0) {
     s.within_pct = s.below_pct = s.above_pct = std::numeric_limits<double>::quiet_NaN();
     return s;
   }
-  const auto n = static_cast<double>(s.epochs);
-  s.within_pct = 100.0 * static_cast<double>(within) / n;
-  s.below_pct = 100.0 * static_cast<double>(below) / n;
-  s.above_pct = 100.0 * static_cast<double>(above) / n;
+  s.within_pct = band.pct(band.within);
+  s.below_pct = band.pct(band.below);
+  s.above_pct = band.pct(band.above);
   return s;
 }
 

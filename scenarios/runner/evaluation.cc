@@ -74,7 +74,8 @@ void summarize_accuracy(const std::vector<ErrorSample>& errors, EstimateMetrics&
 void summarize_after_burn_in(const std::vector<ErrorSample>& errors, double burn_in_s, EstimateMetrics& m) {
   const auto burn_in_ns = static_cast<int64_t>(std::llround(burn_in_s * 1e9));
   double sq = 0, north = 0, east = 0, nees_sum = 0;
-  std::size_t nees_n = 0, inside = 0, below = 0, above = 0, over = 0;
+  BandCounts band{kNees2Low, kNees2High};
+  std::size_t over = 0;
   for (const auto& e : errors) {
     if (e.t_ns < burn_in_ns) continue;
     ++m.epochs_after_burn_in;
@@ -82,15 +83,8 @@ void summarize_after_burn_in(const std::vector<ErrorSample>& errors, double burn
     north += e.north_m;
     east += e.east_m;
     if (!std::isfinite(e.nees)) continue;
-    ++nees_n;
     nees_sum += e.nees;
-    if (e.nees < kNees2Low) {
-      ++below;
-    } else if (e.nees > kNees2High) {
-      ++above;
-    } else {
-      ++inside;
-    }
+    band.add(e.nees);
     if (e.nees > kNees2P999) ++over;
   }
   if (m.epochs_after_burn_in > 0) {
@@ -99,13 +93,12 @@ void summarize_after_burn_in(const std::vector<ErrorSample>& errors, double burn
     m.mean_north_error_m = north / n;
     m.mean_east_error_m = east / n;
   }
-  if (nees_n > 0) {
-    const auto n = static_cast<double>(nees_n);
-    m.nees_mean = nees_sum / n;
-    m.nees_within_95_pct = 100.0 * static_cast<double>(inside) / n;
-    m.nees_below_band_pct = 100.0 * static_cast<double>(below) / n;
-    m.nees_above_band_pct = 100.0 * static_cast<double>(above) / n;
-    m.nees_over_999_pct = 100.0 * static_cast<double>(over) / n;
+  if (band.total() > 0) {
+    m.nees_mean = nees_sum / static_cast<double>(band.total());
+    m.nees_within_95_pct = band.pct(band.within);
+    m.nees_below_band_pct = band.pct(band.below);
+    m.nees_above_band_pct = band.pct(band.above);
+    m.nees_over_999_pct = band.pct(over);
   }
 }
 

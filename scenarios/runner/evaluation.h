@@ -7,6 +7,7 @@
 /// the estimator's own claim (1-sigma major axis under `evaluation.converged_sigma_m`) and the truth
 /// (NEES under chi-square(2) at 0.999) to hold together for a while. One run's NEES statistics describe
 /// that run; whether a covariance is honest is the ensemble's verdict over seeds (ensemble_nees.h).
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -73,6 +74,26 @@ inline constexpr double kNees2Low = 0.050635615968579795;
 inline constexpr double kNees2High = 7.377758908227871;
 /// Chi-square(2) at 0.999: -2 ln 0.001.
 inline constexpr double kNees2P999 = 13.815510557964274;
+
+/// NEES values counted below, inside and above a band [low, high] (kNees2Low..kNees2High for single
+/// epochs, ensemble_band for ensembles), for the share of each in percent.
+struct BandCounts {
+  double low = 0, high = 0;
+  std::size_t below = 0, within = 0, above = 0;
+
+  void add(double v) {
+    if (v < low) {
+      ++below;
+    } else if (v > high) {
+      ++above;
+    } else {
+      ++within;
+    }
+  }
+  std::size_t total() const { return below + within + above; }
+  /// The share of `count` (one of the three) in total() values, in percent.
+  double pct(std::size_t count) const { return 100.0 * static_cast<double>(count) / static_cast<double>(total()); }
+};
 
 /// The truth at t (truth_pose_at of common/core/truth_sample.h; samples sorted by time); nullopt outside
 /// the truth's time span.
