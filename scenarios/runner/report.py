@@ -27,6 +27,12 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def read_named_csvs(run_dir, prefix):
+    """{name: rows} of the files run_dir/<prefix><name>.csv, by name (one per estimator or sensor)."""
+    return {f[len(prefix):-4]: read_csv(os.path.join(run_dir, f)) for f in sorted(os.listdir(run_dir))
+            if f.startswith(prefix) and f.endswith(".csv")}
+
+
 def col(rows, key):
     out = []
     for r in rows:
@@ -84,12 +90,7 @@ def interp(rows, t, key):
 def snapshot_figure(run_dir, truth, nav, fixes):
     """The estimators' beliefs at a few times (PMF density cells, PF particles), centred on the true
     position, with the navigation (a priori) and the estimator's fix: like the TerrLab paper's Figures 3-4."""
-    snaps = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("snapshot_") and name.endswith(".csv"):
-            rows = read_csv(os.path.join(run_dir, name))
-            if rows:
-                snaps[name[9:-4]] = rows
+    snaps = {name: rows for name, rows in read_named_csvs(run_dir, "snapshot_").items() if rows}
     if not snaps or not truth:
         return None
     times = {n: sorted({float(r["t_s"]) for r in rows}) for n, rows in snaps.items()}
@@ -138,12 +139,7 @@ def snapshot_figure(run_dir, truth, nav, fixes):
 def residual_figure(run_dir):
     """Each beam's measured depth minus the DTM at its footprint, placed by the true pose and by the
     navigation, over time and as histograms, one row per sensor."""
-    sensors = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("residuals_") and name.endswith(".csv"):
-            rows = read_csv(os.path.join(run_dir, name))
-            if rows:
-                sensors[name[10:-4]] = rows
+    sensors = {name: rows for name, rows in read_named_csvs(run_dir, "residuals_").items() if rows}
     if not sensors:
         return None
     fig, axes = plt.subplots(len(sensors), 2, figsize=(10, 2.8 * len(sensors)), squeeze=False,
@@ -313,10 +309,7 @@ def main(run_dir):
             metrics = json.load(f)
     truth = read_csv(os.path.join(run_dir, "truth.csv"))
     nav = read_csv(os.path.join(run_dir, "nav.csv"))
-    fixes = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("fix_") and name.endswith(".csv"):
-            fixes[name[4:-4]] = read_csv(os.path.join(run_dir, name))
+    fixes = read_named_csvs(run_dir, "fix_")
     images = []
 
     if truth:
