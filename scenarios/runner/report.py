@@ -210,6 +210,14 @@ def campaign_page(out_dir):
         c = json.load(f)
     navs = c.get("navigators", {})
     images = []
+
+    def keep(fig, fname, caption):
+        """Saves fig as out_dir/fname, closed, and lists it on the page under caption."""
+        fig.tight_layout()
+        fig.savefig(os.path.join(out_dir, fname), dpi=100)
+        plt.close(fig)
+        images.append((fname, caption))
+
     if navs:
         names = sorted(navs)
         per_run = c.get("per_run", [])
@@ -219,11 +227,7 @@ def campaign_page(out_dir):
             fig, ax = plt.subplots(figsize=(max(4, 1.5 * len(names)), 3.5))
             ax.boxplot(data, labels=names)
             ax.set_title(title)
-            fig.tight_layout()
-            fname = "campaign_" + key + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, title))
+            keep(fig, "campaign_" + key + ".png", title)
 
         # Ensemble NEES against its band, and the RMS over the runs against the bound, per navigator.
         for name in names:
@@ -242,11 +246,7 @@ def campaign_page(out_dir):
             ax.set_xlabel("time [s]")
             ax.set_ylabel("ensemble NEES")
             ax.legend(loc="best", fontsize=7)
-            fig.tight_layout()
-            fname = "campaign_ensemble_nees_" + name + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, f"Ensemble NEES of {name} with its 95 % band"))
+            keep(fig, "campaign_ensemble_nees_" + name + ".png", f"Ensemble NEES of {name} with its 95 % band")
             fig, ax = plt.subplots(figsize=(9, 3.5))
             ax.plot(t, col(rows, "rms_error_m"), lw=1, label=f"{name}: RMS error over the runs")
             bound = pcrb_over_runs(out_dir, name, t, navs[name].get("ensemble_bin_s") or 0)
@@ -255,11 +255,8 @@ def campaign_page(out_dir):
             ax.set_xlabel("time [s]")
             ax.set_ylabel("horizontal [m]")
             ax.legend(loc="best", fontsize=7)
-            fig.tight_layout()
-            fname = "campaign_rms_" + name + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, f"RMS error of {name} over the runs against the posterior Cramer-Rao bound"))
+            keep(fig, "campaign_rms_" + name + ".png",
+                 f"RMS error of {name} over the runs against the posterior Cramer-Rao bound")
 
     def ms(d):
         if not d or d.get("mean") is None:
