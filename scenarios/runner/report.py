@@ -27,6 +27,12 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def read_named_csvs(run_dir, prefix):
+    """{name: rows} of the files run_dir/<prefix><name>.csv, by name (one per estimator or sensor)."""
+    return {f[len(prefix):-4]: read_csv(os.path.join(run_dir, f)) for f in sorted(os.listdir(run_dir))
+            if f.startswith(prefix) and f.endswith(".csv")}
+
+
 def col(rows, key):
     out = []
     for r in rows:
@@ -84,12 +90,7 @@ def interp(rows, t, key):
 def snapshot_figure(run_dir, truth, nav, fixes):
     """The estimators' beliefs at a few times (PMF density cells, PF particles), centred on the true
     position, with the navigation (a priori) and the estimator's fix: like the TerrLab paper's Figures 3-4."""
-    snaps = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("snapshot_") and name.endswith(".csv"):
-            rows = read_csv(os.path.join(run_dir, name))
-            if rows:
-                snaps[name[9:-4]] = rows
+    snaps = {name: rows for name, rows in read_named_csvs(run_dir, "snapshot_").items() if rows}
     if not snaps or not truth:
         return None
     times = {n: sorted({float(r["t_s"]) for r in rows}) for n, rows in snaps.items()}
@@ -138,12 +139,7 @@ def snapshot_figure(run_dir, truth, nav, fixes):
 def residual_figure(run_dir):
     """Each beam's measured depth minus the DTM at its footprint, placed by the true pose and by the
     navigation, over time and as histograms, one row per sensor."""
-    sensors = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("residuals_") and name.endswith(".csv"):
-            rows = read_csv(os.path.join(run_dir, name))
-            if rows:
-                sensors[name[10:-4]] = rows
+    sensors = {name: rows for name, rows in read_named_csvs(run_dir, "residuals_").items() if rows}
     if not sensors:
         return None
     fig, axes = plt.subplots(len(sensors), 2, figsize=(10, 2.8 * len(sensors)), squeeze=False,
@@ -214,6 +210,14 @@ def campaign_page(out_dir):
         c = json.load(f)
     navs = c.get("navigators", {})
     images = []
+
+    def keep(fig, fname, caption):
+        """Saves fig as out_dir/fname, closed, and lists it on the page under caption."""
+        fig.tight_layout()
+        fig.savefig(os.path.join(out_dir, fname), dpi=100)
+        plt.close(fig)
+        images.append((fname, caption))
+
     if navs:
         names = sorted(navs)
         per_run = c.get("per_run", [])
@@ -223,11 +227,7 @@ def campaign_page(out_dir):
             fig, ax = plt.subplots(figsize=(max(4, 1.5 * len(names)), 3.5))
             ax.boxplot(data, labels=names)
             ax.set_title(title)
-            fig.tight_layout()
-            fname = "campaign_" + key + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, title))
+            keep(fig, "campaign_" + key + ".png", title)
 
         # Ensemble NEES against its band, and the RMS over the runs against the bound, per navigator.
         for name in names:
@@ -246,11 +246,7 @@ def campaign_page(out_dir):
             ax.set_xlabel("time [s]")
             ax.set_ylabel("ensemble NEES")
             ax.legend(loc="best", fontsize=7)
-            fig.tight_layout()
-            fname = "campaign_ensemble_nees_" + name + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, f"Ensemble NEES of {name} with its 95 % band"))
+            keep(fig, "campaign_ensemble_nees_" + name + ".png", f"Ensemble NEES of {name} with its 95 % band")
             fig, ax = plt.subplots(figsize=(9, 3.5))
             ax.plot(t, col(rows, "rms_error_m"), lw=1, label=f"{name}: RMS error over the runs")
             bound = pcrb_over_runs(out_dir, name, t, navs[name].get("ensemble_bin_s") or 0)
@@ -259,11 +255,8 @@ def campaign_page(out_dir):
             ax.set_xlabel("time [s]")
             ax.set_ylabel("horizontal [m]")
             ax.legend(loc="best", fontsize=7)
-            fig.tight_layout()
-            fname = "campaign_rms_" + name + ".png"
-            fig.savefig(os.path.join(out_dir, fname), dpi=100)
-            plt.close(fig)
-            images.append((fname, f"RMS error of {name} over the runs against the posterior Cramer-Rao bound"))
+            keep(fig, "campaign_rms_" + name + ".png",
+                 f"RMS error of {name} over the runs against the posterior Cramer-Rao bound")
 
     def ms(d):
         if not d or d.get("mean") is None:
@@ -313,10 +306,7 @@ def main(run_dir):
             metrics = json.load(f)
     truth = read_csv(os.path.join(run_dir, "truth.csv"))
     nav = read_csv(os.path.join(run_dir, "nav.csv"))
-    fixes = {}
-    for name in sorted(os.listdir(run_dir)):
-        if name.startswith("fix_") and name.endswith(".csv"):
-            fixes[name[4:-4]] = read_csv(os.path.join(run_dir, name))
+    fixes = read_named_csvs(run_dir, "fix_")
     images = []
 
     if truth:
