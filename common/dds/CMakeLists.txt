@@ -8,6 +8,7 @@ terrlab_library(terrlab_dds
     lockstep_participant.cc
     lockstep_profile.cc
     coordinator.cc
+    busy_watch.cc
     realtime_pacer.cc
     node_options.cc
     domain_lock.cc

@@ -30,7 +30,8 @@ Coordinator::Coordinator(Participant& participant, CoordinatorOptions options, C
       hooks_(std::move(hooks)),
       local_readers_(std::move(local_readers)),
       local_writers_(std::move(local_writers)),
-      expected_(options_.expected.begin(), options_.expected.end()) {
+      expected_(options_.expected.begin(), options_.expected.end()),
+      busy_(hooks_.cpu_time) {
   clock_ = std::make_unique<Writer<msg::ClockStep>>(participant_);
   acks_ = std::make_unique<Reader<msg::ClockAck>>(participant_);
   status_reader_ = std::make_unique<Reader<msg::ParticipantStatus>>(participant_);
@@ -72,6 +73,23 @@ void Coordinator::drain_statuses() {
 void Coordinator::check_health() {
   drain_statuses();
   if (hooks_.poll) hooks_.poll();
+}
+
+bool Coordinator::keep_waiting(uint64_t k, const std::vector<std::string>& late, Clock::time_point wait_start) {
+  const auto now = Clock::now();
+  if (k == 0 || now - wait_start > options_.busy_step_timeout) return false;
+  for (const auto& name : late) {
+    if (!busy_.busy(now, name)) return false;
+  }
+  if (!said_busy_) {
+    std::string names;
+    for (const auto& name : late) names += (names.empty() ? "'" : ", '") + name + "'";
+    spdlog::warn("step {}: participant {} still computing after {:.1f} s (its CPU time grows); waiting up to {:.0f} s", k,
+                 names, std::chrono::duration<double>(now - wait_start).count(),
+                 std::chrono::duration<double>(options_.busy_step_timeout).count());
+    said_busy_ = true;
+  }
+  return true;
 }
 
 bool Coordinator::discovery_complete(std::string* missing) const {
@@ -193,6 +211,8 @@ void Coordinator::run_step(uint64_t k) {
   const auto deadline = Clock::now() + (k == 0 ? options_.ready_timeout : options_.step_timeout);
   std::map<std::string, msg::ClockAck> acked;
   const auto wait_start = Clock::now();
+  said_busy_ = false;
+  busy_.reset();
   while (acked.size() < expected_.size()) {
     for (auto& ack : acks_->take()) {
       if (ack.step() == k && expected_.count(ack.participant())) acked[ack.participant()] = std::move(ack);
@@ -200,18 +220,22 @@ void Coordinator::run_step(uint64_t k) {
     if (acked.size() == expected_.size()) break;
     if (!acks_->wait_for_data(20ms)) {
       check_health();
-      if (Clock::now() > deadline) {
-        std::string late, first_late;
-        for (const auto& name : expected_) {
-          if (acked.count(name)) continue;
-          late += (late.empty() ? "'" : ", '") + name + "'";
-          if (first_late.empty()) first_late = name;
-        }
+      std::vector<std::string> late;
+      for (const auto& name : expected_) {
+        if (!acked.count(name)) late.push_back(name);
+      }
+      busy_.sample(Clock::now(), late);
+      if (Clock::now() > deadline && !keep_waiting(k, late, wait_start)) {
+        std::string names;
+        for (const auto& name : late) names += (names.empty() ? "'" : ", '") + name + "'";
         const auto timeout = k == 0 ? options_.ready_timeout : options_.step_timeout;
-        throw RunAborted("participant " + late + " did not acknowledge step " + std::to_string(k) + " (t = " +
-                         std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
-                             std::to_string(timeout.count() / 1000.0) + " s (hung?)",
-                         first_late);
+        const double waited = said_busy_ ? std::chrono::duration<double>(Clock::now() - wait_start).count()
+                                         : static_cast<double>(timeout.count()) / 1000.0;
+        throw RunAborted("participant " + names + " did not acknowledge step " + std::to_string(k) + " (t = " +
+                             std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
+                             std::to_string(waited) + " s (" + (said_busy_ ? "busy computing all along" : "hung?") +
+                             ")",
+                         late.front());
       }
     }
   }

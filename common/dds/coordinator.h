@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/dds/endpoints.h"
+#include "common/dds/busy_watch.h"
 #include "common/dds/realtime_pacer.h"
 
 namespace terrlab::dds {
@@ -40,6 +41,9 @@ struct CoordinatorOptions {
   std::chrono::milliseconds ready_timeout{30000};
   std::chrono::milliseconds step_timeout{1500};   ///< steps >= 1; step 0 gets ready_timeout
   std::chrono::milliseconds finish_timeout{10000};
+  /// A step whose late participants are all computing (busy_watch.h: their CPU time grows) waits past
+  /// step_timeout, up to this long in all, before the run is aborted; 0 never waits past step_timeout.
+  std::chrono::milliseconds busy_step_timeout{0};
   /// Where an expected participant should be running (e.g. "host navbox, started there with `terrlab node ...`"),
   /// added to the message naming those that never announced themselves.
   std::map<std::string, std::string> where;
@@ -56,6 +60,9 @@ struct CoordinatorHooks {
   std::function<void(const msg::ClockStep&, const std::vector<msg::ClockAck>&)> step_done;
   /// Status samples as they arrive (the recorder stores RUNNING/FINISHED/FAILED ones).
   std::function<void(const msg::ParticipantStatus&)> status;
+  /// CPU time a participant's process has used so far, where it is known (the runner's children); see
+  /// CoordinatorOptions::busy_step_timeout.
+  BusyWatch::CpuTime cpu_time;
 };
 
 class Coordinator {
@@ -94,6 +101,9 @@ class Coordinator {
  private:
   void drain_statuses();
   void check_health();
+  /// Past the deadline of step k with `late` still to acknowledge: whether to wait on (every one of them busy,
+  /// within busy_step_timeout of `wait_start`); says so once per step in the log.
+  bool keep_waiting(uint64_t k, const std::vector<std::string>& late, BusyWatch::Clock::time_point wait_start);
   bool discovery_complete(std::string* missing) const;
   void publish_step(uint64_t k, msg::ClockCommand command);
 
@@ -113,6 +123,8 @@ class Coordinator {
   msg::ClockStep last_step_;
   std::unique_ptr<RealtimePacer> pacer_;
   PhaseTimer publish_time_, wait_time_, hooks_time_;
+  BusyWatch busy_;
+  bool said_busy_ = false;  ///< the log named this step's busy participants
 };
 
 }  // namespace terrlab::dds

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -138,6 +139,28 @@ std::optional<pid_t> ProcessGroup::pid_of(const std::string& name) const {
     if (c.spec.name == name) return c.pid;
   }
   return std::nullopt;
+}
+
+std::optional<std::chrono::nanoseconds> ProcessGroup::cpu_time_of(const std::string& name) const {
+  const auto pid = pid_of(name);
+  if (!pid) return std::nullopt;
+  std::ifstream in("/proc/" + std::to_string(*pid) + "/stat");
+  std::string stat;
+  if (!std::getline(in, stat)) return std::nullopt;
+  // Fields after the command name (which may hold spaces, so after the last ')'): state is field 3,
+  // utime and stime (clock ticks) fields 14 and 15 (proc(5)).
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return std::nullopt;
+  std::istringstream fields(stat.substr(close + 1));
+  std::string field;
+  long long utime = -1, stime = -1;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14) utime = std::atoll(field.c_str());
+    if (i == 15) stime = std::atoll(field.c_str());
+  }
+  if (utime < 0 || stime < 0) return std::nullopt;
+  const long ticks_per_s = sysconf(_SC_CLK_TCK);
+  return std::chrono::nanoseconds((utime + stime) * (1'000'000'000LL / ticks_per_s));
 }
 
 std::vector<ChildExit> ProcessGroup::shutdown(std::chrono::milliseconds grace, bool dump_stacks_of_hung) {

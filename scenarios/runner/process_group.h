@@ -59,6 +59,9 @@ class ProcessGroup {
   void signal_all(int sig);
   std::size_t running() const;
   std::optional<pid_t> pid_of(const std::string& name) const;
+  /// CPU time (user + system, all threads) the running child `name` has used so far (/proc/PID/stat);
+  /// nullopt for an unknown name or an unreadable entry.
+  std::optional<std::chrono::nanoseconds> cpu_time_of(const std::string& name) const;
 
  private:
   struct Child {

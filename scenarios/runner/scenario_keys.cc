@@ -24,7 +24,8 @@ const config::KeyTable& scenario_keys() {
       Key::of<double>("run.ready_timeout_s", "s").def("30").check(Check::range(0.1, 3600))
           .doc("every participant READY and matched within this"),
       Key::of<double>("run.step_timeout_s", "s").def("5").check(Check::range(0.05, 3600))
-          .doc("a step not acknowledged within this aborts the run, naming who (step 0: ready_timeout_s)"),
+          .doc("a step not acknowledged within this aborts the run, naming who (step 0: ready_timeout_s); a "
+               "participant of this host still using CPU gets up to 12 times this, at least 60 s"),
       Key::of<double>("run.finish_timeout_s", "s").def("10").check(Check::range(0.05, 600))
           .doc("participants report FINISHED within this after STOP, and exit within it after the run"),
       Key::map("evaluation").doc("the referee's rules (scenarios/runner/evaluation.h, docs/REFEREE.md)"),

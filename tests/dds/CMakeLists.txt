@@ -7,3 +7,4 @@ terrlab_test(wire_bytes_test SOURCES wire_bytes_test.cc DEPS terrlab_dds LABELS 
 terrlab_test(lockstep_profile_test SOURCES lockstep_profile_test.cc DEPS terrlab_dds nlohmann_json::nlohmann_json LABELS dds)
 terrlab_test(recording_walk_test SOURCES recording_walk_test.cc DEPS terrlab_dds LABELS dds)
 terrlab_test(durable_topics_test SOURCES durable_topics_test.cc DEPS terrlab_dds LABELS dds)
+terrlab_test(busy_watch_test SOURCES busy_watch_test.cc DEPS terrlab_dds LABELS dds)

@@ -104,6 +104,19 @@ TEST(Faults, HungParticipantIsNamedByTheStepTimeout) {
   expect_readable_recording(out);
 }
 
+TEST(Faults, ParticipantComputingPastTheStepTimeoutIsWaitedFor) {
+  // 4 s of CPU at one step, against a 1.5 s step timeout: busy, not hung (common/dds/busy_watch.h).
+  const auto out = fresh_dir();
+  auto run = start_long_run(out, {"--set", "duration_s=30", "--set",
+                                  "participants.1.args=[--subscribe, VehicleTruth, --publish, NavSolution, --busy-at, '100', "
+                                  "--busy-s, '4']"});
+  const auto r = run->wait(std::chrono::seconds(120));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("step 100: participant 'p2' still computing after"), std::string::npos) << r.output;
+  expect_nothing_left(out);
+  expect_readable_recording(out);
+}
+
 TEST(Faults, StoppedProcessIsNamedWithinTwoSeconds) {
   // SIGSTOP: the process is frozen, not dead: its liveliness or the step timeout gives it away.
   const auto out = fresh_dir();

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> publish, subscribe;
   int samples_per_step = 1;
   int beams = 16;
-  long long crash_at = -1, hang_at = -1, fail_at = -1;
+  long long crash_at = -1, hang_at = -1, fail_at = -1, busy_at = -1;
+  double busy_s = 0;
   int corrupt_every = 0;
   long long touch_at = -1;
   std::string touch_file;
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   app.add_option("--crash-at", crash_at, "abort() at this step");
   app.add_option("--hang-at", hang_at, "stop responding at this step");
   app.add_option("--fail-at", fail_at, "throw (report FAILED) at this step");
+  app.add_option("--busy-at", busy_at, "compute (spin on the CPU) for --busy-s seconds at this step");
+  app.add_option("--busy-s", busy_s);
   app.add_option("--touch-at", touch_at, "create --touch-file when this step starts (tests wait for it)");
   app.add_option("--touch-file", touch_file);
   app.add_option("--sensor", sensor, "BathyPing.sensor of what it publishes (a marker for wire checks)");
@@ -94,6 +97,11 @@ int main(int argc, char** argv) {
       if (k == crash_at) std::abort();
       if (k == hang_at) {
         for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+      }
+      if (k == busy_at) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(busy_s);
+        volatile uint64_t spin = 0;
+        while (std::chrono::steady_clock::now() < until) spin = spin + 1;
       }
       if (k == fail_at) throw std::runtime_error("asked to fail at step " + std::to_string(k));
       if (in_truth) for (const auto& s : in_truth->samples()) acc = mix(fold_header(acc, s.header()), static_cast<uint64_t>(s.depth_m() * 100));

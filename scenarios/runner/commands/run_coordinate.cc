@@ -2,6 +2,8 @@
 /// observe it through its hooks.
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "common/dds/coordinator.h"
@@ -51,6 +53,7 @@ dds::CoordinatorHooks observer_hooks(Observers& o) {
     o.progress.update(static_cast<double>(s.t_ns()) * 1e-9);
   };
   hooks.status = [&o](const msg::ParticipantStatus& s) { o.recorder.on_status(s); };
+  hooks.cpu_time = [&o](const std::string& name) { return o.children.cpu_time_of(name); };
   return hooks;
 }
 
@@ -65,6 +68,9 @@ dds::CoordinatorOptions coordinator_options(const RunOptions& options, const Sce
   copt.ready_timeout = ms(sc.run.ready_timeout_s);
   copt.step_timeout = ms(sc.run.step_timeout_s);
   copt.finish_timeout = ms(sc.run.finish_timeout_s);
+  // A participant still computing a step is not hung (busy_watch.h): it gets up to 12 step timeouts, and at
+  // least a minute, before the run gives up on it. A hung or stopped one is still named at step_timeout.
+  copt.busy_step_timeout = std::max(std::chrono::milliseconds(60000), 12 * copt.step_timeout);
   return copt;
 }
 
