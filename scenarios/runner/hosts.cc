@@ -3,9 +3,9 @@
 #include <arpa/inet.h>
 
 #include <map>
-#include <regex>
 #include <set>
 
+#include "common/config/readers.h"
 #include "scenarios/runner/scenario.h"
 #include "scenarios/runner/scenario_keys.h"
 
@@ -17,8 +17,6 @@ bool is_ipv4(const std::string& text) {
   in_addr addr{};
   return inet_pton(AF_INET, text.c_str(), &addr) == 1;
 }
-
-const std::regex kName("[A-Za-z0-9_.-]+");
 
 std::string quoted_list(const std::vector<std::string>& names) {
   std::string out;
@@ -75,10 +73,10 @@ HostPlacement::HostPlacement(config::Section root) {
     auto h = entry.with_keys(host_keys());
     HostSpec host;
     h.require("name", host.name);
-    if (!std::regex_match(host.name, kName)) h.fail("name", "must be letters, digits, '_', '-' or '.', got '" + host.name + "'");
+    config::check_name(h, "name", host.name);
     if (!names.insert(host.name).second) h.fail("name", "host '" + host.name + "' is defined twice");
     h.get("netns", host.netns);
-    if (!host.netns.empty() && !std::regex_match(host.netns, kName)) {
+    if (!host.netns.empty() && !config::is_name(host.netns)) {
       h.fail("netns", "must be a network namespace name (letters, digits, '_', '-', '.'), got '" + host.netns + "'");
     }
     const bool local_given = h.has("local");
