@@ -64,21 +64,9 @@ int intruder_samples(const fs::path& mcap) {
   return n;
 }
 
-/// Secured discovery sometimes never completes on a loaded machine (Fast DDS 2.9: seen with several secured runs
-/// in parallel; once logged as "Cannot find remote writer" while encrypting an ACKNACK); the run then fails
-/// before step 0, naming the unmatched endpoint. Such a run has not run anything: it is started once more.
-bool stalled_discovery(const CommandResult& r) {
-  return r.exit_code == 1 && contains(r.output, "participants not ready after");
-}
-
-CommandResult run_secured(const std::vector<std::string>& argv) {
-  auto r = run(argv, std::chrono::seconds(240));
-  if (stalled_discovery(r)) {
-    std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
-    r = run(argv, std::chrono::seconds(240));
-  }
-  return r;
-}
+/// A secured run. Fast DDS 2.9's secured discovery sometimes stalls before step 0; `terrlab run` itself then starts
+/// the participants again (up to 3 attempts, run_command.cc), so a test does not.
+CommandResult run_secured(const std::vector<std::string>& argv) { return run(argv, std::chrono::seconds(240)); }
 
 TEST(Certs, MakesFilesOpensslVerifiesAndNeverOverwritesWithoutForce) {
   const auto dir = fresh_dir() / "certs";
@@ -343,10 +331,6 @@ class SecureClosedLoop : public ::testing::Test {
     if (!fs::exists(out / "metrics.json")) {
       auto domain = dds::DomainLock::claim();
       auto r = run_loop(out, domain.id(), secured);
-      if (stalled_discovery(r)) {
-        std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
-        r = run_loop(out, domain.id(), secured);
-      }
       EXPECT_EQ(r.exit_code, 0) << r.output;
     }
     return out;
@@ -363,30 +347,25 @@ class SecureClosedLoop : public ::testing::Test {
                                      "--topics", "BathyPing,PositionFix"};
     argv.insert(argv.end(), injector_args.begin(), injector_args.end());
     const auto out = base() / tag;
-    CommandResult r;
-    std::string log;
-    for (int attempt = 0; attempt < 3; ++attempt) {
-      fs::remove_all(out);
-      // The intruder joins the loop once it runs (the attack), not during its discovery: handshakes
-      // failing while the run's participants discover each other made Fast DDS 2.9's secured discovery stall
-      // more often (3 stalls in a row once in CI).
-      // (The unsecured control's 20 s take about 3 s: its intruder starts first, or it would come too late.)
-      std::unique_ptr<Command> injector;
-      if (!secured) injector = std::make_unique<Command>(argv);
-      Command loop(loop_argv(out, domain.id(), secured));
-      if (secured) {
-        wait_until_running(out / "record.mcap", std::chrono::seconds(45));  // a stalled run gives up after 30 s
-        injector = std::make_unique<Command>(argv);
-      }
-      r = loop.wait(std::chrono::seconds(240));
-      // SIGTERM, then SIGKILL: under load an injector whose handshakes keep failing was once slow to stop.
-      ::kill(injector->pid(), SIGTERM);
-      std::this_thread::sleep_for(std::chrono::seconds(2));
-      ::kill(injector->pid(), SIGKILL);
-      log = injector->wait(std::chrono::seconds(30)).output;
-      if (!stalled_discovery(r)) break;
-      std::cout << "secured discovery stalled before step 0 (Fast DDS 2.9; nothing was run yet): once more\n";
+    fs::remove_all(out);
+    // The intruder joins the loop once it runs (the attack), not during its discovery: handshakes
+    // failing while the run's participants discover each other made Fast DDS 2.9's secured discovery stall
+    // more often (3 stalls in a row once in CI).
+    // (The unsecured control's 20 s take about 3 s: its intruder starts first, or it would come too late.)
+    std::unique_ptr<Command> injector;
+    if (!secured) injector = std::make_unique<Command>(argv);
+    Command loop(loop_argv(out, domain.id(), secured));
+    if (secured) {
+      // A stalled discovery gives up after 30 s and the runner starts the participants again (3 attempts).
+      wait_until_running(out / "record.mcap", std::chrono::seconds(120));
+      injector = std::make_unique<Command>(argv);
     }
+    const CommandResult r = loop.wait(std::chrono::seconds(240));
+    // SIGTERM, then SIGKILL: under load an injector whose handshakes keep failing was once slow to stop.
+    ::kill(injector->pid(), SIGTERM);
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    ::kill(injector->pid(), SIGKILL);
+    const std::string log = injector->wait(std::chrono::seconds(30)).output;
     if (!secured) return log;
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(intruder_samples(out / "record.mcap"), 0) << "the intruder's samples reached the recorder";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "scenarios/runner/commands/run_stages.h"
 
@@ -47,6 +48,31 @@ fs::path resolve_executable(const std::string& name, const fs::path& scenario_di
   return exe.parent_path() / name;  // spawn() reports it missing
 }
 
+namespace {
+
+/// Secured discovery sometimes never completes (Fast DDS 2.9.1, not root-caused: 2 of 21 secured four-participant
+/// runs, 3 at a time, on an idle 2-core machine): one endpoint stays unmatched, or a running participant's status
+/// never reaches the coordinator, until the ready timeout. Nothing has run then, so the runner starts the
+/// participants again. (A participant that dies while starting is reported as such, not as "not ready".)
+constexpr int kSecuredDiscoveryAttempts = 3;
+
+bool secured_discovery_stalled(const PreparedRun& run, const RunOutcome& outcome) {
+  return run.scenario.security.enabled && outcome.exit_code == kRunFailed && outcome.steps_done == 0 &&
+         outcome.failure.find("participants not ready after") != std::string::npos;
+}
+
+/// The stalled attempt's participant logs stay, in logs/stalled-N/.
+void keep_stalled_logs(const fs::path& out_dir, int attempt) {
+  const fs::path logs = out_dir / "logs", kept = logs / ("stalled-" + std::to_string(attempt));
+  std::error_code ec;
+  fs::create_directories(kept, ec);
+  for (const auto& e : fs::directory_iterator(logs, ec)) {
+    if (e.is_regular_file()) fs::rename(e.path(), kept / e.path().filename(), ec);
+  }
+}
+
+}  // namespace
+
 int run_scenario(const RunOptions& options) {
   PreparedRun run;
   try {
@@ -55,18 +81,28 @@ int run_scenario(const RunOptions& options) {
     std::cerr << "terrlab: " << e.what() << "\n";
     return kBadInput;
   }
-  LaunchedRun launched(claim_domain(options, run));
-  ProfileCollection profile = start_profile_collection(options, run.out_dir);
-  RunOutcome outcome;
-  try {
-    launch_participants(options, run, launched);
-    coordinate_run(options, run, launched, profile, outcome);
-  } catch (const std::exception& e) {
-    outcome.failure = e.what();
-    outcome.exit_code = kRunFailed;
+  for (int attempt = 1;; ++attempt) {
+    LaunchedRun launched(claim_domain(options, run));
+    ProfileCollection profile = start_profile_collection(options, run.out_dir);
+    RunOutcome outcome;
+    try {
+      launch_participants(options, run, launched);
+      coordinate_run(options, run, launched, profile, outcome);
+    } catch (const std::exception& e) {
+      outcome.failure = e.what();
+      outcome.exit_code = kRunFailed;
+    }
+    launched.discovery_server.reset();  // it ends with the stepping, before the participants are stopped
+    if (attempt < kSecuredDiscoveryAttempts && secured_discovery_stalled(run, outcome) && !interrupted()) {
+      spdlog::warn("secured discovery stalled before step 0 ({}); nothing was run: starting the participants again "
+                   "(attempt {} of {}, docs/SECURITY.md)",
+                   outcome.failure, attempt + 1, kSecuredDiscoveryAttempts);
+      launched.children.shutdown(std::chrono::milliseconds(2000));
+      keep_stalled_logs(run.out_dir, attempt);
+      continue;
+    }
+    return finish_run(run, launched, profile, outcome);
   }
-  launched.discovery_server.reset();  // it ends with the stepping, before the participants are stopped
-  return finish_run(run, launched, profile, outcome);
 }
 
 void add_run_command(CLI::App& app, int& exit_code) {
