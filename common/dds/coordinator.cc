@@ -75,6 +75,15 @@ void Coordinator::check_health() {
   if (hooks_.poll) hooks_.poll();
 }
 
+namespace {
+/// 'a', 'b', 'c': the participants a message names.
+std::string quoted(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "'" : ", '") + name + "'";
+  return out;
+}
+}  // namespace
+
 bool Coordinator::keep_waiting(uint64_t k, const std::vector<std::string>& late, Clock::time_point wait_start) {
   const auto now = Clock::now();
   if (k == 0 || now - wait_start > options_.busy_step_timeout) return false;
@@ -82,10 +91,8 @@ bool Coordinator::keep_waiting(uint64_t k, const std::vector<std::string>& late,
     if (!busy_.busy(now, name)) return false;
   }
   if (!said_busy_) {
-    std::string names;
-    for (const auto& name : late) names += (names.empty() ? "'" : ", '") + name + "'";
     spdlog::warn("step {}: participant {} still computing after {:.1f} s (its CPU time grows); waiting up to {:.0f} s", k,
-                 names, std::chrono::duration<double>(now - wait_start).count(),
+                 quoted(late), std::chrono::duration<double>(now - wait_start).count(),
                  std::chrono::duration<double>(options_.busy_step_timeout).count());
     said_busy_ = true;
   }
@@ -226,12 +233,10 @@ void Coordinator::run_step(uint64_t k) {
       }
       busy_.sample(Clock::now(), late);
       if (Clock::now() > deadline && !keep_waiting(k, late, wait_start)) {
-        std::string names;
-        for (const auto& name : late) names += (names.empty() ? "'" : ", '") + name + "'";
         const auto timeout = k == 0 ? options_.ready_timeout : options_.step_timeout;
         const double waited = said_busy_ ? std::chrono::duration<double>(Clock::now() - wait_start).count()
                                          : static_cast<double>(timeout.count()) / 1000.0;
-        throw RunAborted("participant " + names + " did not acknowledge step " + std::to_string(k) + " (t = " +
+        throw RunAborted("participant " + quoted(late) + " did not acknowledge step " + std::to_string(k) + " (t = " +
                              std::to_string(static_cast<double>(last_step_.t_ns()) * 1e-9) + " s) within " +
                              std::to_string(waited) + " s (" + (said_busy_ ? "busy computing all along" : "hung?") +
                              ")",
