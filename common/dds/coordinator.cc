@@ -155,6 +155,7 @@ bool Coordinator::discovery_complete(std::string* missing) const {
 }
 
 void Coordinator::wait_ready() {
+  participant_.enable();  // ParticipantOptions::deferred_enable
   const auto deadline = Clock::now() + options_.ready_timeout;
   std::string missing;
   for (;;) {

@@ -74,6 +74,7 @@ void LockstepParticipant::write_profile(double cpu_at_start) const {
 
 bool LockstepParticipant::run(const std::function<void(const StepContext&)>& on_step) {
   using namespace std::chrono_literals;
+  participant_.enable();  // every endpoint exists now (ParticipantOptions::deferred_enable)
   // While waiting for the first step, re-announce READY whenever a match count changes.
   auto match_signature = [this] {
     std::vector<int> sig{clock_->matched_writers(), ack_->matched_readers(), status_->matched_readers()};

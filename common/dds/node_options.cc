@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
 
 #include "common/core/crash_report.h"
@@ -14,6 +15,19 @@ namespace terrlab::dds {
 namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
+
+/// TERRLAB_FASTDDS_LOG=warning|info: Fast DDS's own log (to stdout, so into the participant's log) at that level;
+/// Fast DDS's default, errors only, otherwise. For diagnosing discovery and security (docs/SECURITY.md).
+void set_fastdds_log_level() {
+  using eprosima::fastdds::dds::Log;
+  const char* level = std::getenv("TERRLAB_FASTDDS_LOG");
+  if (!level || !*level) return;
+  const std::string l(level);
+  if (l == "warning") Log::SetVerbosity(Log::Kind::Warning);
+  else if (l == "info") Log::SetVerbosity(Log::Kind::Info);
+  else if (l == "error") Log::SetVerbosity(Log::Kind::Error);
+  else std::cerr << "TERRLAB_FASTDDS_LOG='" << l << "' ignored (expected error, warning or info)\n";
+}
 }  // namespace
 
 const std::atomic<bool>& stop_requested() { return g_stop; }
@@ -44,6 +58,7 @@ void start_node(NodeOptions& options) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   core::install_crash_report(options.participant.name.c_str());
+  set_fastdds_log_level();
 }
 
 }  // namespace terrlab::dds

@@ -3,9 +3,13 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantFactoryQos.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 
 #include "common/dds/security.h"
 
@@ -50,6 +54,22 @@ void load_profiles(const std::filesystem::path& file) {
   loaded = file;
 }
 
+/// The factory's autoenable setting is process-wide: it is switched for this one creation, under a lock.
+fdds::DomainParticipant* create_participant(fdds::DomainParticipantFactory& factory, int domain_id,
+                                            const fdds::DomainParticipantQos& qos, bool enabled) {
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  fdds::DomainParticipantFactoryQos factory_qos;
+  factory.get_qos(factory_qos);
+  const bool autoenable = factory_qos.entity_factory().autoenable_created_entities;
+  factory_qos.entity_factory().autoenable_created_entities = enabled;
+  factory.set_qos(factory_qos);
+  auto* participant = factory.create_participant(domain_id, qos);
+  factory_qos.entity_factory().autoenable_created_entities = autoenable;
+  factory.set_qos(factory_qos);
+  return participant;
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) : name_(options.name), domain_id_(options.domain_id) {
@@ -67,7 +87,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   qos.name(name_);
   if (!options.security_dir.empty()) add_security_properties(qos.properties(), SecurityFiles::in(options.security_dir, name_));
   apply_discovery(options.discovery, qos);
-  participant_ = factory->create_participant(options.domain_id, qos);
+  participant_ = create_participant(*factory, options.domain_id, qos, !options.deferred_enable);
   if (!participant_) {
     throw DdsError("cannot create DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_) +
                    (options.security_dir.empty() ? std::string()
@@ -88,6 +108,29 @@ Participant::~Participant() {
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
 }
+
+void Participant::enable() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (participant_->is_enabled()) return;
+  if (participant_->enable() != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot enable DDS participant '" + name_ + "' on domain " + std::to_string(domain_id_));
+  }
+  // Fast DDS enables the contained endpoints without reporting the ones it refused (e.g. access control).
+  std::vector<fdds::DataWriter*> writers;
+  publisher_->get_datawriters(writers);
+  for (const auto* w : writers) {
+    if (!w->is_enabled()) throw DdsError("cannot create writer of " + w->get_topic()->get_name() + " in participant '" + name_ + "'");
+  }
+  std::vector<fdds::DataReader*> readers;
+  subscriber_->get_datareaders(readers);
+  for (const auto* r : readers) {
+    if (!r->is_enabled()) {
+      throw DdsError("cannot create reader of " + r->get_topicdescription()->get_name() + " in participant '" + name_ + "'");
+    }
+  }
+}
+
+bool Participant::enabled() const { return participant_->is_enabled(); }
 
 fdds::Topic& Participant::topic(const TopicInfo& info) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -40,6 +40,12 @@ struct ParticipantOptions {
   /// Empty: no DDS Security. Else a `terrlab certs` folder holding this participant's files (common/dds/security.h).
   std::filesystem::path security_dir = {};
   DiscoveryOptions discovery{};  ///< (a default initializer, so brace-inits that omit it stay warning-free) multicast unless the scenario's network: section says otherwise
+  /// Create the participant disabled: it neither announces itself nor receives until enable(), so every endpoint
+  /// created before that is registered with the security plugins before any remote traffic can reach them.
+  /// Fast DDS 2.9.1 adds a local reader's crypto handle to a vector that its receive threads walk without a lock
+  /// (AESGCMGMAC_KeyFactory::register_local_datareader against AESGCMGMAC_Transform::lookup_reader): a secured
+  /// participant that creates its readers while traffic arrives can crash (docs/SECURITY.md).
+  bool deferred_enable = false;
 };
 
 class Participant {
@@ -54,6 +60,11 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant& dds() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+
+  /// Enables a participant created with deferred_enable, with every entity created so far; idempotent, and a no-op
+  /// for one created enabled. LockstepParticipant::run and Coordinator::wait_ready call it.
+  void enable();
+  bool enabled() const;
 
   /// The topic of the contract, created (and its type registered) on first use. Thread-safe.
   eprosima::fastdds::dds::Topic& topic(const TopicInfo& info);

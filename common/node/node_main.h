@@ -138,6 +138,7 @@ int node_main(int argc, char** argv) {
     return detail::fail(options, e, kBadConfig);
   }
   try {
+    options.participant.deferred_enable = true;  // enabled by lockstep.run, once the wiring's endpoints exist
     dds::Participant participant(options.participant);
     dds::LockstepParticipant lockstep(participant, detail::lockstep_options(Adapter::kRole));
     detail::Wiring<typename Adapter::Inputs, typename Adapter::Outputs> wiring(lockstep, *adapter);

@@ -7,6 +7,7 @@ terrlab_library(terrlab_runner
     scenario_keys.cc
     process_group.cc
     stack_dump.cc
+    secured_discovery.cc
     progress.cc
     recorder.cc
     run_profile.cc

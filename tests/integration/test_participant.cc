@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   start_node(node);
 
   try {
+    node.participant.deferred_enable = true;  // as node_main: enabled by lockstep.run
     Participant participant(node.participant);
     LockstepParticipant lockstep(participant, LockstepOptions{"test", std::chrono::milliseconds(10000),
                                                               std::chrono::milliseconds(60000), &stop_requested()});

@@ -6,6 +6,7 @@ terrlab_test(scenario_keys_test SOURCES scenario_keys_test.cc DEPS terrlab_comma
 terrlab_test(trajectory_duration_test SOURCES trajectory_duration_test.cc DEPS terrlab_runner LABELS runner)
 terrlab_test(log_ending_test SOURCES log_ending_test.cc DEPS terrlab_runner LABELS runner)
 terrlab_test(stack_dump_test SOURCES stack_dump_test.cc DEPS terrlab_runner LABELS runner)
+terrlab_test(secured_discovery_test SOURCES secured_discovery_test.cc DEPS terrlab_runner LABELS runner)
 terrlab_test(component_paths_test SOURCES component_paths_test.cc DEPS terrlab_runner LABELS runner)
 # Issue 19's acceptance: no function in scenarios/ longer than 80 lines (tools/function_lengths.py lists them).
 add_test(NAME function_lengths_test

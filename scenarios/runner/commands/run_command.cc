@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "scenarios/runner/commands/run_stages.h"
+#include "scenarios/runner/secured_discovery.h"
 
 namespace terrlab::runner {
 
@@ -50,16 +51,9 @@ fs::path resolve_executable(const std::string& name, const fs::path& scenario_di
 
 namespace {
 
-/// Secured discovery sometimes never completes (Fast DDS 2.9.1, not root-caused: 2 of 21 secured four-participant
-/// runs, 3 at a time, on an idle 2-core machine): one endpoint stays unmatched, or a running participant's status
-/// never reaches the coordinator, until the ready timeout. Nothing has run then, so the runner starts the
-/// participants again. (A participant that dies while starting is reported as such, not as "not ready".)
+/// Secured discovery sometimes fails in Fast DDS 2.9.1 itself before anything has run (secured_discovery.h); the
+/// participants are then started again, up to this many times in all.
 constexpr int kSecuredDiscoveryAttempts = 3;
-
-bool secured_discovery_stalled(const PreparedRun& run, const RunOutcome& outcome) {
-  return run.scenario.security.enabled && outcome.exit_code == kRunFailed && outcome.steps_done == 0 &&
-         outcome.failure.find("participants not ready after") != std::string::npos;
-}
 
 /// The stalled attempt's participant logs stay, in logs/stalled-N/.
 void keep_stalled_logs(const fs::path& out_dir, int attempt) {
@@ -93,8 +87,8 @@ int run_scenario(const RunOptions& options) {
       outcome.exit_code = kRunFailed;
     }
     launched.discovery_server.reset();  // it ends with the stepping, before the participants are stopped
-    if (attempt < kSecuredDiscoveryAttempts && secured_discovery_stalled(run, outcome) && !interrupted()) {
-      spdlog::warn("secured discovery stalled before step 0 ({}); nothing was run: starting the participants again "
+    if (attempt < kSecuredDiscoveryAttempts && secured_discovery_failed({run.scenario.security.enabled, outcome.exit_code == kRunFailed, outcome.steps_done, outcome.failure}) && !interrupted()) {
+      spdlog::warn("secured discovery failed before step 0 ({}); nothing was run: starting the participants again "
                    "(attempt {} of {}, docs/SECURITY.md)",
                    outcome.failure, attempt + 1, kSecuredDiscoveryAttempts);
       launched.children.shutdown(std::chrono::milliseconds(2000));

@@ -146,7 +146,8 @@ void coordinate_run(const RunOptions& options, PreparedRun& run, LaunchedRun& la
                     RunOutcome& outcome) {
   const Scenario& sc = run.scenario;
   dds::Participant participant({launched.domain.id(), "terrlab", options.transport, dds::default_qos_file(),
-                                sc.security.enabled ? sc.security.dir : std::filesystem::path(), sc.network.discovery});
+                                sc.security.enabled ? sc.security.dir : std::filesystem::path(), sc.network.discovery,
+                                /*deferred_enable=*/true});
   Recorder recorder(participant, run.out_dir / "record.mcap");
   if (run.replay) run.replay->open(participant);
   // The replay's writers belong to `participant` and must go before it, however this function is left.
@@ -157,13 +158,14 @@ void coordinate_run(const RunOptions& options, PreparedRun& run, LaunchedRun& la
     }
   } close_replay{run.replay.get()};
   dds::Writer<msg::ScenarioConfig> config_writer(participant);
-  publish_scenario_config(config_writer, recorder, sc, launched.published);
   Progress progress(sc.duration_s);
   Observers observers{run.out_dir, launched.children, recorder, run.replay.get(), progress, outcome};
   dds::Coordinator coordinator(participant, coordinator_options(options, sc, launched), observer_hooks(observers),
                                recorder.readers(),
                                run.replay ? run.replay->writers() : std::vector<const dds::UntypedWriter*>{});
   observers.coordinator = &coordinator;
+  participant.enable();  // with every endpoint of this process created (ParticipantOptions::deferred_enable)
+  publish_scenario_config(config_writer, recorder, sc, launched.published);
   try {
     coordinator.wait_ready();
     if (!options.cpus.empty()) pin_run(options.cpus, sc, launched.children);
