@@ -117,8 +117,14 @@ void AidedIns::propagate(const Epoch& prev, Epoch& next) const {
   strapdown_step(next.x, dtheta, dv, dt);
   if (options_.filter_enabled) {
     apply_measurements(next);
-    for (const auto& f : next.fixes) apply_fix(next, f, 1.0);
+    for (auto& k : next.fixes) gate(next, k);  // again: the state they meet may have changed (KeptFix)
   }
+}
+
+void AidedIns::gate(Epoch& e, KeptFix& k) const {
+  const UpdateResult r = apply_fix(e, k.fix, options_.gate_probability, &k.dof);
+  k.accepted = r.accepted;
+  k.nis = r.nis;
 }
 
 void AidedIns::apply_measurements(Epoch& e) const {
@@ -191,20 +197,14 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
 }
 
 FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
-  FixOutcome o = FixOutcome::kRejectedTooOld;
-  int dof = 0;
-  if (const auto j = history_.index_of(fix.t)) {
-    Epoch& ej = history_[*j];
-    const UpdateResult r = apply_fix(ej, fix, options_.gate_probability, &dof);
-    last_nis_ = r.nis;
-    o = FixOutcome::kRejectedGate;
-    if (r.accepted) {
-      ej.fixes.push_back(fix);
-      history_.repropagate_after(*j, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); });
-      o = FixOutcome::kAccepted;
-    }
+  if (!options_.filter_enabled) {  // free inertial: no filter to fuse it into (as TranslationModel)
+    ++counts_.rejected_no_filter;
+    return FixOutcome::kRejectedInvalid;
   }
-  counts_.count(o, last_nis_, dof);
+  const FixOutcome o = fuse_at_epoch(
+      fix, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); },
+      [this](Epoch& e, KeptFix& k) { gate(e, k); });
+  if (o != FixOutcome::kRejectedTooOld) last_nis_ = last_fused_.nis;
   return o;
 }
 

@@ -49,12 +49,12 @@ struct AidedInsOptions {
 };
 
 /// A navigation epoch of AidedIns: the IMU increment that led to it, its aiding measurements, the fixes
-/// fused there, and the state and covariance after them.
+/// that fall in it (each with the gate's decision), and the state and covariance after them.
 struct StrapdownEpoch {
   SimTime t{0};
   ImuIncrement imu;
   std::vector<AidingMeasurement> measurements;
-  std::vector<PositionFixSample> fixes;
+  std::vector<KeptFix> fixes;
   NavState x;
   ErrorCov P;
 };
@@ -87,7 +87,9 @@ class AidedIns final : public EpochNavModel<StrapdownEpoch> {
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
   /// `dof`: set to the measurement's degrees of freedom.
   UpdateResult apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, int* dof = nullptr) const;
-  /// Fuses a checked fix at its epoch and counts the outcome.
+  /// Decides the gate for a kept fix at epoch e and, when it passes, fuses it (KeptFix).
+  void gate(Epoch& e, KeptFix& k) const;
+  /// Fuses a checked fix at its epoch (EpochNavModel::fuse_at_epoch).
   FixOutcome fuse(const PositionFixSample& fix);
   NavOutput output(const Epoch& e) const override;
 

@@ -79,7 +79,11 @@ void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
   const double q = options_.random_walk_m_per_sqrt_s * options_.random_walk_m_per_sqrt_s * dt;
   next.P(0, 0) += q;
   next.P(1, 1) += q;
-  for (const auto& f : next.fixes) apply_fix(next, f, 1.0, nullptr);
+  for (auto& k : next.fixes) gate(next, k);  // again: the state they meet may have changed (KeptFix)
+}
+
+void BiasModel::gate(Epoch& e, KeptFix& k) const {
+  k.accepted = apply_fix(e, k.fix, options_.gate_probability, &k.nis, &k.dof);
 }
 
 bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof) const {
@@ -129,21 +133,8 @@ bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_pr
 
 FixOutcome BiasModel::add_fix(const PositionFixSample& fix) {
   if (const auto outcome = screen(fix)) return *outcome;
-  const auto j = history_.index_of(fix.t);
-  if (!j) {
-    counts_.count(FixOutcome::kRejectedTooOld, 0);
-    return FixOutcome::kRejectedTooOld;
-  }
-  double nis = 0;
-  int dof = 0;
-  if (!apply_fix(history_[*j], fix, options_.gate_probability, &nis, &dof)) {
-    counts_.count(FixOutcome::kRejectedGate, nis);
-    return FixOutcome::kRejectedGate;
-  }
-  history_[*j].fixes.push_back(fix);
-  history_.repropagate_after(*j, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); });
-  counts_.count(FixOutcome::kAccepted, nis, dof);
-  return FixOutcome::kAccepted;
+  return fuse_at_epoch(
+      fix, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); }, [this](Epoch& e, KeptFix& k) { gate(e, k); });
 }
 
 std::optional<NavOutput> BiasModel::predict(SimTime t) const {

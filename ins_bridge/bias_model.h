@@ -41,7 +41,7 @@ struct DeadReckoningEpoch {
   SimTime t{0};
   TruthSample truth;
   Eigen::Vector2d walk_m = Eigen::Vector2d::Zero();  ///< random-walk draw over the interval
-  std::vector<PositionFixSample> fixes;
+  std::vector<KeptFix> fixes;  ///< the fixes that fall in this epoch, each with the gate's decision
   double lat = 0, lon = 0;        ///< dead-reckoned position
   double heading_bias_est = 0;    ///< ψ̂
   double scale_est = 0;           ///< ŝ
@@ -64,6 +64,8 @@ class BiasModel final : public EpochNavModel<DeadReckoningEpoch> {
   using Epoch = DeadReckoningEpoch;
   void propagate(const Epoch& prev, Epoch& next) const;
   /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
+  /// Decides the gate for a kept fix at epoch e and, when it passes, fuses it (KeptFix).
+  void gate(Epoch& e, KeptFix& k) const;
   bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof = nullptr) const;
   NavOutput output(const Epoch& e) const override;
   Eigen::Vector2d dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est, double scale_est) const;

@@ -78,6 +78,26 @@ class EpochHistory {
   std::deque<Epoch> epochs_;
 };
 
+/// A fix kept at the epoch it falls in, whatever the gate decided: each time the epoch is computed (propagated
+/// from its predecessor) the gate decides again against the state that the epoch's earlier fixes (in stamp
+/// order) leave, so a fix rejected against a solution that a later-arriving, older fix then corrects is
+/// reconsidered. The decision the model's counts hold is kept beside the current one.
+struct KeptFix {
+  PositionFixSample fix;
+  bool accepted = false;  ///< the gate's current decision
+  double nis = 0;
+  int dof = 0;
+  bool counted = false;  ///< the counts hold counted_*
+  bool counted_accepted = false;
+  double counted_nis = 0;
+  int counted_dof = 0;
+
+  /// Stamp order, then the estimator's name: the order the fixes of one epoch are fused in.
+  static bool before(const PositionFixSample& a, const PositionFixSample& b) {
+    return a.t != b.t ? a.t < b.t : a.estimator < b.estimator;
+  }
+};
+
 /// Fixes stamped after the latest epoch, in arrival order, until the model's epochs reach them.
 class PendingFixes {
  public:

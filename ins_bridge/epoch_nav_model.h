@@ -5,6 +5,8 @@
 /// answered from them, and the first look at a fix; a model adds how epochs are made and fixes fused
 /// (add_truth, add_fix, predict) and what an epoch outputs.
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 
 #include "ins_bridge/epoch_history.h"
@@ -48,9 +50,53 @@ class EpochNavModel : public NavModel {
     return std::nullopt;
   }
 
+  /// Fuses a screened fix at its epoch j (t_j <= t < t_{j+1}): it joins epoch j's kept fixes in stamp order, and
+  /// epoch j and every later one are computed again from their predecessors with propagate(const Epoch& prev,
+  /// Epoch& next), which gates each kept fix with gate(Epoch&, KeptFix&). The counts follow the decisions, so the
+  /// solution and the counts do not depend on the order the fixes arrived in. The oldest epoch kept has no
+  /// predecessor to compute it from: a fix there is gated against its current state and applied on top (arrival
+  /// order, as before the first propagation). A fix before it is too old.
+  template <class Propagate, class Gate>
+  FixOutcome fuse_at_epoch(const PositionFixSample& fix, Propagate&& propagate, Gate&& gate) {
+    const auto j = history_.index_of(fix.t);
+    if (!j) {
+      counts_.count(FixOutcome::kRejectedTooOld, 0);
+      return FixOutcome::kRejectedTooOld;
+    }
+    auto& kept = history_[*j].fixes;
+    std::size_t index = kept.size();
+    if (*j == 0) {
+      kept.push_back(KeptFix{fix});
+      gate(history_[0], kept.back());
+    } else {
+      const auto at = std::upper_bound(kept.begin(), kept.end(), fix,
+                                       [](const PositionFixSample& f, const KeptFix& k) { return KeptFix::before(f, k.fix); });
+      index = static_cast<std::size_t>(at - kept.begin());
+      kept.insert(at, KeptFix{fix});
+    }
+    history_.repropagate_after(*j == 0 ? 0 : *j - 1, propagate);
+    for (std::size_t i = *j; i < history_.size(); ++i) {
+      for (auto& k : history_[i].fixes) recount(k);
+    }
+    last_fused_ = history_[*j].fixes[index];
+    return last_fused_.accepted ? FixOutcome::kAccepted : FixOutcome::kRejectedGate;
+  }
+
   EpochHistory<Epoch> history_;
   PendingFixes pending_;
   FixCounts counts_;
+  KeptFix last_fused_;  ///< the latest fix fuse_at_epoch took, with its decision
+
+ private:
+  void recount(KeptFix& k) {
+    if (k.counted && k.counted_accepted == k.accepted) return;
+    if (k.counted) counts_.uncount(k.counted_accepted ? FixOutcome::kAccepted : FixOutcome::kRejectedGate, k.counted_nis, k.counted_dof);
+    counts_.count(k.accepted ? FixOutcome::kAccepted : FixOutcome::kRejectedGate, k.nis, k.dof);
+    k.counted = true;
+    k.counted_accepted = k.accepted;
+    k.counted_nis = k.nis;
+    k.counted_dof = k.dof;
+  }
 };
 
 }  // namespace terrlab::ins

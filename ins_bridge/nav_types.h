@@ -80,6 +80,16 @@ struct FixCounts {
       case FixOutcome::kPending: break;
     }
   }
+  /// Takes back a gate decision counted before (kAccepted or kRejectedGate) when a re-propagation changes it.
+  void uncount(FixOutcome o, double nis, int dof) {
+    if (o == FixOutcome::kAccepted) {
+      --accepted;
+      nis_sum_accepted -= nis;
+      nis_dof_sum_accepted -= static_cast<std::uint32_t>(dof);
+    } else if (o == FixOutcome::kRejectedGate) {
+      --rejected_gate;
+    }
+  }
   std::uint32_t rejected() const { return rejected_gate + rejected_late + rejected_invalid + rejected_no_filter; }
 };
 

@@ -577,14 +577,12 @@ TEST_P(NavModelContract, LateFixChangesTheEpochsFromItsStampOnOnly) {
   }
 }
 
-/// DISABLED: a real limitation of AidedIns and BiasModel, reported, not fixed here (issue 19 part 4). The NIS gate
-/// is decided once, against the state at arrival, and a rejected fix is dropped: re-propagation re-applies the
-/// accepted fixes without a gate but never reconsiders a rejected one. So with the gate on, a sharp fix that
-/// arrives before an older, wider one it agrees with is gated against the uncorrected state and rejected,
-/// while in stamp order both are accepted: the solution depends on arrival order, which nav_model.h and
-/// aided_ins.h say it does not. Here: a wide fix F1 and a sharp fix F2 0.5 s later, both 4 sigma_INS off the
-/// solution; in order NIS(F1) ~ 8 and NIS(F2) ~ 7 (both accepted); F2 first, NIS(F2) ~ 15 > 13.8 (rejected).
-TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
+/// The NIS gate is decided at every computation of a fix's epoch (KeptFix), so a sharp fix that arrives before an
+/// older, wider one it agrees with is first rejected against the uncorrected state, then accepted once the older
+/// one is fused: the solution and the counts are those of stamp order. Here: a wide fix F1 and a sharp fix F2
+/// 0.5 s later, both 4 sigma_INS off the solution; in order NIS(F1) ~ 8 and NIS(F2) ~ 7 (both accepted); F2 first,
+/// NIS(F2) ~ 15 > 13.8 (rejected until F1 arrives).
+TEST_P(NavModelContract, GateDecisionDoesNotDependOnArrivalOrder) {
   if (!GetParam().fuses_fixes) return;  // nothing is gated
   const auto in_order = make(), reversed = make();
   feed(*in_order, 0, 1600);
@@ -605,9 +603,10 @@ TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
   const PositionFixSample f1 = fix(1000, p), f2 = fix(1050, 0.04 * p);
   EXPECT_EQ(in_order->add_fix(f1), FixOutcome::kAccepted);
   EXPECT_EQ(in_order->add_fix(f2), FixOutcome::kAccepted);
-  reversed->add_fix(f2);
-  reversed->add_fix(f1);
+  EXPECT_EQ(reversed->add_fix(f2), FixOutcome::kRejectedGate) << "the case this test is about";
+  EXPECT_EQ(reversed->add_fix(f1), FixOutcome::kAccepted);
   EXPECT_EQ(reversed->fixes_accepted(), in_order->fixes_accepted());
+  EXPECT_EQ(reversed->fixes_rejected(), in_order->fixes_rejected());
   const SimTime end = track40()[1600].stamp;
   EXPECT_LT(horizontal_distance(*in_order->nav_at(end), *reversed->nav_at(end)), 1e-9);
 }
