@@ -138,7 +138,8 @@ int node_main(int argc, char** argv) {
     return detail::fail(options, e, kBadConfig);
   }
   try {
-    options.participant.deferred_enable = true;  // enabled by lockstep.run, once the wiring's endpoints exist
+    // Secured: enabled by lockstep.run, once the wiring's endpoints exist (ParticipantOptions::deferred_enable).
+    options.participant.deferred_enable = !options.participant.security_dir.empty();
     dds::Participant participant(options.participant);
     dds::LockstepParticipant lockstep(participant, detail::lockstep_options(Adapter::kRole));
     detail::Wiring<typename Adapter::Inputs, typename Adapter::Outputs> wiring(lockstep, *adapter);

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   start_node(node);
 
   try {
-    node.participant.deferred_enable = true;  // as node_main: enabled by lockstep.run
+    node.participant.deferred_enable = !node.participant.security_dir.empty();  // as node_main
     Participant participant(node.participant);
     LockstepParticipant lockstep(participant, LockstepOptions{"test", std::chrono::milliseconds(10000),
                                                               std::chrono::milliseconds(60000), &stop_requested()});

@@ -147,7 +147,7 @@ void coordinate_run(const RunOptions& options, PreparedRun& run, LaunchedRun& la
   const Scenario& sc = run.scenario;
   dds::Participant participant({launched.domain.id(), "terrlab", options.transport, dds::default_qos_file(),
                                 sc.security.enabled ? sc.security.dir : std::filesystem::path(), sc.network.discovery,
-                                /*deferred_enable=*/true});
+                                /*deferred_enable=*/sc.security.enabled});
   Recorder recorder(participant, run.out_dir / "record.mcap");
   if (run.replay) run.replay->open(participant);
   // The replay's writers belong to `participant` and must go before it, however this function is left.
@@ -164,7 +164,7 @@ void coordinate_run(const RunOptions& options, PreparedRun& run, LaunchedRun& la
                                recorder.readers(),
                                run.replay ? run.replay->writers() : std::vector<const dds::UntypedWriter*>{});
   observers.coordinator = &coordinator;
-  participant.enable();  // with every endpoint of this process created (ParticipantOptions::deferred_enable)
+  participant.enable();  // secured: with every endpoint of this process created (ParticipantOptions::deferred_enable)
   publish_scenario_config(config_writer, recorder, sc, launched.published);
   try {
     coordinator.wait_ready();
