@@ -10,37 +10,40 @@
 namespace terrlab::ins {
 namespace {
 
+/// A data-sheet unit of an IMU figure, which imu_errors.h keeps in SI: how a value is shown in it, and converted back.
+struct SheetUnit {
+  double (*shown)(double si);
+  double (*si)(double sheet);
+};
+
+/// An IMU figure read in its data-sheet unit into `si`: absent, the value it has (the grade's).
+void get_figure(config::Section& imu, std::string_view key, double& si, const SheetUnit& unit) {
+  double v = unit.shown(si);
+  imu.get(key, v);
+  si = unit.si(v);
+}
+
 void read_imu(config::Section imu, InsConfig& cfg) {
   imu.get("grade", cfg.imu_grade);
   ImuErrorParams p = imu_grade(cfg.imu_grade);
   imu.get("rate_hz", cfg.strapdown.imu_rate_hz);
   /// Explicit parameters in data-sheet units override the grade (ranges of imu_errors.h validate()).
-  double v = deg_per_h_from_rps(p.gyro_bias_rps);
-  imu.get("gyro_bias_deg_per_h", v);
-  p.gyro_bias_rps = rps_from_deg_per_h(v);
-  v = deg_per_h_from_rps(p.gyro_bias_instability_rps);
-  imu.get("gyro_bias_instability_deg_per_h", v);
-  p.gyro_bias_instability_rps = rps_from_deg_per_h(v);
+  const SheetUnit deg_per_h{deg_per_h_from_rps, rps_from_deg_per_h};
+  const SheetUnit deg_per_sqrt_h{[](double x) { return x / rad_per_sqrt_s_from_deg_per_sqrt_h(1.0); },
+                                 rad_per_sqrt_s_from_deg_per_sqrt_h};
+  const SheetUnit ppm{[](double f) { return f * 1e6; }, fraction_from_ppm};
+  const SheetUnit mg{[](double a) { return a / mps2_from_mg(1.0); }, mps2_from_mg};
+  const SheetUnit mps_per_sqrt_h{[](double x) { return x * 60.0; }, mps_per_sqrt_s_from_mps_per_sqrt_h};
+  get_figure(imu, "gyro_bias_deg_per_h", p.gyro_bias_rps, deg_per_h);
+  get_figure(imu, "gyro_bias_instability_deg_per_h", p.gyro_bias_instability_rps, deg_per_h);
   imu.get("gyro_bias_tau_s", p.gyro_bias_tau_s);
-  v = p.arw_rad_per_sqrt_s / rad_per_sqrt_s_from_deg_per_sqrt_h(1.0);
-  imu.get("arw_deg_per_sqrt_h", v);
-  p.arw_rad_per_sqrt_s = rad_per_sqrt_s_from_deg_per_sqrt_h(v);
-  v = p.gyro_scale_factor * 1e6;
-  imu.get("gyro_scale_factor_ppm", v);
-  p.gyro_scale_factor = fraction_from_ppm(v);
-  v = p.accel_bias_mps2 / mps2_from_mg(1.0);
-  imu.get("accel_bias_mg", v);
-  p.accel_bias_mps2 = mps2_from_mg(v);
-  v = p.accel_bias_instability_mps2 / mps2_from_mg(1.0);
-  imu.get("accel_bias_instability_mg", v);
-  p.accel_bias_instability_mps2 = mps2_from_mg(v);
+  get_figure(imu, "arw_deg_per_sqrt_h", p.arw_rad_per_sqrt_s, deg_per_sqrt_h);
+  get_figure(imu, "gyro_scale_factor_ppm", p.gyro_scale_factor, ppm);
+  get_figure(imu, "accel_bias_mg", p.accel_bias_mps2, mg);
+  get_figure(imu, "accel_bias_instability_mg", p.accel_bias_instability_mps2, mg);
   imu.get("accel_bias_tau_s", p.accel_bias_tau_s);
-  v = p.vrw_mps_per_sqrt_s * 60.0;
-  imu.get("vrw_mps_per_sqrt_h", v);
-  p.vrw_mps_per_sqrt_s = mps_per_sqrt_s_from_mps_per_sqrt_h(v);
-  v = p.accel_scale_factor * 1e6;
-  imu.get("accel_scale_factor_ppm", v);
-  p.accel_scale_factor = fraction_from_ppm(v);
+  get_figure(imu, "vrw_mps_per_sqrt_h", p.vrw_mps_per_sqrt_s, mps_per_sqrt_h);
+  get_figure(imu, "accel_scale_factor_ppm", p.accel_scale_factor, ppm);
   try {
     validate(p);
   } catch (const std::invalid_argument& e) {
@@ -48,6 +51,16 @@ void read_imu(config::Section imu, InsConfig& cfg) {
   }
   cfg.strapdown.imu = p;
   imu.finish();
+}
+
+/// The section of an aiding sensor (dvl, depth, heading, gnss) with the two keys every one of them has, enabled and
+/// rate_hz, read into `aid`; the caller reads the sensor's own keys and finishes it.
+template <class Aid>
+config::Section read_aid(config::Section& ins, std::string_view name, Aid& aid) {
+  config::Section s = ins.section(name);
+  s.get("enabled", aid.enabled);
+  s.get("rate_hz", aid.rate_hz);
+  return s;
 }
 
 }  // namespace
@@ -84,10 +97,8 @@ InsConfig read_ins_config(config::Section section) {
   config::get_deg(initial, "heading_std_deg", u.heading_std_rad);
   initial.finish();
 
-  auto dvl = ins.section("dvl");
   DvlConfig& d = cfg.strapdown.dvl;
-  dvl.get("enabled", d.enabled);
-  dvl.get("rate_hz", d.rate_hz);
+  auto dvl = read_aid(ins, "dvl", d);
   dvl.get("noise_std_mps", d.noise_std_mps);
   dvl.get("scale_factor_std", d.scale_factor);
   dvl.get("min_range_m", d.min_range_m);
@@ -95,27 +106,21 @@ InsConfig read_ins_config(config::Section section) {
   if (d.max_range_m < d.min_range_m) dvl.fail("max_range_m", "must be >= min_range_m");
   dvl.finish();
 
-  auto depth = ins.section("depth");
   PressureDepthConfig& p = cfg.strapdown.depth;
-  depth.get("enabled", p.enabled);
-  depth.get("rate_hz", p.rate_hz);
+  auto depth = read_aid(ins, "depth", p);
   std::string formula = to_string(p.formula);
   depth.get("formula", formula);
   p.formula = *parse_depth_formula(formula);
   depth.get("noise_std_dbar", p.noise_std_dbar);
   depth.finish();
 
-  auto heading = ins.section("heading");
   HeadingReferenceConfig& h = cfg.strapdown.heading;
-  heading.get("enabled", h.enabled);
-  heading.get("rate_hz", h.rate_hz);
+  auto heading = read_aid(ins, "heading", h);
   config::get_deg(heading, "noise_std_deg", h.noise_std_rad);
   heading.finish();
 
-  auto gnss = ins.section("gnss");
   GnssConfig& g = cfg.strapdown.gnss;
-  gnss.get("enabled", g.enabled);
-  gnss.get("rate_hz", g.rate_hz);
+  auto gnss = read_aid(ins, "gnss", g);
   gnss.get("noise_std_m", g.noise_std_m);
   gnss.get("max_depth_m", g.max_depth_m);
   gnss.finish();
