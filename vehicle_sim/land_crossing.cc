@@ -10,9 +10,9 @@ namespace terrlab::vehicle {
 std::vector<Waypoint> guidance_path(const GuidanceConfig& gc, const Waypoint& centre) {
   std::vector<Waypoint> path;
   if (gc.lawnmower) {
-    const LawnmowerConfig& l = *gc.lawnmower;
-    path = lawnmower_waypoints({{centre.north_m + l.north_m, centre.east_m + l.east_m}, deg_to_rad(l.heading_deg),
-                                l.leg_length_m, l.spacing_m, l.legs, l.to_starboard});
+    LawnmowerPattern l = *gc.lawnmower;
+    l.first_corner = {centre.north_m + l.first_corner.north_m, centre.east_m + l.first_corner.east_m};
+    path = lawnmower_waypoints(l);
   } else {
     for (const auto& w : gc.waypoints) path.push_back({centre.north_m + w.north_m, centre.east_m + w.east_m});
   }

@@ -83,10 +83,10 @@ VehicleConfig read_vehicle_config(Section section) {
     if (s.has("lawnmower")) {
       if (!g.waypoints.empty()) s.fail("lawnmower", "give waypoints or lawnmower, not both");
       auto l = s.section("lawnmower");
-      LawnmowerConfig lm;
-      l.get("north_m", lm.north_m);
-      l.get("east_m", lm.east_m);
-      l.get("heading_deg", lm.heading_deg);
+      LawnmowerPattern lm;
+      l.get("north_m", lm.first_corner.north_m);
+      l.get("east_m", lm.first_corner.east_m);
+      config::get_deg(l, "heading_deg", lm.heading_rad);
       l.get("leg_length_m", lm.leg_length_m);
       l.get("spacing_m", lm.spacing_m);
       l.get("legs", lm.legs);

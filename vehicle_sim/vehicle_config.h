@@ -40,22 +40,13 @@ struct StartConfig {
   std::string where;  ///< "file:line" of the section, for errors found against the terrain
 };
 
-struct LawnmowerConfig {
-  double north_m = 0, east_m = 0;  ///< first corner from the terrain centre
-  double heading_deg = 0;
-  double leg_length_m = 400;
-  double spacing_m = 50;
-  int legs = 4;
-  bool to_starboard = true;
-};
-
 struct GuidanceConfig {
   SteerOn steer_on = SteerOn::kNav;
   std::optional<double> depth_m;
   std::optional<double> altitude_m;
   double speed_mps = 1.5;
   std::vector<Waypoint> waypoints;  ///< from the terrain centre
-  std::optional<LawnmowerConfig> lawnmower;
+  std::optional<LawnmowerPattern> lawnmower;  ///< its first corner from the terrain centre
   double lookahead_m = 10;
   double acceptance_radius_m = 10;
   double integral_gain = 0.0;

@@ -90,7 +90,7 @@ TEST(VehicleSimulator, LawnmowerTrackFollowsThePattern) {
   VehicleConfig c = base_config();
   c.start.north_m = -250;
   c.start.east_m = -150;
-  c.guidance.lawnmower = LawnmowerConfig{-200, -100, 0, 300, 50, 4, true};
+  c.guidance.lawnmower = LawnmowerPattern{{-200, -100}, 0, 300, 50, 4, true};
   VehicleSimulator sim(c, remus(), flat_seabed(100), 1);
   int steps = 0;
   while (!sim.path_finished() && steps < 150000) {
