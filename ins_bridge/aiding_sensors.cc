@@ -73,10 +73,10 @@ void AidingSensors::sample(const TruthSample& truth, std::vector<AidingMeasureme
   }
   if (gnss_.enabled && gnss_clock_.due(truth.stamp) && truth.depth_m <= gnss_.max_depth_m) {
     const double dn = gnss_noise_.normal(0, gnss_.noise_std_m), de = gnss_noise_.normal(0, gnss_.noise_std_m);
-    const geo::LatLon p = geo::offset({truth.lat_rad, truth.lon_rad}, dn, de, -truth.depth_m);
+    const geo::GeoPoint p = geo::offset({truth.lat_rad, truth.lon_rad}, dn, de, -truth.depth_m);
     AidingMeasurement m;
     m.kind = Kind::kGnss;
-    m.value = Eigen::Vector3d(p.lat, p.lon, 0.0);
+    m.value = Eigen::Vector3d(p.lat_rad, p.lon_rad, 0.0);
     m.std = gnss_.noise_std_m;
     out.push_back(m);
   }

@@ -66,9 +66,9 @@ void BiasModel::propagate(const Epoch& prev, Epoch& next) const {
   next.v_NE = dead_reckoned_velocity(next.truth, next.heading_bias_est, next.scale_est);
   /// Trapezoidal dead reckoning plus the random walk.
   const Eigen::Vector2d d = 0.5 * (prev.v_NE + next.v_NE) * dt + next.walk_m;
-  const geo::LatLon p = geo::offset({prev.lat, prev.lon}, d.x(), d.y(), -prev.truth.depth_m);
-  next.lat = p.lat;
-  next.lon = p.lon;
+  const geo::GeoPoint p = geo::offset({prev.lat, prev.lon}, d.x(), d.y(), -prev.truth.depth_m);
+  next.lat = p.lat_rad;
+  next.lon = p.lon_rad;
   const Eigen::Vector2d v = 0.5 * (prev.truth.v_N_mps.head<2>() + next.truth.v_N_mps.head<2>());
   Eigen::Matrix4d Phi = Eigen::Matrix4d::Identity();
   Phi(0, 2) = v.y() * dt;
@@ -88,7 +88,7 @@ bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_pr
   const geo::NorthEast d = geo::displacement({e.lat, e.lon}, {m.lat_rad, m.lon_rad}, -e.truth.depth_m);
   const double ahead = to_seconds(fix.t - e.t);
   // The position innovation along the fix's informative directions (fix_measurement.h).
-  const Eigen::Vector2d y2(d.north - e.v_NE.x() * ahead, d.east - e.v_NE.y() * ahead);
+  const Eigen::Vector2d y2(d.north_m - e.v_NE.x() * ahead, d.east_m - e.v_NE.y() * ahead);
   Eigen::Matrix<double, 2, 4> H2 = Eigen::Matrix<double, 2, 4>::Zero();
   H2(0, 0) = 1;
   H2(1, 1) = 1;
@@ -118,9 +118,9 @@ bool BiasModel::apply_fix(Epoch& e, const PositionFixSample& fix, double gate_pr
     e.P = IKH * e.P * IKH.transpose() + K * R * K.transpose();
     e.P = 0.5 * (e.P + e.P.transpose()).eval();
   }
-  const geo::LatLon p = geo::offset({e.lat, e.lon}, dx(0), dx(1), -e.truth.depth_m);
-  e.lat = p.lat;
-  e.lon = p.lon;
+  const geo::GeoPoint p = geo::offset({e.lat, e.lon}, dx(0), dx(1), -e.truth.depth_m);
+  e.lat = p.lat_rad;
+  e.lon = p.lon_rad;
   e.heading_bias_est += dx(2);
   e.scale_est += dx(3);
   e.v_NE = dead_reckoned_velocity(e.truth, e.heading_bias_est, e.scale_est);

@@ -33,8 +33,8 @@ NavOutput TranslationModel::translated(const TruthSample& truth) const {
   o.t = truth.stamp;
   // The offset is applied at the truth's own depth, so the translation is the same metres everywhere.
   const auto p = geo::offset({truth.lat_rad, truth.lon_rad}, options_.north_m, options_.east_m, -truth.depth_m);
-  o.lat_rad = p.lat;
-  o.lon_rad = p.lon;
+  o.lat_rad = p.lat_rad;
+  o.lon_rad = p.lon_rad;
   o.depth_m = truth.depth_m + options_.down_m;
   o.roll_rad = truth.attitude.roll;
   o.pitch_rad = truth.attitude.pitch;
@@ -55,8 +55,8 @@ std::optional<NavOutput> TranslationModel::predict(SimTime t) const {
   if (dt_s > 0) {
     const auto p = geo::offset({moved.lat_rad, moved.lon_rad}, moved.v_N_mps.x() * dt_s, moved.v_N_mps.y() * dt_s,
                                -moved.depth_m);
-    moved.lat_rad = p.lat;
-    moved.lon_rad = p.lon;
+    moved.lat_rad = p.lat_rad;
+    moved.lon_rad = p.lon_rad;
     moved.depth_m += moved.v_N_mps.z() * dt_s;
     moved.stamp = t;
   }

@@ -8,7 +8,7 @@ namespace terrlab::nav {
 
 Meas translate_to(const Meas& old, const Meas& now) {
   const geo::NorthEast d = geo::displacement({now.lat_rad, now.lon_rad}, {old.lat_rad, old.lon_rad}, -now.depth_m);
-  const Eigen::Vector3d shift(d.north, d.east, old.depth_m - now.depth_m);
+  const Eigen::Vector3d shift(d.north_m, d.east_m, old.depth_m - now.depth_m);
   Meas m = old;
   m.stamp_ns = now.stamp_ns;
   m.lat_rad = now.lat_rad;
@@ -20,9 +20,9 @@ Meas translate_to(const Meas& old, const Meas& now) {
 
 void BatchProcessor::navigation_jump(double north_m, double east_m) {
   for (Meas& m : pending_) {
-    const geo::LatLon p = geo::offset({m.lat_rad, m.lon_rad}, north_m, east_m, -m.depth_m);
-    m.lat_rad = p.lat;
-    m.lon_rad = p.lon;
+    const geo::GeoPoint p = geo::offset({m.lat_rad, m.lon_rad}, north_m, east_m, -m.depth_m);
+    m.lat_rad = p.lat_rad;
+    m.lon_rad = p.lon_rad;
   }
 }
 
@@ -30,7 +30,7 @@ std::optional<Meas> BatchProcessor::add(const Meas& ping) {
   if (!pending_.empty()) {
     const Meas& last = pending_.back();
     const geo::NorthEast d = geo::displacement({last.lat_rad, last.lon_rad}, {ping.lat_rad, ping.lon_rad}, -ping.depth_m);
-    run_m_ += std::hypot(d.north, d.east);
+    run_m_ += std::hypot(d.north_m, d.east_m);
   }
   pending_.push_back(ping);
   if (static_cast<int>(pending_.size()) < pings_) return std::nullopt;

@@ -17,7 +17,7 @@ namespace {
 Eigen::Matrix3d walk_and_distance_drift(double std_m_per_sqrt_s, double pct_of_distance, const Nav& from, const Nav& to) {
   const double dt = std::max(0.0, static_cast<double>(to.stamp_ns - from.stamp_ns) * 1e-9);
   const geo::NorthEast d = geo::displacement({from.lat_rad, from.lon_rad}, {to.lat_rad, to.lon_rad});
-  const double dist = std::hypot(d.north, d.east);
+  const double dist = std::hypot(d.north_m, d.east_m);
   const double q = std_m_per_sqrt_s * std_m_per_sqrt_s * dt + std::pow(pct_of_distance / 100.0 * dist, 2);
   return Eigen::Vector3d(q, q, 0.01 * q).asDiagonal();
 }
@@ -111,9 +111,9 @@ void PingIntake::navigation_sample(const Nav& prev, const Nav& next) {
 void PingIntake::navigation_jump(const Eigen::Vector2d& jump_NE_m) {
   if (!started_ || !jump_NE_m.allFinite()) return;
   batch_.navigation_jump(jump_NE_m.x(), jump_NE_m.y());
-  const geo::LatLon p = geo::offset({last_nav_.lat_rad, last_nav_.lon_rad}, jump_NE_m.x(), jump_NE_m.y(), -last_nav_.depth_m);
-  last_nav_.lat_rad = p.lat;
-  last_nav_.lon_rad = p.lon;
+  const geo::GeoPoint p = geo::offset({last_nav_.lat_rad, last_nav_.lon_rad}, jump_NE_m.x(), jump_NE_m.y(), -last_nav_.depth_m);
+  last_nav_.lat_rad = p.lat_rad;
+  last_nav_.lon_rad = p.lon_rad;
 }
 
 }  // namespace terrlab::nav

@@ -6,13 +6,12 @@
 
 #include <vector>
 
+#include "common/core/geo_point.h"
+
 namespace terrlab::vehicle {
 
 /// A horizontal point in the terrain frame [m].
-struct Waypoint {
-  double north_m = 0;
-  double east_m = 0;
-};
+using Waypoint = geo::NorthEast;
 
 struct LawnmowerPattern {
   Waypoint first_corner;

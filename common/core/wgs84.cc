@@ -25,21 +25,21 @@ double prime_vertical_radius(double lat) {
   return ellipsoid().TransverseCurvatureRadius(rad_to_deg(lat));
 }
 
-LatLon offset(const LatLon& origin, double north_m, double east_m, double height_m) {
-  const double m = meridian_radius(origin.lat) + height_m;
-  const double n = prime_vertical_radius(origin.lat) + height_m;
-  LatLon p;
-  p.lat = origin.lat + north_m / m;
-  p.lon = wrap_pi(origin.lon + east_m / (n * std::cos(origin.lat)));
+GeoPoint offset(const GeoPoint& origin, double north_m, double east_m, double height_m) {
+  const double m = meridian_radius(origin.lat_rad) + height_m;
+  const double n = prime_vertical_radius(origin.lat_rad) + height_m;
+  GeoPoint p;
+  p.lat_rad = origin.lat_rad + north_m / m;
+  p.lon_rad = wrap_pi(origin.lon_rad + east_m / (n * std::cos(origin.lat_rad)));
   return p;
 }
 
-NorthEast displacement(const LatLon& from, const LatLon& to, double height_m) {
-  const double m = meridian_radius(from.lat) + height_m;
-  const double n = prime_vertical_radius(from.lat) + height_m;
+NorthEast displacement(const GeoPoint& from, const GeoPoint& to, double height_m) {
+  const double m = meridian_radius(from.lat_rad) + height_m;
+  const double n = prime_vertical_radius(from.lat_rad) + height_m;
   NorthEast d;
-  d.north = (to.lat - from.lat) * m;
-  d.east = wrap_pi(to.lon - from.lon) * n * std::cos(from.lat);
+  d.north_m = (to.lat_rad - from.lat_rad) * m;
+  d.east_m = wrap_pi(to.lon_rad - from.lon_rad) * n * std::cos(from.lat_rad);
   return d;
 }
 

@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "common/core/geo_point.h"
+
 namespace terrlab::geo {
 
 inline constexpr double kSemiMajorAxis = 6378137.0;              ///< a [m]
@@ -26,28 +28,16 @@ inline constexpr double kEarthRate = 7.292115e-5;                ///< ω_ie [rad
 inline constexpr double kGravityEquator = 9.7803253359;          ///< γ_e [m/s²]
 inline constexpr double kGravityPole = 9.8321849378;             ///< γ_p [m/s²]
 
-/// Geodetic position on the ellipsoid (radians; lon in (-π, π]).
-struct LatLon {
-  double lat = 0;
-  double lon = 0;
-};
-
-/// Horizontal displacement in the local level frame N [m].
-struct NorthEast {
-  double north = 0;
-  double east = 0;
-};
-
 /// Meridian radius of curvature M(lat) [m] (GeographicLib, WGS84).
 double meridian_radius(double lat);
 /// Prime-vertical (transverse) radius of curvature N(lat) [m] (GeographicLib, WGS84).
 double prime_vertical_radius(double lat);
 
 /// The point `north_m`, `east_m` from `origin` (TerrLab convention above), at height `height_m`.
-LatLon offset(const LatLon& origin, double north_m, double east_m, double height_m = 0.0);
+GeoPoint offset(const GeoPoint& origin, double north_m, double east_m, double height_m = 0.0);
 /// The displacement from `from` to `to` (TerrLab convention, radii at `from`); the exact inverse
 /// of offset(). Longitude differences are wrapped, so it works across the antimeridian.
-NorthEast displacement(const LatLon& from, const LatLon& to, double height_m = 0.0);
+NorthEast displacement(const GeoPoint& from, const GeoPoint& to, double height_m = 0.0);
 
 /// WGS84 normal gravity magnitude [m/s²] at latitude `lat` and ellipsoidal height `height_m`:
 /// Somigliana's closed formula on the ellipsoid with the second-order free-air height correction

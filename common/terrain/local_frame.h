@@ -2,19 +2,14 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 
+#include "common/core/geo_point.h"
+
 namespace terrlab::terrain {
 
-/// A geodetic position on the WGS84 ellipsoid, angles in radians.
-struct GeoPoint {
-  double lat_rad = 0.0;
-  double lon_rad = 0.0;
-};
-
+/// A geodetic position (common/core/geo_point.h).
+using geo::GeoPoint;
 /// A horizontal position in a LocalFrame: metres north and east of the frame origin.
-struct NorthEast {
-  double north_m = 0.0;
-  double east_m = 0.0;
-};
+using geo::NorthEast;
 
 /// The local level N/E frame of a terrain (x north, y east, z down) at a geodetic origin.
 ///

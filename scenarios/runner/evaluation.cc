@@ -23,8 +23,8 @@ std::vector<ErrorSample> errors_against_truth(const std::vector<TruthSample>& tr
     const auto d = geo::displacement({t->lat_rad, t->lon_rad}, {e.lat_rad, e.lon_rad}, -t->depth_m);
     ErrorSample s;
     s.t_ns = e.t_ns;
-    s.north_m = d.north;
-    s.east_m = d.east;
+    s.north_m = d.north_m;
+    s.east_m = d.east_m;
     s.down_m = e.depth_m - t->depth_m;
     s.horizontal_m = std::hypot(s.north_m, s.east_m);
     s.sigma_horizontal_m = std::sqrt(std::max(0.0, e.cov_NE_m2.trace()));

@@ -85,11 +85,11 @@ void write_snapshots(const fs::path& run_dir, const Recorded& rec) {
     }
     for (std::size_t i : chosen) {
       const auto& s = list[i];
-      const geo::LatLon centre{s.center_lat_rad(), s.center_lon_rad()};
+      const geo::GeoPoint centre{s.center_lat_rad(), s.center_lon_rad()};
       const std::string t = fmt::format("{:.9f}", static_cast<double>(s.header().stamp_ns()) * 1e-9);
       auto row = [&](const char* kind, double north_m, double east_m, double value) {
         const auto p = geo::offset(centre, north_m, east_m);
-        out << t << ',' << kind << ',' << num(p.lat * kDeg) << ',' << num(p.lon * kDeg) << ',' << num(value) << '\n';
+        out << t << ',' << kind << ',' << num(p.lat_rad * kDeg) << ',' << num(p.lon_rad * kDeg) << ',' << num(value) << '\n';
       };
       if (s.kind() == msg::SnapshotKind::PDF_GRID) {
         const auto& d = s.density();

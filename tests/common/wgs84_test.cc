@@ -27,14 +27,14 @@ TEST(Wgs84Test, RadiiOfCurvatureReferenceValues) {
 TEST(Wgs84Test, OffsetAndDisplacementRoundTrip) {
   // Near Horten (lon 10.4°) a double longitude resolves 0.7 nm, so the round trip holds to 1e-9 m.
   for (double lat_deg : {-70.0, -45.0, 0.0, 36.8, 59.4, 80.0}) {
-    const LatLon origin{deg_to_rad(lat_deg), deg_to_rad(10.4)};
+    const GeoPoint origin{deg_to_rad(lat_deg), deg_to_rad(10.4)};
     for (double north : {-1500.0, -3.7, 0.0, 250.0}) {
       for (double east : {-800.0, 0.0, 12.5, 1200.0}) {
         for (double depth : {0.0, 250.0, 4000.0}) {
-          const LatLon p = offset(origin, north, east, -depth);
+          const GeoPoint p = offset(origin, north, east, -depth);
           const NorthEast d = displacement(origin, p, -depth);
-          EXPECT_NEAR(d.north, north, 1e-9);
-          EXPECT_NEAR(d.east, east, 1e-9);
+          EXPECT_NEAR(d.north_m, north, 1e-9);
+          EXPECT_NEAR(d.east_m, east, 1e-9);
         }
       }
     }
@@ -43,36 +43,36 @@ TEST(Wgs84Test, OffsetAndDisplacementRoundTrip) {
 
 TEST(Wgs84Test, RoundTripIsLimitedOnlyByTheLatLonResolution) {
   // At lon -121.9° (2.1 rad) one ulp of longitude is 4.4e-16 rad, 2.8 nm on the ground.
-  const LatLon origin{deg_to_rad(36.8), deg_to_rad(-121.9)};
+  const GeoPoint origin{deg_to_rad(36.8), deg_to_rad(-121.9)};
   for (double north : {-1500.0, 3.7, 250.0}) {
     for (double east : {-800.0, 12.5, 1200.0}) {
       const NorthEast d = displacement(origin, offset(origin, north, east, -50.0), -50.0);
-      EXPECT_NEAR(d.north, north, 3e-9);
-      EXPECT_NEAR(d.east, east, 3e-9);
+      EXPECT_NEAR(d.north_m, north, 3e-9);
+      EXPECT_NEAR(d.east_m, east, 3e-9);
     }
   }
   // The other way round: lat/lon -> displacement -> lat/lon comes back to the ulp.
-  const LatLon to{origin.lat + 1e-4, origin.lon - 2e-4};
-  const LatLon back = offset(origin, displacement(origin, to).north, displacement(origin, to).east);
-  EXPECT_NEAR(back.lat, to.lat, 1e-15);
-  EXPECT_NEAR(back.lon, to.lon, 1e-15);
+  const GeoPoint to{origin.lat_rad + 1e-4, origin.lon_rad - 2e-4};
+  const GeoPoint back = offset(origin, displacement(origin, to).north_m, displacement(origin, to).east_m);
+  EXPECT_NEAR(back.lat_rad, to.lat_rad, 1e-15);
+  EXPECT_NEAR(back.lon_rad, to.lon_rad, 1e-15);
 }
 
 TEST(Wgs84Test, ConventionUsesRadiiAtTheOrigin) {
-  const LatLon origin{deg_to_rad(45.0), deg_to_rad(10.0)};
+  const GeoPoint origin{deg_to_rad(45.0), deg_to_rad(10.0)};
   const double depth = 100.0;
-  const LatLon p = offset(origin, 1000.0, 2000.0, -depth);
+  const GeoPoint p = offset(origin, 1000.0, 2000.0, -depth);
   const double m = 6367381.816 - depth, n = 6388838.290 - depth;
-  EXPECT_NEAR((p.lat - origin.lat) * m, 1000.0, 1e-6);
-  EXPECT_NEAR((p.lon - origin.lon) * n * std::cos(origin.lat), 2000.0, 1e-6);
+  EXPECT_NEAR((p.lat_rad - origin.lat_rad) * m, 1000.0, 1e-6);
+  EXPECT_NEAR((p.lon_rad - origin.lon_rad) * n * std::cos(origin.lat_rad), 2000.0, 1e-6);
 }
 
 TEST(Wgs84Test, DisplacementWrapsTheAntimeridian) {
-  const LatLon west{0.0, deg_to_rad(179.9999)}, east{0.0, deg_to_rad(-179.9999)};
+  const GeoPoint west{0.0, deg_to_rad(179.9999)}, east{0.0, deg_to_rad(-179.9999)};
   const NorthEast d = displacement(west, east);
-  EXPECT_NEAR(d.east, deg_to_rad(0.0002) * kSemiMajorAxis, 1e-6);
-  const LatLon p = offset(west, 0.0, d.east);
-  EXPECT_NEAR(p.lon, east.lon, 1e-15);
+  EXPECT_NEAR(d.east_m, deg_to_rad(0.0002) * kSemiMajorAxis, 1e-6);
+  const GeoPoint p = offset(west, 0.0, d.east_m);
+  EXPECT_NEAR(p.lon_rad, east.lon_rad, 1e-15);
 }
 
 TEST(Wgs84Test, AgreesWithGeodesicOver100m) {
@@ -83,13 +83,13 @@ TEST(Wgs84Test, AgreesWithGeodesicOver100m) {
       g.Direct(lat_deg, 5.0, azi, 100.0, lat2, lon2);
       const NorthEast d = displacement({deg_to_rad(lat_deg), deg_to_rad(5.0)},
                                        {deg_to_rad(lat2), deg_to_rad(lon2)});
-      EXPECT_NEAR(d.north, 100.0 * std::cos(deg_to_rad(azi)), 1e-3) << lat_deg << " " << azi;
-      EXPECT_NEAR(d.east, 100.0 * std::sin(deg_to_rad(azi)), 1e-3) << lat_deg << " " << azi;
+      EXPECT_NEAR(d.north_m, 100.0 * std::cos(deg_to_rad(azi)), 1e-3) << lat_deg << " " << azi;
+      EXPECT_NEAR(d.east_m, 100.0 * std::sin(deg_to_rad(azi)), 1e-3) << lat_deg << " " << azi;
       // The other way: offset() lands within a millimetre of the geodesic's end point.
-      const LatLon p = offset({deg_to_rad(lat_deg), deg_to_rad(5.0)},
+      const GeoPoint p = offset({deg_to_rad(lat_deg), deg_to_rad(5.0)},
                               100.0 * std::cos(deg_to_rad(azi)), 100.0 * std::sin(deg_to_rad(azi)));
       double s12 = 0;
-      g.Inverse(lat2, lon2, rad_to_deg(p.lat), rad_to_deg(p.lon), s12);
+      g.Inverse(lat2, lon2, rad_to_deg(p.lat_rad), rad_to_deg(p.lon_rad), s12);
       EXPECT_LT(s12, 1e-3) << lat_deg << " " << azi;
     }
   }
@@ -102,8 +102,8 @@ TEST(Wgs84Test, AgreesWithGeodesicOver100m) {
       g.Direct(lat_deg, 5.0, azi, 100.0, lat2, lon2);
       const NorthEast d = displacement({deg_to_rad(lat_deg), deg_to_rad(5.0)},
                                        {deg_to_rad(lat2), deg_to_rad(lon2)});
-      EXPECT_NEAR(d.north, 100.0 * std::cos(deg_to_rad(azi)), tol) << lat_deg << " " << azi;
-      EXPECT_NEAR(d.east, 100.0 * std::sin(deg_to_rad(azi)), tol) << lat_deg << " " << azi;
+      EXPECT_NEAR(d.north_m, 100.0 * std::cos(deg_to_rad(azi)), tol) << lat_deg << " " << azi;
+      EXPECT_NEAR(d.east_m, 100.0 * std::sin(deg_to_rad(azi)), tol) << lat_deg << " " << azi;
     }
   }
 }

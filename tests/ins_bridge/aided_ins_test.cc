@@ -107,7 +107,7 @@ TEST(AidedIns, NeesOverFiftyRunsIsInsideItsNinetyFivePercentInterval) {
 
 double horizontal_error(const NavState& x, const TruthSample& t) {
   const auto d = geo::displacement({x.lat_rad, x.lon_rad}, {t.lat_rad, t.lon_rad}, -t.depth_m);
-  return std::hypot(d.north, d.east);
+  return std::hypot(d.north_m, d.east_m);
 }
 
 PositionFixSample fix_at(const TruthSample& t, double north_m, double east_m, double std_m) {
@@ -115,8 +115,8 @@ PositionFixSample fix_at(const TruthSample& t, double north_m, double east_m, do
   f.t = t.stamp;
   f.estimator = "pmf";
   const auto p = geo::offset({t.lat_rad, t.lon_rad}, north_m, east_m, -t.depth_m);
-  f.lat_rad = p.lat;
-  f.lon_rad = p.lon;
+  f.lat_rad = p.lat_rad;
+  f.lon_rad = p.lon_rad;
   f.depth_m = t.depth_m;
   f.cov_NED_m2 = Eigen::Matrix3d::Identity() * std_m * std_m;
   return f;
@@ -267,9 +267,9 @@ TEST(AidedIns, OneStepPredictionMatchesTheLaterSolution) {
   ins.add_truth(truth[k]);
   const auto actual = *ins.nav_at(from_seconds(20.1));
   const auto d = geo::displacement({actual.lat_rad, actual.lon_rad}, {predicted.lat_rad, predicted.lon_rad});
-  std::cout << "0.1 s prediction vs solution: " << std::hypot(d.north, d.east) * 1000 << " mm, heading "
+  std::cout << "0.1 s prediction vs solution: " << std::hypot(d.north_m, d.east_m) * 1000 << " mm, heading "
             << rad_to_deg(wrap_pi(predicted.heading_rad - actual.heading_rad)) << " deg\n";
-  EXPECT_LT(std::hypot(d.north, d.east), 0.005);
+  EXPECT_LT(std::hypot(d.north_m, d.east_m), 0.005);
   EXPECT_NEAR(predicted.depth_m, actual.depth_m, 0.005);
   EXPECT_LT(std::abs(wrap_pi(predicted.heading_rad - actual.heading_rad)), deg_to_rad(0.1));
   EXPECT_GE(predicted.north_std_m, ins.nav_at(from_seconds(20.0))->north_std_m);

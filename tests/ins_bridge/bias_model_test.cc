@@ -31,8 +31,8 @@ TEST(BiasModel, DeadReckonsWithTheBiasesAndNoRandomWalk) {
   const NavOutput nav = m.latest();
   const auto d = geo::displacement({truth.back().lat_rad, truth.back().lon_rad}, {nav.lat_rad, nav.lon_rad}, -20.0);
   // 1000 m east with +1° heading bias (towards south for an eastward course) and +1 % speed.
-  EXPECT_NEAR(d.east, 1010.0 * std::cos(deg_to_rad(1.0)) - 1000.0, 0.05);
-  EXPECT_NEAR(d.north, -1010.0 * std::sin(deg_to_rad(1.0)), 0.05);
+  EXPECT_NEAR(d.east_m, 1010.0 * std::cos(deg_to_rad(1.0)) - 1000.0, 0.05);
+  EXPECT_NEAR(d.north_m, -1010.0 * std::sin(deg_to_rad(1.0)), 0.05);
   EXPECT_NEAR(nav.depth_m, 20.5, 1e-9);
   EXPECT_NEAR(nav.heading_rad, M_PI / 2 + deg_to_rad(1.0), 1e-12);
   // Covariance: cross-track grows as σψ·distance, along-track as σs·distance.
@@ -69,7 +69,7 @@ TEST(BiasModel, FixesCorrectPositionAndEstimateTheHeadingBias) {
       if (k == 1000) {
         const auto nav = *m.nav_at(tf.stamp);
         const auto d = geo::displacement({tf.lat_rad, tf.lon_rad}, {nav.lat_rad, nav.lon_rad});
-        err_before_first = std::hypot(d.north, d.east);
+        err_before_first = std::hypot(d.north_m, d.east_m);
       }
       PositionFixSample f;
       f.t = tf.stamp;
@@ -82,14 +82,14 @@ TEST(BiasModel, FixesCorrectPositionAndEstimateTheHeadingBias) {
   const NavOutput nav = m.latest();
   const auto d = geo::displacement({truth.back().lat_rad, truth.back().lon_rad}, {nav.lat_rad, nav.lon_rad});
   EXPECT_GT(err_before_first, 5.0);
-  EXPECT_LT(std::hypot(d.north, d.east), 2.0);
+  EXPECT_LT(std::hypot(d.north_m, d.east_m), 2.0);
   EXPECT_NEAR(nav.heading_rad, M_PI / 2, deg_to_rad(0.1));  // the heading bias is estimated away
   EXPECT_EQ(m.fixes_accepted(), 10u);
   PositionFixSample far;
   far.t = truth.back().stamp;
   const auto p = geo::offset({truth.back().lat_rad, truth.back().lon_rad}, 500.0, 0.0);
-  far.lat_rad = p.lat;
-  far.lon_rad = p.lon;
+  far.lat_rad = p.lat_rad;
+  far.lon_rad = p.lon_rad;
   far.cov_NED_m2 = Eigen::Matrix3d::Identity();
   EXPECT_EQ(m.add_fix(far), FixOutcome::kRejectedGate);
   EXPECT_EQ(m.fixes_rejected(), 1u);

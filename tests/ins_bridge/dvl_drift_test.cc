@@ -29,7 +29,7 @@ TEST(DvlAidedDrift, TacticalImuOverOneHourLawnmower) {
   double distance_m = 0;
   for (std::size_t k = 1; k < truth.size(); ++k) {
     const auto d = geo::displacement({truth[k - 1].lat_rad, truth[k - 1].lon_rad}, {truth[k].lat_rad, truth[k].lon_rad});
-    distance_m += std::hypot(d.north, d.east);
+    distance_m += std::hypot(d.north_m, d.east_m);
   }
   AidedInsOptions o;
   o.imu = imu_grade("tactical");
@@ -46,11 +46,11 @@ TEST(DvlAidedDrift, TacticalImuOverOneHourLawnmower) {
     for (const auto& t : truth) {
       ins.add_truth(t);
       const auto d = geo::displacement({ins.state().lat_rad, ins.state().lon_rad}, {t.lat_rad, t.lon_rad});
-      max_err = std::max(max_err, std::hypot(d.north, d.east));
+      max_err = std::max(max_err, std::hypot(d.north_m, d.east_m));
     }
     const auto d = geo::displacement({ins.state().lat_rad, ins.state().lon_rad},
                                      {truth.back().lat_rad, truth.back().lon_rad});
-    const double err = std::hypot(d.north, d.east);
+    const double err = std::hypot(d.north_m, d.east_m);
     const double pct = 100.0 * err / distance_m;
     const double sigma = std::sqrt(ins.covariance().topLeftCorner<2, 2>().trace());
     std::cout << "seed " << seed << ": distance " << distance_m << " m, final horizontal error " << err
@@ -86,7 +86,7 @@ TEST(DvlAidedDrift, HorizontalNeesOverOneHourIsConsistent) {
       ins.add_truth(t);
       if (t.stamp.count() > 0 && t.stamp.count() % 600'000'000'000 == 0) {
         const auto d = geo::displacement({ins.state().lat_rad, ins.state().lon_rad}, {t.lat_rad, t.lon_rad});
-        const Eigen::Vector2d y(d.north, d.east);
+        const Eigen::Vector2d y(d.north_m, d.east_m);
         sum[e++] += y.dot(ins.covariance().topLeftCorner<2, 2>().ldlt().solve(y));
       }
     }

@@ -62,7 +62,7 @@ TEST(InsBridgeRun, ClosedLoopWithDelayedFixesAndTheGate) {
     EXPECT_EQ(n.header().source(), "ins");
     const auto* t = by_stamp.at(n.header().stamp_ns());
     const auto d = geo::displacement({t->lat_rad(), t->lon_rad()}, {n.lat_rad(), n.lon_rad()});
-    const double err = std::hypot(d.north, d.east);
+    const double err = std::hypot(d.north_m, d.east_m);
     if (n.header().stamp_ns() >= 6'000'000'000) worst_after_first_fix = std::max(worst_after_first_fix, err);
     EXPECT_NEAR(n.depth_m(), t->depth_m(), 0.5);
     EXPECT_GT(n.north_std_m(), 0.0);

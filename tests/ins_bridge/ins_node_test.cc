@@ -23,8 +23,8 @@ msg::PositionFix fix_msg(const TruthSample& t, const std::string& estimator, dou
   f.header().stamp_ns(t.stamp.count());
   f.estimator(estimator);
   const auto p = geo::offset({t.lat_rad, t.lon_rad}, north_m, 0.0, -t.depth_m);
-  f.lat_rad(p.lat);
-  f.lon_rad(p.lon);
+  f.lat_rad(p.lat_rad);
+  f.lon_rad(p.lon_rad);
   f.cov_NED_m2({4, 0, 0, 0, 4, 0, 0, 0, 1});
   f.status(msg::FixStatus::CONVERGED);
   return f;

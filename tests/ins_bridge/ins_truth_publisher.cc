@@ -57,8 +57,8 @@ int truth_publisher_main(int argc, char** argv) {
           f.header().stamp_ns(at.stamp.count());
           f.estimator(fix_estimator);
           const auto p = geo::offset({at.lat_rad, at.lon_rad}, north_m, 0.0, -at.depth_m);
-          f.lat_rad(p.lat);
-          f.lon_rad(p.lon);
+          f.lat_rad(p.lat_rad);
+          f.lon_rad(p.lon_rad);
           f.depth_m(at.depth_m);
           f.cov_NED_m2({9, 0, 0, 0, 9, 0, 0, 0, 1});
           f.status(msg::FixStatus::CONVERGED);

@@ -67,10 +67,10 @@ PositionFixSample fix_near(const TruthSample& s, double north, double east, doub
   f.t = s.stamp + ahead;
   f.estimator = "contract";
   const double dt = to_seconds(ahead);
-  const geo::LatLon p =
+  const geo::GeoPoint p =
       geo::offset({s.lat_rad, s.lon_rad}, north + s.v_N_mps.x() * dt, east + s.v_N_mps.y() * dt, -s.depth_m);
-  f.lat_rad = p.lat;
-  f.lon_rad = p.lon;
+  f.lat_rad = p.lat_rad;
+  f.lon_rad = p.lon_rad;
   f.depth_m = s.depth_m;
   f.cov_NED_m2 = Eigen::Matrix3d::Identity() * sigma_m * sigma_m;
   f.kind = FixKind::kIndependent;
@@ -79,7 +79,7 @@ PositionFixSample fix_near(const TruthSample& s, double north, double east, doub
 
 double horizontal_distance(const NavOutput& a, const NavOutput& b) {
   const geo::NorthEast d = geo::displacement({a.lat_rad, a.lon_rad}, {b.lat_rad, b.lon_rad}, -a.depth_m);
-  return std::hypot(d.north, d.east);
+  return std::hypot(d.north_m, d.east_m);
 }
 
 /// Every field, bit for bit.
@@ -596,9 +596,9 @@ TEST_P(NavModelContract, DISABLED_GateDecisionDoesNotDependOnArrivalOrder) {
     PositionFixSample f;
     f.t = nk.t;
     f.estimator = "contract";
-    const geo::LatLon q = geo::offset({nk.lat_rad, nk.lon_rad}, 4.0 * std::sqrt(p), 0.0, -nk.depth_m);
-    f.lat_rad = q.lat;
-    f.lon_rad = q.lon;
+    const geo::GeoPoint q = geo::offset({nk.lat_rad, nk.lon_rad}, 4.0 * std::sqrt(p), 0.0, -nk.depth_m);
+    f.lat_rad = q.lat_rad;
+    f.lon_rad = q.lon_rad;
     f.cov_NED_m2 = Eigen::Matrix3d::Identity() * variance_m2;
     return f;
   };

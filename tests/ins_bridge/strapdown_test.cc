@@ -18,7 +18,7 @@ namespace {
 
 double horizontal_error_m(const NavState& x, const TruthSample& t) {
   const auto d = geo::displacement({x.lat_rad, x.lon_rad}, {t.lat_rad, t.lon_rad}, -t.depth_m);
-  return std::hypot(d.north, d.east);
+  return std::hypot(d.north_m, d.east_m);
 }
 
 TEST(Strapdown, RadiiMatchCommonWgs84) {
@@ -67,7 +67,7 @@ TEST(Strapdown, PerfectImuReproducesTruthOverTenMinutesOfTurnsAndDives) {
   }
   const auto d = geo::displacement({truth.front().lat_rad, truth.front().lon_rad},
                                    {truth.back().lat_rad, truth.back().lon_rad});
-  std::cout << "perfect IMU, 600 s, " << truth.size() << " samples, net travel " << std::hypot(d.north, d.east)
+  std::cout << "perfect IMU, 600 s, " << truth.size() << " samples, net travel " << std::hypot(d.north_m, d.east_m)
             << " m: worst horizontal " << worst_m << " m, depth " << worst_depth_m << " m, attitude " << worst_att
             << " rad, velocity " << worst_v << " m/s\n";
   EXPECT_LT(worst_m, 0.1);
@@ -101,7 +101,7 @@ StationaryRun run_stationary(const Eigen::Vector3d& gyro_bias_B_rps, double dura
       r.heading_err_rad.push_back(wrap_pi(euler_from_R_N_B(x.q_N_B.toRotationMatrix()).heading - a.attitude.heading));
       r.v_east_mps.push_back(x.v_N_mps.y());
       r.v_north_mps.push_back(x.v_N_mps.x());
-      r.east_err_m.push_back(geo::displacement({a.lat_rad, a.lon_rad}, {x.lat_rad, x.lon_rad}, -a.depth_m).east);
+      r.east_err_m.push_back(geo::displacement({a.lat_rad, a.lon_rad}, {x.lat_rad, x.lon_rad}, -a.depth_m).east_m);
     }
   }
   return r;

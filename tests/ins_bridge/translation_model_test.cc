@@ -27,8 +27,8 @@ TEST(TranslationModel, EveryEpochIsTheTruthMovedByTheOffset) {
     const auto nav = model.nav_at(truth[i].stamp);
     ASSERT_TRUE(nav.has_value());
     const auto d = geo::displacement({truth[i].lat_rad, truth[i].lon_rad}, {nav->lat_rad, nav->lon_rad}, -truth[i].depth_m);
-    EXPECT_NEAR(d.north, 40.0, 1e-6);
-    EXPECT_NEAR(d.east, -25.0, 1e-6);
+    EXPECT_NEAR(d.north_m, 40.0, 1e-6);
+    EXPECT_NEAR(d.east_m, -25.0, 1e-6);
     EXPECT_NEAR(nav->depth_m - truth[i].depth_m, 1.5, 1e-12);
     EXPECT_DOUBLE_EQ(nav->heading_rad, truth[i].attitude.heading);
     EXPECT_DOUBLE_EQ(nav->cov_NE_m2(0, 0), 900.0);
@@ -45,7 +45,7 @@ TEST(TranslationModel, PredictionMovesOnWithTheLatestVelocity) {
   const auto later = model.predict(truth.back().stamp + from_seconds(0.5));
   ASSERT_TRUE(later.has_value());
   const auto d = geo::displacement({truth.back().lat_rad, truth.back().lon_rad}, {later->lat_rad, later->lon_rad}, -50.0);
-  EXPECT_NEAR(d.north, 1.0, 1e-6);  // 2 m/s north for 0.5 s
+  EXPECT_NEAR(d.north_m, 1.0, 1e-6);  // 2 m/s north for 0.5 s
   EXPECT_FALSE(model.predict(truth.back().stamp - from_seconds(0.1)).has_value());
 }
 

@@ -23,7 +23,7 @@
 namespace terrlab::eval {
 namespace {
 
-const geo::LatLon kOrigin{0.64, -2.13};
+const geo::GeoPoint kOrigin{0.64, -2.13};
 constexpr int kEpochs = 4000;  // 1 s apart
 constexpr double kDepth = 50.0;
 
@@ -47,16 +47,16 @@ SyntheticRun synthetic_run(uint64_t seed, double claimed_scale) {
     const auto p = geo::offset(kOrigin, 0.0, 1.5 * k, -kDepth);
     TruthSample s_true;
     s_true.stamp = SimTime(t_ns);
-    s_true.lat_rad = p.lat;
-    s_true.lon_rad = p.lon;
+    s_true.lat_rad = p.lat_rad;
+    s_true.lon_rad = p.lon_rad;
     s_true.depth_m = kDepth;
     truth.push_back(s_true);
     if (k > 0) e = rho * e + std::sqrt(1 - rho * rho) * (L * Eigen::Vector2d(draws.normal(), draws.normal()));
     const auto q = geo::offset(p, e.x(), e.y(), -kDepth);
     EstimateSample s;
     s.t_ns = t_ns;
-    s.lat_rad = q.lat;
-    s.lon_rad = q.lon;
+    s.lat_rad = q.lat_rad;
+    s.lon_rad = q.lon_rad;
     s.depth_m = kDepth;
     s.cov_NE_m2 = claimed_scale * P;
     est.push_back(s);

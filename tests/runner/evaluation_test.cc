@@ -10,7 +10,7 @@
 namespace terrlab::eval {
 namespace {
 
-const geo::LatLon kOrigin{0.64, -2.13};  // errors use the radii at the truth depth (height = -50 m)
+const geo::GeoPoint kOrigin{0.64, -2.13};  // errors use the radii at the truth depth (height = -50 m)
 
 /// Truth moving north at 1 m/s, one sample a second for 100 s.
 std::vector<TruthSample> straight_north() {
@@ -19,8 +19,8 @@ std::vector<TruthSample> straight_north() {
     const auto p = geo::offset(kOrigin, static_cast<double>(i), 0.0, -50.0);
     TruthSample s;
     s.stamp = SimTime(int64_t{i} * 1000000000);
-    s.lat_rad = p.lat;
-    s.lon_rad = p.lon;
+    s.lat_rad = p.lat_rad;
+    s.lon_rad = p.lon_rad;
     s.depth_m = 50.0;
     t.push_back(s);
   }
@@ -31,8 +31,8 @@ EstimateSample estimate_at(double t_s, double north_m, double east_m, double var
   const auto p = geo::offset(kOrigin, north_m, east_m, -50.0);
   EstimateSample e;
   e.t_ns = static_cast<int64_t>(std::llround(t_s * 1e9));
-  e.lat_rad = p.lat;
-  e.lon_rad = p.lon;
+  e.lat_rad = p.lat_rad;
+  e.lon_rad = p.lon_rad;
   e.depth_m = 51.0;
   e.cov_NE_m2 = Eigen::Matrix2d::Identity() * var_m2;
   return e;

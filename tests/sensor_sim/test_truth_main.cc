@@ -45,9 +45,9 @@ int run(int argc, char** argv) {
         const double t = static_cast<double>(stamp) * 1e-9;
         msg::VehicleTruth m;
         m.header().stamp_ns(stamp);
-        const geo::LatLon p = geo::offset({lat0, lon0}, speed_mps * t * std::cos(heading), speed_mps * t * std::sin(heading));
-        m.lat_rad(p.lat);
-        m.lon_rad(p.lon);
+        const geo::GeoPoint p = geo::offset({lat0, lon0}, speed_mps * t * std::cos(heading), speed_mps * t * std::sin(heading));
+        m.lat_rad(p.lat_rad);
+        m.lon_rad(p.lon_rad);
         m.depth_m(depth_m);
         m.heading_rad(heading);
         m.v_B_mps().x(speed_mps);

@@ -136,14 +136,14 @@ TEST(MeasFusion, FootprintToLatLonUsesTheRadiiOfCurvature) {
 
 TEST(BatchProcessor, OlderPingsAreTranslatedAlongTheDisplacement) {
   BatchProcessor batch(3);
-  const geo::LatLon o{deg_to_rad(45.0), deg_to_rad(5.0)};
+  const geo::GeoPoint o{deg_to_rad(45.0), deg_to_rad(5.0)};
   std::optional<Meas> out;
   for (int k = 0; k < 3; ++k) {
     Meas m;
     m.stamp_ns = k;
-    const geo::LatLon p = geo::offset(o, 10.0 * k, 5.0 * k, -52.0);  // at the newest ping's height
-    m.lat_rad = p.lat;
-    m.lon_rad = p.lon;
+    const geo::GeoPoint p = geo::offset(o, 10.0 * k, 5.0 * k, -52.0);  // at the newest ping's height
+    m.lat_rad = p.lat_rad;
+    m.lon_rad = p.lon_rad;
     m.depth_m = 50.0 + k;
     m.pings = 1;
     MeasBeam b;
