@@ -11,17 +11,12 @@
 
 namespace terrlab::terrain {
 
-/// Read-only view of a Grid in the form the interpolation kernels use.
-struct GridView {
+/// Read-only view of a Grid in the form the interpolation kernels use: its geometry and data, and the
+/// constants the kernels derive from them and the error model.
+struct GridView : GridGeometry {
   const float* depth_m = nullptr;
   const float* node_std_m = nullptr;  ///< nullptr: uniform_std_m for every node
   double uniform_std_m = 0.0;
-  int rows = 0;
-  int cols = 0;
-  double north0_m = 0.0;
-  double east0_m = 0.0;
-  double dnorth_m = 1.0;
-  double deast_m = 1.0;
   double inv_dnorth = 1.0;
   double inv_deast = 1.0;
   double rho = 0.0;            ///< node correlation per row/column step
@@ -61,15 +56,10 @@ class GridMapBase : public Map {
                                   std::to_string(model.interpolation_std_m));
     }
     const GridGeometry& g = grid_->geometry();
+    static_cast<GridGeometry&>(view_) = g;
     view_.depth_m = grid_->depth_data().data();
     view_.node_std_m = grid_->has_node_std_per_node() ? grid_->node_std_data().data() : nullptr;
     view_.uniform_std_m = grid_->uniform_node_std_m();
-    view_.rows = g.rows;
-    view_.cols = g.cols;
-    view_.north0_m = g.north0_m;
-    view_.east0_m = g.east0_m;
-    view_.dnorth_m = g.dnorth_m;
-    view_.deast_m = g.deast_m;
     view_.inv_dnorth = 1.0 / g.dnorth_m;
     view_.inv_deast = 1.0 / g.deast_m;
     view_.rho = model.node_correlation;
