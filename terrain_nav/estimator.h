@@ -77,8 +77,7 @@ struct UpdateReport {
 /// A picture of the belief (FilterSnapshot): a density grid or a particle cloud, in delta space.
 struct Snapshot {
   bool is_grid = true;
-  int rows = 0, cols = 0;
-  double first_north_m = 0, first_east_m = 0, cell_north_m = 0, cell_east_m = 0;
+  terrain::OffsetGrid cells;   ///< where the density's cells are (is_grid): n_north rows by n_east columns
   std::vector<float> density;  ///< per m^2, row-major, row 0 south
   std::vector<float> north_m, east_m, weight;
 };

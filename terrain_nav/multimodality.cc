@@ -56,7 +56,7 @@ double mass_outside_main_mode(const std::vector<float>& density, int rows, int c
 }
 
 double mass_outside_main_mode(const Snapshot& s, double hdr_mass) {
-  if (s.is_grid) return mass_outside_main_mode(s.density, s.rows, s.cols, hdr_mass);
+  if (s.is_grid) return mass_outside_main_mode(s.density, s.cells.n_north, s.cells.n_east, hdr_mass);
   const std::size_t n = std::min({s.north_m.size(), s.east_m.size(), s.weight.size()});
   if (n == 0) return 0.0;
   float n0 = s.north_m[0], n1 = n0, e0 = s.east_m[0], e1 = e0;

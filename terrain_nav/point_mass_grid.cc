@@ -154,12 +154,7 @@ void PointMassGrid::resample_to(const terrain::OffsetGrid& t) {
 Snapshot PointMassGrid::snapshot() const {
   Snapshot s;
   s.is_grid = true;
-  s.rows = cells.n_north;
-  s.cols = cells.n_east;
-  s.first_north_m = cells.north0_m;
-  s.first_east_m = cells.east0_m;
-  s.cell_north_m = cells.dnorth_m;
-  s.cell_east_m = cells.deast_m;
+  s.cells = cells;
   s.density.resize(mass.size());
   const double area = cells.dnorth_m * cells.deast_m;
   for (std::size_t k = 0; k < mass.size(); ++k) s.density[k] = static_cast<float>(mass[k] / area);

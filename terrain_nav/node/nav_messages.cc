@@ -115,12 +115,12 @@ msg::FilterSnapshot to_message(const Snapshot& s, const Fix& fix, const std::str
   m.center_lon_rad(c.lon_rad);
   if (s.is_grid) {
     m.kind(msg::SnapshotKind::PDF_GRID);
-    m.rows(static_cast<uint32_t>(s.rows));
-    m.cols(static_cast<uint32_t>(s.cols));
-    m.first_north_m(s.first_north_m);
-    m.first_east_m(s.first_east_m);
-    m.cell_north_m(s.cell_north_m);
-    m.cell_east_m(s.cell_east_m);
+    m.rows(static_cast<uint32_t>(s.cells.n_north));
+    m.cols(static_cast<uint32_t>(s.cells.n_east));
+    m.first_north_m(s.cells.north0_m);
+    m.first_east_m(s.cells.east0_m);
+    m.cell_north_m(s.cells.dnorth_m);
+    m.cell_east_m(s.cells.deast_m);
     m.density(s.density);
   } else {
     m.kind(msg::SnapshotKind::PARTICLES);

@@ -148,8 +148,8 @@ TEST_P(EstimatorContract, WeightsAndDensityAreNormalised) {
     const Snapshot snap = nav.estimator().snapshot();
     double sum = 0;
     if (snap.is_grid) {
-      for (float d : snap.density) sum += d * snap.cell_north_m * snap.cell_east_m;
-      EXPECT_EQ(snap.density.size(), static_cast<std::size_t>(snap.rows * snap.cols));
+      for (float d : snap.density) sum += d * snap.cells.dnorth_m * snap.cells.deast_m;
+      EXPECT_EQ(snap.density.size(), static_cast<std::size_t>(snap.cells.n_north * snap.cells.n_east));
     } else {
       for (float w : snap.weight) sum += w;
       EXPECT_EQ(snap.weight.size(), snap.north_m.size());
