@@ -132,10 +132,10 @@ const Map& native_bench_map() {
     char* wkt = nullptr;
     const char* options[] = {"FORMAT=WKT2_2018", nullptr};
     srs.exportToWkt(&wkt, options);
-    r.crs_wkt = wkt;
+    r.crs.wkt = wkt;
     CPLFree(wkt);
-    r.crs_name = "WGS 84 / UTM zone 31N";
-    r.crs_authority = "EPSG:32631";
+    r.crs.name = "WGS 84 / UTM zone 31N";
+    r.crs.authority = "EPSG:32631";
     r.depth_m = g->depth_data();
     map = make_native_map(r, LocalFrame(raster_centre(r)), Interpolation::kBilinear, MapErrorModel{0.3, 0.0}, 0.5);
   }

@@ -60,7 +60,7 @@ const terrain::Map& native_dtm_map() {
     char* wkt = nullptr;
     const char* options[] = {"FORMAT=WKT2_2018", nullptr};
     utm.exportToWkt(&wkt, options);
-    r.crs_wkt = wkt;
+    r.crs.wkt = wkt;
     CPLFree(wkt);
     r.depth_m = g.depth_data();
     map = terrain::make_native_map(r, g.frame(), terrain::Interpolation::kBilinear, {}, g.uniform_node_std_m());

@@ -176,13 +176,13 @@ Raster read_raster(const std::string& path, const RasterReadOptions& options) {
       CPLFree(wkt);
       throw TerrainError(path + ": cannot export its CRS as WKT: " + gdal_last_error());
     }
-    r.crs_wkt = wkt;
+    r.crs.wkt = wkt;
     CPLFree(wkt);
-    r.crs_name = srs->GetName() != nullptr ? srs->GetName() : "";
+    r.crs.name = srs->GetName() != nullptr ? srs->GetName() : "";
     const char* auth_name = srs->GetAuthorityName(nullptr);
     const char* auth_code = srs->GetAuthorityCode(nullptr);
     if (auth_name != nullptr && auth_code != nullptr) {
-      r.crs_authority = std::string(auth_name) + ":" + auth_code;
+      r.crs.authority = std::string(auth_name) + ":" + auth_code;
     }
   }
   if (dataset->GetGeoTransform(r.geotransform.data()) != CE_None) {
@@ -240,7 +240,7 @@ Raster mosaic_rasters(const std::vector<Raster>& tiles, const MosaicOptions& opt
     throw TerrainError("mosaic: " + first.source + " has a rotated geotransform; mosaicking needs axis-aligned tiles");
   }
   OGRSpatialReference srs0;
-  srs0.importFromWkt(first.crs_wkt.c_str());
+  srs0.importFromWkt(first.crs.wkt.c_str());
   // Lattice of the first tile: cell (col, row) edges at g0[0] + col*g0[1], g0[3] + row*g0[5].
   long long col_min = 0;
   long long row_min = 0;
@@ -250,10 +250,10 @@ Raster mosaic_rasters(const std::vector<Raster>& tiles, const MosaicOptions& opt
   for (const Raster& t : tiles) {
     const auto& g = t.geotransform;
     OGRSpatialReference srs;
-    srs.importFromWkt(t.crs_wkt.c_str());
+    srs.importFromWkt(t.crs.wkt.c_str());
     if (!srs.IsSame(&srs0)) {
-      throw TerrainError("mosaic: " + t.source + " has CRS '" + t.crs_name + "' but " + first.source + " has '" +
-                         first.crs_name + "'");
+      throw TerrainError("mosaic: " + t.source + " has CRS '" + t.crs.name + "' but " + first.source + " has '" +
+                         first.crs.name + "'");
     }
     if (g[2] != 0.0 || g[4] != 0.0 || (g[1] > 0.0) != (g0[1] > 0.0) || (g[5] > 0.0) != (g0[5] > 0.0)) {
       throw TerrainError("mosaic: " + t.source + " has a rotated geotransform or another row/column order than " +
@@ -292,9 +292,7 @@ Raster mosaic_rasters(const std::vector<Raster>& tiles, const MosaicOptions& opt
   }
   Raster m;
   m.driver = first.driver;
-  m.crs_wkt = first.crs_wkt;
-  m.crs_name = first.crs_name;
-  m.crs_authority = first.crs_authority;
+  m.crs = first.crs;
   m.z_convention = first.z_convention;
   m.z_convention_reason = first.z_convention_reason;
   m.width = static_cast<int>(col_max - col_min);

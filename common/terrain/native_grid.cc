@@ -85,14 +85,14 @@ double horner_derivative(const std::array<double, 11>& c, int degree, double v) 
 }
 
 bool is_web_mercator(const OGRSpatialReference& srs, const Raster& raster) {
-  if (raster.crs_authority == "EPSG:3857" || raster.crs_authority == "EPSG:900913" ||
-      raster.crs_authority == "EPSG:3785") {
+  if (raster.crs.authority == "EPSG:3857" || raster.crs.authority == "EPSG:900913" ||
+      raster.crs.authority == "EPSG:3785") {
     return true;
   }
   const char* method = srs.GetAttrValue("PROJECTION");
   const std::string m = method != nullptr ? method : "";
-  return m.find("Pseudo") != std::string::npos || raster.crs_wkt.find("Pseudo Mercator") != std::string::npos ||
-         raster.crs_wkt.find("Pseudo-Mercator") != std::string::npos;
+  return m.find("Pseudo") != std::string::npos || raster.crs.wkt.find("Pseudo Mercator") != std::string::npos ||
+         raster.crs.wkt.find("Pseudo-Mercator") != std::string::npos;
 }
 
 }  // namespace
@@ -100,9 +100,9 @@ bool is_web_mercator(const OGRSpatialReference& srs, const Raster& raster) {
 std::string native_grid_refusal(const Raster& raster) {
   GdalSession session;
   OGRSpatialReference srs;
-  if (srs.importFromWkt(raster.crs_wkt.c_str()) != OGRERR_NONE) return "its CRS cannot be parsed";
-  if (srs.IsGeographic() || !srs.IsProjected()) return "geographic CRS '" + raster.crs_name + "' (not projected)";
-  if (is_web_mercator(srs, raster)) return "Web Mercator ('" + raster.crs_name + "'): resampled";
+  if (srs.importFromWkt(raster.crs.wkt.c_str()) != OGRERR_NONE) return "its CRS cannot be parsed";
+  if (srs.IsGeographic() || !srs.IsProjected()) return "geographic CRS '" + raster.crs.name + "' (not projected)";
+  if (is_web_mercator(srs, raster)) return "Web Mercator ('" + raster.crs.name + "'): resampled";
   const auto& gt = raster.geotransform;
   if (gt[2] != 0.0 || gt[4] != 0.0) return "rotated geotransform";
   return {};
@@ -126,7 +126,7 @@ Grid native_grid(const Raster& raster, const LocalFrame& frame, double node_std_
   g.north0_m = std::min(y_first, y_last);
   g.east0_m = std::min(x_first, x_last);
   Grid grid(frame, g);
-  grid.set_source(raster.source + " (native grid, " + raster.crs_name + ")");
+  grid.set_source(raster.source + " (native grid, " + raster.crs.name + ")");
   const bool has_std = !raster.std_m.empty();
   std::vector<float> std_m;
   if (has_std) std_m.resize(g.node_count());
@@ -426,12 +426,12 @@ std::unique_ptr<Map> make_native_map(const Raster& raster, const LocalFrame& fra
   box.north_max_m += margin;
   box.east_min_m -= margin;
   box.east_max_m += margin;
-  auto transform = std::make_shared<const LocalToProjected>(frame, raster.crs_wkt, box, raster.source);
+  auto transform = std::make_shared<const LocalToProjected>(frame, raster.crs.wkt, box, raster.source);
   const NorthEastBounds coverage = raster_footprint(raster, frame);
   if (report != nullptr) {
     report->transform_degree = transform->degree();
     report->transform_max_error_m = transform->max_error_m();
-    report->crs_name = raster.crs_name;
+    report->crs_name = raster.crs.name;
   }
   switch (interpolation) {
     case Interpolation::kNearest:
@@ -554,7 +554,7 @@ std::unique_ptr<Map> make_layered_map(const std::vector<Raster>& layers, const L
     FileMap f = make_file_map(r, frame, interpolation, model, node_std_m);
     o << (maps.empty() ? "" : ", over ") << (f.native ? "the native grid of " : "the resampled grid of ") << r.source;
     if (f.native) {
-      o << " (" << r.crs_name << ", degree-" << f.native_report.transform_degree << " polynomial, "
+      o << " (" << r.crs.name << ", degree-" << f.native_report.transform_degree << " polynomial, "
         << f.native_report.transform_max_error_m * 1e3 << " mm from PROJ at most)";
     }
     maps.push_back(std::move(f.map));

@@ -16,6 +16,13 @@ enum class ZConvention {
 
 const char* to_string(ZConvention z);
 
+/// A raster's coordinate reference system, as GDAL reports it.
+struct Crs {
+  std::string wkt;        ///< WKT2 (never empty for a loaded raster)
+  std::string name;       ///< e.g. "WGS 84 / Pseudo-Mercator"
+  std::string authority;  ///< e.g. "EPSG:3857", empty if none
+};
+
 /// A raster as stored in its file, in its own CRS, converted to depth positive down.
 ///
 /// Cells are kept in the file's row and column order; the GDAL geotransform says where they are:
@@ -27,9 +34,7 @@ struct Raster {
   int width = 0;       ///< columns
   int height = 0;      ///< rows
   std::array<double, 6> geotransform{0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
-  std::string crs_wkt;   ///< WKT2 of the CRS (never empty for a loaded raster)
-  std::string crs_name;  ///< e.g. "WGS 84 / Pseudo-Mercator"
-  std::string crs_authority;  ///< e.g. "EPSG:3857", empty if none
+  Crs crs;            ///< the CRS of the geotransform
   std::vector<float> depth_m;  ///< width*height, row-major in file order, positive down, NaN = no data
   std::vector<float> std_m;    ///< optional per-cell std (e.g. BAG uncertainty), empty if none
   ZConvention z_convention = ZConvention::kElevation;  ///< what the file's values were

@@ -36,7 +36,7 @@ RasterGeoref::RasterGeoref(const Raster& raster) : impl_(std::make_unique<Impl>(
   if (GDALInvGeoTransform(impl_->gt.data(), impl_->inv_gt.data()) == 0) {
     throw TerrainError(raster.source + ": geotransform cannot be inverted");
   }
-  if (impl_->native.importFromWkt(raster.crs_wkt.c_str()) != OGRERR_NONE) {
+  if (impl_->native.importFromWkt(raster.crs.wkt.c_str()) != OGRERR_NONE) {
     throw TerrainError(raster.source + ": cannot parse its CRS: " + gdal_last_error());
   }
   impl_->native.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
@@ -45,7 +45,7 @@ RasterGeoref::RasterGeoref(const Raster& raster) : impl_(std::make_unique<Impl>(
   impl_->to_wgs84.reset(OGRCreateCoordinateTransformation(&impl_->native, &impl_->wgs84));
   impl_->from_wgs84.reset(OGRCreateCoordinateTransformation(&impl_->wgs84, &impl_->native));
   if (!impl_->to_wgs84 || !impl_->from_wgs84) {
-    throw TerrainError(raster.source + ": no transform between its CRS '" + raster.crs_name +
+    throw TerrainError(raster.source + ": no transform between its CRS '" + raster.crs.name +
                        "' and WGS84: " + gdal_last_error());
   }
 }

@@ -18,8 +18,8 @@ namespace {
 /// Whether b sits on a's CRS and cell lattice (what mosaic_rasters accepts).
 bool same_lattice(const Raster& a, const Raster& b, double tolerance_cells) {
   OGRSpatialReference sa, sb;
-  sa.importFromWkt(a.crs_wkt.c_str());
-  sb.importFromWkt(b.crs_wkt.c_str());
+  sa.importFromWkt(a.crs.wkt.c_str());
+  sb.importFromWkt(b.crs.wkt.c_str());
   if (!sa.IsSame(&sb)) return false;
   const auto& g0 = a.geotransform;
   const auto& g = b.geotransform;
@@ -81,7 +81,7 @@ std::vector<Raster> group_layers(const std::vector<Raster>& tiles, const LayerOp
     Built b;
     b.raster = mosaic_rasters(groups[k], options.mosaic, &b.info.mosaic);
     b.info.source = b.raster.source;
-    b.info.crs_name = b.raster.crs_name;
+    b.info.crs_name = b.raster.crs.name;
     b.info.tiles = groups[k].size();
     b.info.cell_m = cell_size_m(b.raster);
     b.order = k;

@@ -53,7 +53,7 @@ TEST(GdalFormats, GeographicCrsSouthUpGeoTiffWithNodata) {
   const std::string path = write_geographic(dir, "GTiff", "geo.tif", -80.0, true);
   ASSERT_FALSE(path.empty());
   const Raster r = read_raster(path);
-  EXPECT_EQ(r.crs_authority, "EPSG:4326");
+  EXPECT_EQ(r.crs.authority, "EPSG:4326");
   EXPECT_FALSE(r.north_up());
   EXPECT_EQ(r.nodata_count(), 1U);
   EXPECT_FLOAT_EQ(r.depth_at(10, 5), 80.0F - 5.0F + 1.25F);
@@ -102,7 +102,7 @@ TEST(GdalFormats, EsriAsciiWithPrj) {
   ASSERT_FALSE(path.empty());
   const Raster r = read_raster(path);
   EXPECT_EQ(r.driver, "AAIGrid");
-  EXPECT_FALSE(r.crs_wkt.empty());
+  EXPECT_FALSE(r.crs.wkt.empty());
   EXPECT_FLOAT_EQ(r.depth_at(2, 0), 29.0F);
 }
 

@@ -67,7 +67,7 @@ TEST(GdalRaster, MontereyTileLoadsWithSignAndRowOrderFromTheFile) {
   EXPECT_EQ(r.driver, "GTiff");
   EXPECT_EQ(r.width, 119);
   EXPECT_EQ(r.height, 119);
-  EXPECT_EQ(r.crs_authority, "EPSG:3857");
+  EXPECT_EQ(r.crs.authority, "EPSG:3857");
   EXPECT_EQ(r.z_convention, ZConvention::kElevation);
   EXPECT_FALSE(r.north_up()) << "row 0 of the Monterey tiles is their south edge";
   const RasterInfo info = describe_raster(r);

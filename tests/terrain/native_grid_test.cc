@@ -125,7 +125,7 @@ bool in_a_complete_cell(const Raster& r, int col, int row) {
 /// cell must answer kNoData (`isolated` counts them), never a value.
 double max_node_error(const Survey& s, int step, std::size_t& answered, std::size_t& with_data,
                       std::size_t* isolated = nullptr) {
-  const ToWgs84 proj(s.raster.crs_wkt);
+  const ToWgs84 proj(s.raster.crs.wkt);
   const auto& gt = s.raster.geotransform;
   double worst = 0.0;
   answered = with_data = 0;
@@ -183,7 +183,7 @@ TEST_F(NativeUtm, EveryNodeAnswersTheFileValueWithinOneMillimetre) {
 }
 
 TEST_F(NativeUtm, BetweenNodesTheBilinearOfTheFourNodes) {
-  const ToWgs84 proj(survey_.raster.crs_wkt);
+  const ToWgs84 proj(survey_.raster.crs.wkt);
   const auto& gt = survey_.raster.geotransform;
   const Raster& r = survey_.raster;
   std::mt19937 rng(5);
@@ -280,7 +280,7 @@ TEST_F(NativeUtm, OutsideTheRasterIsOutsideNotAGuess) {
 TEST_F(NativeUtm, TransformAgreesWithProjAtRandomPoints) {
   const auto* m = dynamic_cast<const NativeGridMap<BilinearMap>*>(survey_.file_map.map.get());
   ASSERT_NE(m, nullptr);
-  const ToWgs84 proj(survey_.raster.crs_wkt);
+  const ToWgs84 proj(survey_.raster.crs.wkt);
   const NorthEastBounds reg = m->transform().region();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> un(reg.north_min_m, reg.north_max_m), ue(reg.east_min_m, reg.east_max_m);
@@ -342,7 +342,7 @@ TEST(NativeGrid, HolesAreNoDataAndOtherInterpolationsRunOnTheFileLattice) {
                       [](double px, double py) { return std::hypot(px - 516400.0, py - 4657600.0) > 60.0; });
   const Survey s = open_survey(path);
   ASSERT_TRUE(s.file_map.native);
-  const ToWgs84 proj(s.raster.crs_wkt);
+  const ToWgs84 proj(s.raster.crs.wkt);
   EXPECT_EQ(s.file_map.map->query(s.frame.to_local(proj.geo(516400.0, 4657600.0))).status, MapStatus::kNoData);
   // Nearest and bicubic on the file lattice answer the file's value at a node too.
   for (Interpolation interp : {Interpolation::kNearest, Interpolation::kBicubic}) {

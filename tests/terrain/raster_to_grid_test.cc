@@ -155,7 +155,7 @@ TEST(RasterToGrid, GeoreferencingOffTheEarthIsATerrainError) {
   r.width = 5;
   r.height = 4;
   r.geotransform = {5.0, 0.001, 0.0, 2.249738079e+161, 0.0, -0.0005};
-  r.crs_wkt =
+  r.crs.wkt =
       "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],PRIMEM[\"Greenwich\",0],"
       "UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]";
   r.depth_m.assign(20, 100.0f);

@@ -133,7 +133,7 @@ void run_info(const MapArgs& args) {
   o["driver"] = raster.driver;
   o["size"] = {{"cols", info.width}, {"rows", info.height}};
   o["spacing_m"] = {{"x", rounded(info.spacing_x_m, 6)}, {"y", rounded(info.spacing_y_m, 6)}};
-  o["crs"] = {{"name", raster.crs_name}, {"id", raster.crs_authority}};
+  o["crs"] = {{"name", raster.crs.name}, {"id", raster.crs.authority}};
   o["bounds_deg"] = {{"lat_min", rounded(info.lat_min_deg)},
                      {"lat_max", rounded(info.lat_max_deg)},
                      {"lon_min", rounded(info.lon_min_deg)},
