@@ -30,7 +30,8 @@ terrlab_integration_test(scenario_files_test nlohmann_json::nlohmann_json)
 terrlab_integration_test(golden_outputs_test)
 # Secured discovery in Fast DDS 2.9 stalls now and then when the machine is loaded (issue 17 part 6, not
 # root-caused): the secured runs get the machine to themselves rather than a rerun of the suite.
-terrlab_test(security_test SOURCES security_test.cc DEPS terrlab_test_command terrlab_dds LABELS integration TIMEOUT 300
+# TIMEOUT: a secured run may need up to 5 attempts of a 30 s ready timeout (docs/SECURITY.md), two runs a test.
+terrlab_test(security_test SOURCES security_test.cc DEPS terrlab_test_command terrlab_dds LABELS integration TIMEOUT 900
              SERIAL)
 add_dependencies(security_test terrlab test_participant)
 add_dependencies(security_test injector)

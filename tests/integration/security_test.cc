@@ -65,8 +65,8 @@ int intruder_samples(const fs::path& mcap) {
 }
 
 /// A secured run. Fast DDS 2.9's secured discovery sometimes stalls before step 0; `terrlab run` itself then starts
-/// the participants again (up to 3 attempts, run_command.cc), so a test does not.
-CommandResult run_secured(const std::vector<std::string>& argv) { return run(argv, std::chrono::seconds(240)); }
+/// the participants again (up to 5 attempts, run_command.cc), so a test does not.
+CommandResult run_secured(const std::vector<std::string>& argv) { return run(argv, std::chrono::seconds(400)); }
 
 TEST(Certs, MakesFilesOpensslVerifiesAndNeverOverwritesWithoutForce) {
   const auto dir = fresh_dir() / "certs";
@@ -298,7 +298,7 @@ class SecureClosedLoop : public ::testing::Test {
     return argv;
   }
   static CommandResult run_loop(const fs::path& out, int domain, bool secured) {
-    return run(loop_argv(out, domain, secured), std::chrono::seconds(240));
+    return run(loop_argv(out, domain, secured), std::chrono::seconds(400));
   }
   /// Until the run's recording holds its first steps (it is flushed every step), or the timeout.
   static void wait_until_running(const fs::path& record, std::chrono::seconds timeout) {
@@ -356,11 +356,11 @@ class SecureClosedLoop : public ::testing::Test {
     if (!secured) injector = std::make_unique<Command>(argv);
     Command loop(loop_argv(out, domain.id(), secured));
     if (secured) {
-      // A stalled discovery gives up after 30 s and the runner starts the participants again (3 attempts).
-      wait_until_running(out / "record.mcap", std::chrono::seconds(120));
+      // A stalled discovery gives up after 30 s and the runner starts the participants again (5 attempts).
+      wait_until_running(out / "record.mcap", std::chrono::seconds(240));
       injector = std::make_unique<Command>(argv);
     }
-    const CommandResult r = loop.wait(std::chrono::seconds(240));
+    const CommandResult r = loop.wait(std::chrono::seconds(400));
     // SIGTERM, then SIGKILL: under load an injector whose handshakes keep failing was once slow to stop.
     ::kill(injector->pid(), SIGTERM);
     std::this_thread::sleep_for(std::chrono::seconds(2));

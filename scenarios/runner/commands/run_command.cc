@@ -52,8 +52,10 @@ fs::path resolve_executable(const std::string& name, const fs::path& scenario_di
 namespace {
 
 /// Secured discovery sometimes fails in Fast DDS 2.9.1 itself before anything has run (secured_discovery.h); the
-/// participants are then started again, up to this many times in all.
-constexpr int kSecuredDiscoveryAttempts = 3;
+/// participants are then started again, up to this many times in all. Three were not enough: a clean-clone suite
+/// lost the injector test (secured default loop with an unauthenticated participant knocking) to three stalls in
+/// a row; about 1 in 10 attempts stalls on an idle machine, more under load and under attack.
+constexpr int kSecuredDiscoveryAttempts = 5;
 
 /// The stalled attempt's participant logs stay, in logs/stalled-N/.
 void keep_stalled_logs(const fs::path& out_dir, int attempt) {
