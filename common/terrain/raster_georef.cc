@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <GeographicLib/Geodesic.hpp>
+#include <cpl_string.h>
 #include <gdal.h>
 #include <ogr_spatialref.h>
 
@@ -19,6 +22,27 @@ struct TransformDeleter {
   void operator()(OGRCoordinateTransformation* ct) const { OGRCoordinateTransformation::DestroyCT(ct); }
 };
 using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, TransformDeleter>;
+
+const char* kind_of(const OGRSpatialReference& crs) {
+  if (crs.IsProjected()) return "projected";
+  if (crs.IsGeocentric()) return "geocentric";
+  if (crs.IsGeographic()) return "geographic";
+  return "other";
+}
+
+/// A CRS whose EPSG code names a CRS of another kind in PROJ's database is refused: PROJ 9.1 crashes building
+/// a transformation from one (a fuzzed GeoTIFF's geographic CRS labelled EPSG:4344, CHTRF95's geocentric one).
+void check_authority(const OGRSpatialReference& crs, const std::string& source) {
+  const char* authority = crs.GetAuthorityName(nullptr);
+  const char* code = crs.GetAuthorityCode(nullptr);
+  if (!authority || !code || !EQUAL(authority, "EPSG")) return;
+  OGRSpatialReference registered;
+  if (registered.importFromEPSG(std::atoi(code)) != OGRERR_NONE) return;  // unknown code: the definition stands
+  if (std::string(kind_of(registered)) != kind_of(crs)) {
+    throw TerrainError(source + ": its CRS '" + (crs.GetName() ? crs.GetName() : "") + "' is " + kind_of(crs) +
+                       " but claims EPSG:" + code + ", a " + kind_of(registered) + " CRS: the file's CRS is inconsistent");
+  }
+}
 }  // namespace
 
 struct RasterGeoref::Impl {
@@ -39,6 +63,7 @@ RasterGeoref::RasterGeoref(const Raster& raster) : impl_(std::make_unique<Impl>(
   if (impl_->native.importFromWkt(raster.crs.wkt.c_str()) != OGRERR_NONE) {
     throw TerrainError(raster.source + ": cannot parse its CRS: " + gdal_last_error());
   }
+  check_authority(impl_->native, raster.source);
   impl_->native.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   impl_->wgs84.SetWellKnownGeogCS("WGS84");
   impl_->wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // lon, lat

@@ -169,3 +169,38 @@ TEST(RasterToGrid, GeoreferencingOffTheEarthIsATerrainError) {
 
 }  // namespace
 }  // namespace terrlab::terrain
+
+namespace terrlab::terrain {
+namespace {
+
+// Regression (tests/fuzz/dtm_fuzzer, corpus regression-crs-code-of-another-kind.tif): a GeoTIFF whose geographic
+// CRS claims EPSG:4344 (in PROJ's database CHTRF95's geocentric CRS) crashed PROJ 9.1 inside
+// OGRCreateCoordinateTransformation (a null pointer in ObjectUsage::domains). Now a TerrainError naming both kinds.
+TEST(RasterToGrid, CrsWhoseEpsgCodeNamesAnotherKindOfCrsIsATerrainError) {
+  Raster r;
+  r.source = "labelled.tif";
+  r.driver = "GTiff";
+  r.width = 5;
+  r.height = 4;
+  r.geotransform = {5.0, 0.001, 0.0, 45.0, 0.0, -0.0005};
+  r.crs.wkt =
+      "GEOGCS[\"CHTRF95 (geocentric)\",DATUM[\"Swiss_Terrestrial_Reference_System_1995\",SPHEROID[\"GRS 1980\","
+      "6378137,298.257223563]],PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433],AXIS[\"Latitude\",NORTH],"
+      "AXIS[\"Longitude\",EAST],AUTHORITY[\"EPSG\",\"4344\"]]";
+  r.depth_m.assign(20, 100.0f);
+  try {
+    (void)raster_to_grid(r);
+    FAIL() << "expected TerrainError";
+  } catch (const TerrainError& e) {
+    EXPECT_NE(std::string(e.what()).find("labelled.tif: its CRS 'CHTRF95 (geocentric)' is geographic but claims "
+                                         "EPSG:4344, a geocentric CRS"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same CRS with its right code is accepted.
+  r.crs.wkt.replace(r.crs.wkt.find("4344"), 4, "4151");
+  EXPECT_NO_THROW((void)raster_to_grid(r));
+}
+
+}  // namespace
+}  // namespace terrlab::terrain
