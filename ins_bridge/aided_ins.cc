@@ -197,15 +197,10 @@ FixOutcome AidedIns::add_fix(const PositionFixSample& fix) {
 }
 
 FixOutcome AidedIns::fuse(const PositionFixSample& fix) {
-  if (!options_.filter_enabled) {  // free inertial: no filter to fuse it into (as TranslationModel)
-    ++counts_.rejected_no_filter;
-    return FixOutcome::kRejectedInvalid;
-  }
-  const FixOutcome o = fuse_at_epoch(
+  if (!options_.filter_enabled) return reject_no_filter();  // free inertial
+  return fuse_at_epoch(
       fix, [this](const Epoch& prev, Epoch& next) { propagate(prev, next); },
       [this](Epoch& e, KeptFix& k) { gate(e, k); });
-  if (o != FixOutcome::kRejectedTooOld) last_nis_ = last_fused_.nis;
-  return o;
 }
 
 std::optional<NavOutput> AidedIns::predict(SimTime t) const {

@@ -100,7 +100,6 @@ class AidedIns final : public EpochNavModel<StrapdownEpoch> {
   RandomStream initial_stream_;
   std::int64_t imu_period_ns_;
   TruthSample last_truth_;
-  double last_nis_ = 0;
 };
 
 /// NavOutput of a state and its covariance (attitude standard deviations through the Jacobian of the

@@ -63,9 +63,9 @@ class BiasModel final : public EpochNavModel<DeadReckoningEpoch> {
  private:
   using Epoch = DeadReckoningEpoch;
   void propagate(const Epoch& prev, Epoch& next) const;
-  /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
   /// Decides the gate for a kept fix at epoch e and, when it passes, fuses it (KeptFix).
   void gate(Epoch& e, KeptFix& k) const;
+  /// The fix's measurement (fix_measurement.h) at epoch e, gated at gate_probability (1: no gate).
   bool apply_fix(Epoch& e, const PositionFixSample& fix, double gate_probability, double* nis, int* dof = nullptr) const;
   NavOutput output(const Epoch& e) const override;
   Eigen::Vector2d dead_reckoned_velocity(const TruthSample& truth, double heading_bias_est, double scale_est) const;

@@ -78,14 +78,21 @@ class EpochNavModel : public NavModel {
     for (std::size_t i = *j; i < history_.size(); ++i) {
       for (auto& k : history_[i].fixes) recount(k);
     }
-    last_fused_ = history_[*j].fixes[index];
-    return last_fused_.accepted ? FixOutcome::kAccepted : FixOutcome::kRejectedGate;
+    const KeptFix& fused = history_[*j].fixes[index];
+    last_nis_ = fused.nis;
+    return fused.accepted ? FixOutcome::kAccepted : FixOutcome::kRejectedGate;
   }
 
   EpochHistory<Epoch> history_;
   PendingFixes pending_;
   FixCounts counts_;
-  KeptFix last_fused_;  ///< the latest fix fuse_at_epoch took, with its decision
+  double last_nis_ = 0;  ///< the NIS of the latest fix fuse_at_epoch decided
+
+  /// A fix the model has no filter for (TranslationModel, a free-inertial AidedIns): counted, not fused.
+  FixOutcome reject_no_filter() {
+    ++counts_.rejected_no_filter;
+    return FixOutcome::kRejectedInvalid;
+  }
 
  private:
   void recount(KeptFix& k) {

@@ -23,10 +23,7 @@ void TranslationModel::add_truth(const TruthSample& truth) {
   history_.push({truth.stamp, truth});
 }
 
-FixOutcome TranslationModel::add_fix(const PositionFixSample&) {
-  ++counts_.rejected_no_filter;
-  return FixOutcome::kRejectedInvalid;
-}
+FixOutcome TranslationModel::add_fix(const PositionFixSample&) { return reject_no_filter(); }
 
 NavOutput TranslationModel::translated(const TruthSample& truth) const {
   NavOutput o;

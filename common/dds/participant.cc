@@ -130,8 +130,6 @@ void Participant::enable() {
   }
 }
 
-bool Participant::enabled() const { return participant_->is_enabled(); }
-
 fdds::Topic& Participant::topic(const TopicInfo& info) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = topics_.find(info.name); it != topics_.end()) return *it->second;

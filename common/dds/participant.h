@@ -66,7 +66,6 @@ class Participant {
   /// Enables a participant created with deferred_enable, with every entity created so far; idempotent, and a no-op
   /// for one created enabled. LockstepParticipant::run and Coordinator::wait_ready call it.
   void enable();
-  bool enabled() const;
 
   /// The topic of the contract, created (and its type registered) on first use. Thread-safe.
   eprosima::fastdds::dds::Topic& topic(const TopicInfo& info);

@@ -146,60 +146,57 @@ TEST(RasterToGrid, EmptyWindowIsAnError) {
 namespace terrlab::terrain {
 namespace {
 
-// Regression (tests/fuzz/dtm_fuzzer, UBSan): a GeoTIFF in WGS84 whose geotransform put it at latitude 2e161
-// gave a NaN footprint, and converting it to a node count was undefined behaviour. Now one TerrainError.
-TEST(RasterToGrid, GeoreferencingOffTheEarthIsATerrainError) {
+/// A 5 x 4 GeoTIFF-like raster of 100 m depths in a geographic CRS, its top-left corner at (top_lat_deg, 5 E).
+Raster geographic_raster(const std::string& source, double top_lat_deg, const std::string& wkt) {
   Raster r;
-  r.source = "off_earth.tif";
+  r.source = source;
   r.driver = "GTiff";
   r.width = 5;
   r.height = 4;
-  r.geotransform = {5.0, 0.001, 0.0, 2.249738079e+161, 0.0, -0.0005};
-  r.crs.wkt =
-      "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],PRIMEM[\"Greenwich\",0],"
-      "UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]";
+  r.geotransform = {5.0, 0.001, 0.0, top_lat_deg, 0.0, -0.0005};
+  r.crs.wkt = wkt;
   r.depth_m.assign(20, 100.0f);
-  try {
-    (void)raster_to_grid(r);
-    FAIL() << "expected TerrainError";
-  } catch (const TerrainError& e) {
-    EXPECT_NE(std::string(e.what()).find("off_earth.tif: "), std::string::npos) << e.what();
-  }
+  return r;
 }
 
-}  // namespace
-}  // namespace terrlab::terrain
+/// The TerrainError raster_to_grid(r) throws ("" when it throws none).
+std::string terrain_error_of(const Raster& r) {
+  try {
+    (void)raster_to_grid(r);
+  } catch (const TerrainError& e) {
+    return e.what();
+  }
+  return "";
+}
 
-namespace terrlab::terrain {
-namespace {
+// Regression (tests/fuzz/dtm_fuzzer, UBSan): a GeoTIFF in WGS84 whose geotransform put it at latitude 2e161
+// gave a NaN footprint, and converting it to a node count was undefined behaviour. Now one TerrainError.
+TEST(RasterToGrid, GeoreferencingOffTheEarthIsATerrainError) {
+  const Raster r = geographic_raster(
+      "off_earth.tif", 2.249738079e+161,
+      "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],PRIMEM[\"Greenwich\",0],"
+      "UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]");
+  const std::string error = terrain_error_of(r);
+  EXPECT_NE(error.find("off_earth.tif: "), std::string::npos) << "expected a TerrainError, got '" << error << "'";
+}
 
 // Regression (tests/fuzz/dtm_fuzzer, corpus regression-crs-code-of-another-kind.tif): a GeoTIFF whose geographic
 // CRS claims EPSG:4344 (in PROJ's database CHTRF95's geocentric CRS) crashed PROJ 9.1 inside
 // OGRCreateCoordinateTransformation (a null pointer in ObjectUsage::domains). Now a TerrainError naming both kinds.
 TEST(RasterToGrid, CrsWhoseEpsgCodeNamesAnotherKindOfCrsIsATerrainError) {
-  Raster r;
-  r.source = "labelled.tif";
-  r.driver = "GTiff";
-  r.width = 5;
-  r.height = 4;
-  r.geotransform = {5.0, 0.001, 0.0, 45.0, 0.0, -0.0005};
-  r.crs.wkt =
+  Raster r = geographic_raster(
+      "labelled.tif", 45.0,
       "GEOGCS[\"CHTRF95 (geocentric)\",DATUM[\"Swiss_Terrestrial_Reference_System_1995\",SPHEROID[\"GRS 1980\","
       "6378137,298.257223563]],PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433],AXIS[\"Latitude\",NORTH],"
-      "AXIS[\"Longitude\",EAST],AUTHORITY[\"EPSG\",\"4344\"]]";
-  r.depth_m.assign(20, 100.0f);
-  try {
-    (void)raster_to_grid(r);
-    FAIL() << "expected TerrainError";
-  } catch (const TerrainError& e) {
-    EXPECT_NE(std::string(e.what()).find("labelled.tif: its CRS 'CHTRF95 (geocentric)' is geographic but claims "
-                                         "EPSG:4344, a geocentric CRS"),
-              std::string::npos)
-        << e.what();
-  }
+      "AXIS[\"Longitude\",EAST],AUTHORITY[\"EPSG\",\"4344\"]]");
+  const std::string error = terrain_error_of(r);
+  EXPECT_NE(error.find("labelled.tif: its CRS 'CHTRF95 (geocentric)' is geographic but claims EPSG:4344, a "
+                       "geocentric CRS"),
+            std::string::npos)
+      << "got '" << error << "'";
   // The same CRS with its right code is accepted.
   r.crs.wkt.replace(r.crs.wkt.find("4344"), 4, "4151");
-  EXPECT_NO_THROW((void)raster_to_grid(r));
+  EXPECT_EQ(terrain_error_of(r), "");
 }
 
 }  // namespace
